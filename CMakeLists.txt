@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(spinflate VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPINFLATE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPINFLATE_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ON)
+option(SPINFLATE_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(SPINFLATE_OPENMP "Evaluate shell elements in parallel with OpenMP" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Spectra REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(SuiteSparseKLU REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS idas sunlinsolklu sunmatrixsparse nvecserial)
+if(SPINFLATE_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+
+# Warnings for our own targets only.
+add_library(spinflate_warnings INTERFACE)
+target_compile_options(spinflate_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                       -Wno-deprecated-copy)
+if(SPINFLATE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(integrators)
+add_subdirectory(modal)
+add_subdirectory(tools)
+
+if(SPINFLATE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+# spinflate_core: the model — shell element, tube mesher, sparse assembly.
+add_library(spinflate_core
+  shell/quadrature.cpp
+  shell/ancf_reduced_shell.cpp
+  mesh/tube_mesh.cpp
+  assembly/block_pattern.cpp
+  model/shell_model.cpp
+)
+target_include_directories(spinflate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(spinflate_core PUBLIC Eigen3::Eigen PRIVATE spinflate_warnings)
+if(SPINFLATE_OPENMP)
+  target_link_libraries(spinflate_core PUBLIC OpenMP::OpenMP_CXX)
+  target_compile_definitions(spinflate_core PUBLIC SPINFLATE_HAVE_OPENMP=1)
+endif()
+
+# Input and output at the edges: scenario loading (yaml-cpp) and HDF5/XDMF writers.
+add_subdirectory(scenario)
+add_subdirectory(output)

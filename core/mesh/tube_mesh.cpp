@@ -1,0 +1,59 @@
+#include "core/mesh/tube_mesh.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+
+namespace spinflate::mesh {
+
+ShellMesh mesh_tube(const TubeGeometry& g) {
+  if (!(g.length > 0.0) || !(g.radius > 0.0)) throw std::invalid_argument("mesh_tube: length and radius must be > 0");
+  if (g.axial < 1) throw std::invalid_argument("mesh_tube: axial element count must be >= 1");
+  if (g.circumferential < 3) throw std::invalid_argument("mesh_tube: circumferential element count must be >= 3");
+  if (!(g.axis.norm() > 0.0)) throw std::invalid_argument("mesh_tube: axis must be non-zero");
+
+  ShellMesh m;
+  m.axial = g.axial;
+  m.circumferential = g.circumferential;
+  m.origin = g.origin;
+  m.axis = g.axis.normalized();
+  m.radius = g.radius;
+  m.length = g.length;
+  // Radial reference direction e1 ⟂ axis: global Z unless the axis is close to Z.
+  const Eigen::Vector3d ref = std::abs(m.axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  m.radial1 = (ref - ref.dot(m.axis) * m.axis).normalized();
+  m.radial2 = m.axis.cross(m.radial1);
+
+  const int na = g.axial, nc = g.circumferential;
+  m.n_nodes = (na + 1) * nc;
+  m.node_coords.resize(static_cast<size_t>(m.n_nodes));
+  const double pi = std::acos(-1.0);
+  const double theta_e = 2.0 * pi / nc;
+  const double tangent_scale = g.tangent_scaling == TangentScaling::ArcLength ? 1.0 : 4.0 * std::tan(theta_e / 4.0) / theta_e;
+  for (int i = 0; i <= na; ++i) {
+    const double x = g.length * i / na;
+    for (int j = 0; j < nc; ++j) {
+      // θ decreases with j so that axis × (direction of increasing j) = outward radial.
+      const double theta = -2.0 * pi * j / nc;
+      const Eigen::Vector3d er = std::cos(theta) * m.radial1 + std::sin(theta) * m.radial2;
+      const Eigen::Vector3d et = -std::sin(theta) * m.radial1 + std::cos(theta) * m.radial2;  // d er/dθ
+      Eigen::Matrix<double, 9, 1> q;
+      q.segment<3>(0) = g.origin + x * m.axis + g.radius * er;
+      q.segment<3>(3) = m.axis;
+      q.segment<3>(6) = -et * tangent_scale;  // ∂r/∂s along increasing j
+      m.node_coords[static_cast<size_t>(m.node(i, j))] = q;
+    }
+  }
+  const double a = g.length / na;
+  const double b = 2.0 * pi * g.radius / nc;
+  for (int i = 0; i < na; ++i) {
+    for (int j = 0; j < nc; ++j) {
+      m.elements.push_back({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)});
+      m.element_a.push_back(a);
+      m.element_b.push_back(b);
+    }
+  }
+  return m;
+}
+
+}  // namespace spinflate::mesh

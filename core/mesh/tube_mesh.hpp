@@ -1,0 +1,50 @@
+// Structured mesh of a closed circular cylinder in reduced ANCF shell elements (THEORY §1.6).
+//
+// Node (i, j), i = 0..axial along the axis, j = 0..circumferential−1 around, has index
+// i·circumferential + j; the seam is closed by sharing the j = 0 column (no duplicate nodes).
+// Element (i, j) joins nodes (i, j), (i+1, j), (i+1, j+1), (i, j+1) — the element's ξ runs along
+// the axis (a = L/axial) and η around (b = 2πR/circumferential, arc length). The circumferential
+// sense is chosen so that the element normal r_x × r_y points *outward* (the sign that the
+// follower pressure load relies on). Nodal gradients are the same physical vectors in every
+// element that shares the node: r_x = the unit axis, r_y = the unit tangent along increasing j.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace spinflate::mesh {
+
+/// How long the nodal circumferential gradient r_y is (THEORY §1.4). ArcLength: the unit tangent,
+/// so the reference metric is exact at the nodes; Tangent4: 4 tan(θ_e/4)/θ_e × the unit tangent,
+/// which makes the cubic edge hug the circle (radial error 3.1e-3 R → 2.4e-5 R at 6 around).
+enum class TangentScaling { ArcLength, Tangent4 };
+
+struct TubeGeometry {
+  double length = 0.0;                             ///< L (m)
+  double radius = 0.0;                             ///< R (m), of the mid-surface
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< centre of the ring i = 0 (m)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   ///< unit axis direction (normalized here)
+  int axial = 1;                                   ///< elements along the axis, >= 1
+  int circumferential = 3;                         ///< elements around, >= 3
+  TangentScaling tangent_scaling = TangentScaling::ArcLength;
+};
+
+struct ShellMesh {
+  int n_nodes = 0;
+  std::vector<Eigen::Matrix<double, 9, 1>> node_coords;  ///< reference [r, r_x, r_y] per node
+  std::vector<std::array<int, 4>> elements;               ///< node indices, element order 1..4
+  std::vector<double> element_a, element_b;                ///< parameter lengths per element (m)
+  // Tube topology, kept for constraints, labelling and post-processing.
+  int axial = 0, circumferential = 0;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d radial1 = Eigen::Vector3d::UnitZ(), radial2 = Eigen::Vector3d::UnitY();  ///< θ = 0 and 90°
+  double radius = 0.0, length = 0.0;
+  int node(int i, int j) const { return i * circumferential + ((j % circumferential) + circumferential) % circumferential; }
+};
+
+/// Meshes the tube; throws std::invalid_argument for non-positive sizes, axial < 1,
+/// circumferential < 3 or a zero axis.
+ShellMesh mesh_tube(const TubeGeometry& geometry);
+
+}  // namespace spinflate::mesh

@@ -1,0 +1,41 @@
+// Plain result containers handed from the analyses to the writers (HDF5, XDMF).
+// SI units throughout; see DESIGN.md §4 for the file layout these map onto.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace spinflate::output {
+
+/// The shell mesh as the writers see it.
+struct MeshData {
+  Eigen::MatrixX3d nodes;   ///< [nodes, 3] reference node positions (m)
+  Eigen::MatrixX4i quads;   ///< [elements, 4] node indices, 0-based, element node order 1..4
+  int coords_per_node = 9;  ///< generalized coordinates per node: r, r_x, r_y (3 each)
+  /// Optional smooth surface for viewing: each element sampled on a (k+1)x(k+1) grid.
+  Eigen::MatrixX3d vis_points;  ///< [vis points, 3] reference positions (m); empty if not produced
+  Eigen::MatrixX4i vis_quads;   ///< [vis cells, 4] indices into vis_points
+};
+
+/// A modal analysis result. Elastic modes are numbered 1..n in ascending frequency;
+/// rigid-body (zero-frequency) modes are kept apart.
+struct ModalData {
+  Eigen::VectorXd frequency_hz;      ///< [modes] elastic natural frequencies (Hz)
+  Eigen::MatrixX2d eigenvalue;       ///< [modes, 2] (re, im) of r = beta +- i omega (1/s)
+  std::vector<std::string> label;    ///< [modes] e.g. "bending", "ovalization", may be empty strings
+  Eigen::MatrixXd shape;             ///< [modes, coordinates] mass-normalized mode shapes
+  Eigen::MatrixXd vis_displacement;  ///< [modes, vis points * 3] displacement of vis_points (m per unit modal amplitude); may be empty
+  Eigen::VectorXd rigid_frequency_hz;  ///< [rigid modes] numerically found |f| of the rigid-body modes (Hz)
+  Eigen::MatrixXd rigid_shape;         ///< [rigid modes, coordinates]
+  std::string solver;                  ///< "krylov" or "dense"
+};
+
+/// Provenance stored as root attributes.
+struct RunInfo {
+  std::string scenario_yaml;  ///< full effective input text (after --set overrides)
+  std::string version;        ///< spinflate version string
+  std::string command;        ///< the command line that produced the file
+};
+
+}  // namespace spinflate::output

@@ -1,0 +1,7 @@
+# spinflate_modal: eigen analysis (free vibration now; constrained/gyroscopic QEP in later issues).
+add_library(spinflate_modal
+  free_vibration.cpp
+  tube_mode_labels.cpp
+)
+target_include_directories(spinflate_modal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(spinflate_modal PUBLIC spinflate_core Eigen3::Eigen Spectra::Spectra PRIVATE spinflate_warnings)

@@ -1,0 +1,126 @@
+#include "modal/free_vibration.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace spinflate::modal {
+
+namespace {
+
+// y = (K − σM)⁻¹ x with one sparse LDLᵀ factorization (AMD ordering); Spectra's ShiftInvert mode.
+class ShiftInvertLdlt {
+ public:
+  using Scalar = double;
+  ShiftInvertLdlt(const SparseMatrix& K, const SparseMatrix& M) : K_(K), M_(M) {}
+  Eigen::Index rows() const { return K_.rows(); }
+  Eigen::Index cols() const { return K_.cols(); }
+  void set_shift(double sigma) {
+    const SparseMatrix A = K_ - sigma * M_;
+    ldlt_.compute(A);
+    if (ldlt_.info() != Eigen::Success)
+      throw std::runtime_error("free_vibration: LDLT factorization of K - sigma*M failed (sigma = " +
+                               std::to_string(sigma) + ")");
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    y = ldlt_.solve(x);
+    ++applications_;
+  }
+  int applications() const { return applications_; }
+
+ private:
+  const SparseMatrix& K_;
+  const SparseMatrix& M_;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  mutable int applications_ = 0;
+};
+
+double stiffness_mass_scale(const SparseMatrix& K, const SparseMatrix& M) {
+  const double kd = K.diagonal().cwiseAbs().mean();
+  const double md = M.diagonal().cwiseAbs().mean();
+  if (!(md > 0.0)) throw std::runtime_error("free_vibration: mass matrix has a zero diagonal");
+  return kd / md;
+}
+
+// Splits ascending eigenpairs into rigid (|λ| < tol) and the first `modes` elastic ones.
+void split(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& vectors, const FreeVibrationOptions& opt,
+           FreeVibrationResult& r) {
+  std::vector<int> order(static_cast<size_t>(lambda.size()));
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return lambda(x) < lambda(y); });
+  std::vector<int> rigid, elastic;
+  const double tol = opt.rigid_tolerance * r.scale;
+  for (int i : order) {
+    if (std::abs(lambda(i)) < tol && static_cast<int>(rigid.size()) < opt.max_rigid_modes)
+      rigid.push_back(i);
+    else if (static_cast<int>(elastic.size()) < opt.modes)
+      elastic.push_back(i);
+  }
+  r.rigid_omega2.resize(static_cast<Eigen::Index>(rigid.size()));
+  r.rigid_shapes.resize(vectors.rows(), static_cast<Eigen::Index>(rigid.size()));
+  for (size_t k = 0; k < rigid.size(); ++k) {
+    r.rigid_omega2(static_cast<Eigen::Index>(k)) = lambda(rigid[k]);
+    r.rigid_shapes.col(static_cast<Eigen::Index>(k)) = vectors.col(rigid[k]);
+  }
+  r.omega2.resize(static_cast<Eigen::Index>(elastic.size()));
+  r.shapes.resize(vectors.rows(), static_cast<Eigen::Index>(elastic.size()));
+  for (size_t k = 0; k < elastic.size(); ++k) {
+    r.omega2(static_cast<Eigen::Index>(k)) = lambda(elastic[k]);
+    r.shapes.col(static_cast<Eigen::Index>(k)) = vectors.col(elastic[k]);
+  }
+}
+
+Eigen::VectorXd to_hz(const Eigen::VectorXd& w2) {
+  const double two_pi = 2.0 * std::acos(-1.0);
+  return w2.unaryExpr([two_pi](double v) { return std::copysign(std::sqrt(std::abs(v)), v) / two_pi; });
+}
+
+}  // namespace
+
+Eigen::VectorXd FreeVibrationResult::frequency_hz() const { return to_hz(omega2); }
+Eigen::VectorXd FreeVibrationResult::rigid_frequency_hz() const { return to_hz(rigid_omega2); }
+
+FreeVibrationResult free_vibration(const SparseMatrix& K, const SparseMatrix& M, const FreeVibrationOptions& opt) {
+  const int n = static_cast<int>(K.rows());
+  if (K.cols() != n || M.rows() != n || M.cols() != n) throw std::invalid_argument("free_vibration: size mismatch");
+  if (opt.modes < 1) throw std::invalid_argument("free_vibration: modes must be >= 1");
+  FreeVibrationResult r;
+  r.scale = stiffness_mass_scale(K, M);
+  const int wanted = std::min(n, opt.modes + opt.max_rigid_modes);
+
+  if (opt.solver == FreeVibrationOptions::Solver::Dense) {
+    r.solver = "dense";
+    const Eigen::MatrixXd Kd = Eigen::MatrixXd(K);
+    const Eigen::MatrixXd Md = Eigen::MatrixXd(M);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kd, Md);
+    if (es.info() != Eigen::Success) throw std::runtime_error("free_vibration: dense eigensolver failed");
+    split(es.eigenvalues().head(wanted), es.eigenvectors().leftCols(wanted), opt, r);
+    return r;
+  }
+
+  r.solver = "krylov";
+  r.shift = opt.shift ? *opt.shift : -1e-6 * r.scale;
+  ShiftInvertLdlt op(K, M);
+  Spectra::SparseSymMatProd<double> bop(M);
+  const int ncv = std::min(n, std::max(2 * wanted + 1, 20));
+  Spectra::SymGEigsShiftSolver<ShiftInvertLdlt, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
+      solver(op, bop, wanted, ncv, r.shift);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, opt.max_iterations, opt.tolerance);
+  if (solver.info() != Spectra::CompInfo::Successful)
+    throw std::runtime_error("free_vibration: shift-invert Lanczos did not converge (" +
+                             std::to_string(solver.num_iterations()) + " restarts)");
+  r.iterations = static_cast<int>(solver.num_iterations());
+  r.operator_applications = op.applications();
+  split(solver.eigenvalues(), solver.eigenvectors(), opt, r);
+  return r;
+}
+
+}  // namespace spinflate::modal

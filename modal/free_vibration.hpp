@@ -1,0 +1,48 @@
+// Undamped free vibration K φ = ω² M φ of an unconstrained (or linearly supported) structure.
+//
+// Krylov: shift-invert Lanczos (Spectra SymGEigsShiftSolver) with one sparse Cholesky (LDLᵀ)
+// factorization of K − σM. With σ < 0 and K ⪰ 0, ordering by |λ − σ| is ordering by λ, so the
+// lowest modes come first and the six rigid-body modes of a free body (λ ≈ 0) make K − σM no
+// harder to factor. Dense: Eigen's generalized self-adjoint solver, a cross-check for small models.
+// Rigid-body modes (|λ| below a tolerance relative to the model's stiffness/mass scale) are
+// reported apart and are not counted among the numbered elastic modes.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+#include <optional>
+#include <string>
+
+namespace spinflate::modal {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+struct FreeVibrationOptions {
+  int modes = 10;                 ///< elastic modes wanted
+  int max_rigid_modes = 6;        ///< at most this many rigid-body modes expected (6 for a free body)
+  enum class Solver { Krylov, Dense } solver = Solver::Krylov;
+  std::optional<double> shift;    ///< σ in rad²/s²; nullopt: −1e-6 × (mean diag K / mean diag M)
+  double rigid_tolerance = 1e-9;  ///< |λ| < tol × (mean diag K / mean diag M) counts as rigid
+  int max_iterations = 1000;
+  double tolerance = 1e-10;       ///< Lanczos convergence tolerance (relative)
+};
+
+struct FreeVibrationResult {
+  Eigen::VectorXd omega2;          ///< [modes] elastic eigenvalues ω² (rad²/s²), ascending
+  Eigen::MatrixXd shapes;          ///< [coordinates, modes], M-orthonormal
+  Eigen::VectorXd rigid_omega2;    ///< eigenvalues classified as rigid-body
+  Eigen::MatrixXd rigid_shapes;    ///< [coordinates, rigid modes]
+  double shift = 0.0;              ///< σ used (Krylov)
+  double scale = 0.0;              ///< mean diag K / mean diag M
+  int iterations = 0;              ///< Lanczos restarts (Krylov)
+  int operator_applications = 0;   ///< solves with the factor (Krylov)
+  std::string solver;              ///< "krylov" or "dense"
+
+  Eigen::VectorXd frequency_hz() const;        ///< √ω² / 2π (negative ω² gives −√|ω²|/2π)
+  Eigen::VectorXd rigid_frequency_hz() const;
+};
+
+/// Throws std::runtime_error if the factorization or the Krylov iteration fails.
+FreeVibrationResult free_vibration(const SparseMatrix& K, const SparseMatrix& M, const FreeVibrationOptions& options);
+
+}  // namespace spinflate::modal
