@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(spinflate VERSION 0.1.0 LANGUAGES CXX)
+project(spinflate VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,6 +13,7 @@ option(SPINFLATE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPINFLATE_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ON)
 option(SPINFLATE_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(SPINFLATE_OPENMP "Evaluate shell elements in parallel with OpenMP" ON)
+option(SPINFLATE_NATIVE "Optimize for the building machine (-march=native): AVX2/FMA for the element kernels" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
@@ -30,7 +31,13 @@ endif()
 # Warnings for our own targets only.
 add_library(spinflate_warnings INTERFACE)
 target_compile_options(spinflate_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                       -Wno-deprecated-copy)
+                       -Wno-deprecated-copy
+                       # GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsics
+                       # when Eigen is compiled with -march=native.
+                       -Wno-maybe-uninitialized)
+if(SPINFLATE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(SPINFLATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -27,7 +27,7 @@ struct TubeGeometry {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   ///< unit axis direction (normalized here)
   int axial = 1;                                   ///< elements along the axis, >= 1
   int circumferential = 3;                         ///< elements around, >= 3
-  TangentScaling tangent_scaling = TangentScaling::ArcLength;
+  TangentScaling tangent_scaling = TangentScaling::Tangent4;
 };
 
 struct ShellMesh {

@@ -1,0 +1,10 @@
+# spinflate_output: HDF5 result files and their XDMF descriptions (docs/output_format.md).
+add_library(spinflate_output
+  h5_file.cpp
+  atomic_file.cpp
+  h5_writer.cpp
+  xdmf_writer.cpp
+)
+target_include_directories(spinflate_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+# HDF5 is PUBLIC because h5_file.hpp exposes hid_t for callers that add their own datasets.
+target_link_libraries(spinflate_output PUBLIC Eigen3::Eigen HDF5::HDF5 PRIVATE spinflate_warnings)

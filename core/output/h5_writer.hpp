@@ -1,0 +1,28 @@
+// Writes analysis results into the HDF5 layout of DESIGN.md §4 (docs/output_format.md).
+//
+// Files are written atomically: everything goes to "<path>.partial", which is closed and then
+// renamed to <path>. A failed run leaves no file that looks complete (the partial is removed).
+#pragma once
+
+#include "core/output/results.hpp"
+
+#include <string>
+
+namespace spinflate::output {
+
+/// Writes root attributes (scenario_yaml, version, command), /mesh and /modal to `path`.
+/// The first `mesh.coords_per_node * nodes` columns of `modal.shape` must be the shell nodes'
+/// coordinates, node by node, [r, r_x, r_y]; further columns (bodies, ...) are allowed.
+/// `modal.vis_displacement` columns are ordered point-major: 3 * point + component.
+/// Throws std::invalid_argument for inconsistent sizes (before touching the disk) and
+/// std::runtime_error naming the HDF5 function and path for any I/O failure.
+void write_modal_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData& modal);
+
+/// Checks that the sizes of `mesh` and `modal` agree with each other (see write_modal_h5).
+/// Throws std::invalid_argument naming the first mismatch.
+void check_consistent(const MeshData& mesh, const ModalData& modal);
+
+/// True when both the mesh and the modes carry the smooth viewing surface (vis_*).
+bool has_vis_data(const MeshData& mesh, const ModalData& modal);
+
+}  // namespace spinflate::output

@@ -1,0 +1,270 @@
+#include "core/scenario/scenario_loader.hpp"
+
+#include "core/scenario/overrides.hpp"
+#include "core/scenario/yaml_reader.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace spinflate::scenario {
+namespace {
+
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// --- small range readers: each states its allowed range once, in the words the error shows.
+
+double read_positive(MapReader& map, const std::string& key, const std::string& unit) {
+  const ValueReader v = map.required(key);
+  const double x = v.as_double();
+  if (!(x > 0.0)) v.fail("must be positive", "a number > 0 (" + unit + ")");
+  return x;
+}
+
+int read_int_at_least(MapReader& map, const std::string& key, int lowest, std::optional<int> fallback) {
+  const std::optional<ValueReader> v = fallback ? map.optional(key) : std::optional<ValueReader>(map.required(key));
+  if (!v) return *fallback;
+  const int n = v->as_int();
+  if (n < lowest) v->fail("must be at least " + std::to_string(lowest), "an integer >= " + std::to_string(lowest));
+  return n;
+}
+
+int read_int_in(MapReader& map, const std::string& key, int lowest, int highest, int fallback) {
+  const std::optional<ValueReader> v = map.optional(key);
+  if (!v) return fallback;
+  const int n = v->as_int();
+  if (n < lowest || n > highest) {
+    v->fail("out of range", "an integer in [" + std::to_string(lowest) + ", " + std::to_string(highest) + "]");
+  }
+  return n;
+}
+
+// The scenario name becomes the default output file name, so it is kept to characters that
+// are safe in a file name on every system.
+std::string read_scenario_name(MapReader& root) {
+  const ValueReader v = root.required("scenario");
+  const std::string name = v.as_string();
+  const std::string allowed = "a non-empty name of letters, digits, '_', '-' and '.'";
+  if (name.empty()) v.fail("must not be empty", allowed);
+  for (const char c : name) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    if (!ok) v.fail("contains a character not allowed in a scenario name", allowed);
+  }
+  return name;
+}
+
+MaterialSpec read_material(MapReader& map) {
+  map.expect_keys({"youngs_modulus", "poisson_ratio", "density"});
+  MaterialSpec m;
+  m.youngs_modulus = read_positive(map, "youngs_modulus", "Pa");
+  const ValueReader nu = map.required("poisson_ratio");
+  m.poisson_ratio = nu.as_double();
+  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) {
+    nu.fail("outside the range of an isotropic elastic material", "-1 < poisson_ratio < 0.5");
+  }
+  m.density = read_positive(map, "density", "kg/m^3");
+  map.finish();
+  return m;
+}
+
+TubeMeshSpec read_tube_mesh(MapReader& map) {
+  map.expect_keys({"axial", "circumferential", "tangent_scaling"});
+  TubeMeshSpec mesh;
+  mesh.axial = read_int_at_least(map, "axial", 1, std::nullopt);
+  mesh.circumferential = read_int_at_least(map, "circumferential", 3, std::nullopt);
+  if (const auto ts = map.optional("tangent_scaling")) {
+    const std::string s = ts->as_string();
+    if (s == "tangent4") {
+      mesh.tangent_scaling = TubeMeshSpec::TangentScaling::Tangent4;
+    } else if (s == "arc_length") {
+      mesh.tangent_scaling = TubeMeshSpec::TangentScaling::ArcLength;
+    } else {
+      ts->fail("unknown tangent scaling", "tangent4, arc_length");
+    }
+  }
+  map.finish();
+  return mesh;
+}
+
+TubeSpec read_tube(MapReader& map) {
+  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh"});
+  TubeSpec tube;
+  tube.length = read_positive(map, "length", "m");
+  tube.radius = read_positive(map, "radius", "m");
+  const ValueReader thickness = map.required("thickness");
+  tube.thickness = thickness.as_double();
+  const std::string thickness_range = "0 < thickness < radius (" + number_text(tube.radius) + " m)";
+  if (!(tube.thickness > 0.0)) thickness.fail("must be positive", thickness_range);
+  if (!(tube.thickness < tube.radius)) thickness.fail("must be smaller than the radius", thickness_range);
+  if (const auto origin = map.optional("origin")) tube.origin = origin->as_vector3();
+  if (const auto axis = map.optional("axis")) {
+    const Eigen::Vector3d a = axis->as_vector3();
+    // Relative to nothing: any axis of length > 1e-12 is a direction a user meant.
+    if (!(a.norm() > 1e-12)) axis->fail("the axis has zero length", "3 numbers, not all zero (normalized on load)");
+    tube.axis = a.normalized();
+  }
+  MapReader material = map.required("material").as_map();
+  tube.material = read_material(material);
+  MapReader mesh = map.required("mesh").as_map();
+  tube.mesh = read_tube_mesh(mesh);
+  map.finish();
+  return tube;
+}
+
+ElementSpec read_element(MapReader& map) {
+  map.expect_keys({"quadrature"});
+  ElementSpec e;
+  e.quadrature = read_int_in(map, "quadrature", 2, 8, e.quadrature);
+  map.finish();
+  return e;
+}
+
+ModalAnalysisSpec read_modal(MapReader& map) {
+  map.expect_keys({"type", "modes", "solver", "shift"});
+  ModalAnalysisSpec m;
+  m.modes = read_int_at_least(map, "modes", 1, m.modes);
+  if (const auto solver = map.optional("solver")) {
+    const std::string s = solver->as_string();
+    if (s == "krylov") {
+      m.solver = ModalAnalysisSpec::Solver::Krylov;
+    } else if (s == "dense") {
+      m.solver = ModalAnalysisSpec::Solver::Dense;
+    } else {
+      solver->fail("unknown solver", "krylov, dense");
+    }
+  }
+  if (const auto shift = map.optional("shift")) {
+    const std::string allowed = "auto or a finite number (rad^2/s^2)";
+    if (shift->is_null()) shift->fail("has no value", allowed);
+    if (!shift->is_plain_scalar("auto")) {
+      const std::optional<double> sigma = shift->parse_number();
+      if (!sigma) shift->fail("expected 'auto' or a number", allowed);
+      if (!std::isfinite(*sigma)) shift->fail("must be a finite number", allowed);
+      m.shift = *sigma;
+    }
+    shift->as_string();  // records where the value came from
+  }
+  map.finish();
+  return m;
+}
+
+// Analyses are tagged maps: `type` picks the struct member and the set of allowed keys.
+AnalysisSpec read_analysis(const ValueReader& item) {
+  MapReader map = item.as_map();
+  AnalysisSpec a;
+  const ValueReader type = map.required("type");
+  a.type = type.as_string();
+  if (a.type == "modal") {
+    a.modal = read_modal(map);
+  } else {
+    type.fail("unknown analysis type", "modal");
+  }
+  return a;
+}
+
+std::vector<AnalysisSpec> read_analyses(const ValueReader& list) {
+  const std::vector<ValueReader> items = list.as_sequence();
+  if (items.empty()) list.fail("the list of analyses is empty", "a non-empty sequence of maps, e.g. [{type: modal}]");
+  std::vector<AnalysisSpec> analyses;
+  for (const ValueReader& item : items) analyses.push_back(read_analysis(item));
+  return analyses;
+}
+
+OutputSpec read_output(MapReader& map, const std::string& scenario_name) {
+  map.expect_keys({"file", "xdmf", "vis_subdivision"});
+  OutputSpec o;
+  o.file = scenario_name + ".h5";
+  if (const auto file = map.optional("file")) {
+    o.file = file->as_string();
+    if (o.file.empty()) file->fail("must not be empty", "a file name, e.g. run.h5");
+  }
+  if (const auto xdmf = map.optional("xdmf")) o.xdmf = xdmf->as_bool();
+  o.vis_subdivision = read_int_in(map, "vis_subdivision", 1, 16, o.vis_subdivision);
+  map.finish();
+  return o;
+}
+
+ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
+  MapReader map(ctx, root, "", root.Mark());
+  map.expect_keys({"scenario", "description", "tube", "element", "analyses", "output"});
+  ScenarioSpec spec;
+  spec.name = read_scenario_name(map);
+  if (const auto description = map.optional("description")) spec.description = description->as_string();
+  MapReader tube = map.required("tube").as_map();
+  spec.tube = read_tube(tube);
+  if (const auto element = map.optional("element")) {
+    MapReader e = element->as_map();
+    spec.element = read_element(e);
+  }
+  spec.analyses = read_analyses(map.required("analyses"));
+  spec.output.file = spec.name + ".h5";
+  if (const auto output = map.optional("output")) {
+    MapReader o = output->as_map();
+    spec.output = read_output(o, spec.name);
+  }
+  map.finish();
+  return spec;
+}
+
+}  // namespace
+
+ScenarioSpec load_scenario_string(const std::string& yaml_text, const std::string& display_name,
+                                  const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    const std::string location = e.mark.is_null() ? display_name
+                                                  : display_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                                        std::to_string(e.mark.column + 1);
+    throw ScenarioError(location, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    const std::string found = root.IsNull() || !root.IsDefined() ? "an empty document"
+                              : root.IsSequence()                ? "a sequence"
+                                                                 : "a scalar";
+    throw ScenarioError(display_name, "", "the scenario must be a map of keys at the top level, found " + found,
+                        std::nullopt, "scenario, description, tube, element, analyses, output");
+  }
+
+  std::map<std::string, std::string> override_locations = apply_overrides(root, overrides);
+  ReadContext ctx(display_name, std::move(override_locations));
+  ScenarioSpec spec = read_scenario(ctx, root);
+  spec.source_path = display_name;
+  spec.origin = ctx.origins();
+  if (overrides.empty()) {
+    spec.effective_yaml = yaml_text;  // keeps the comments, which explain the scenario
+  } else {
+    YAML::Emitter out;
+    out << root;
+    spec.effective_yaml = std::string(out.c_str()) + "\n";
+  }
+  return spec;
+}
+
+ScenarioSpec load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError(path, "", "cannot read the scenario file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError(path, "", std::string("cannot open the scenario file: ") + std::strerror(errno));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ScenarioError(path, "", std::string("cannot read the scenario file: ") + std::strerror(errno));
+  }
+  return load_scenario_string(text.str(), path, overrides);
+}
+
+}  // namespace spinflate::scenario

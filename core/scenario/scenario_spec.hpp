@@ -1,0 +1,86 @@
+// Typed scenario description: one struct per YAML section, defaults in one place.
+// The loader (scenario_loader.hpp) fills and validates these; docs/scenario_reference.md
+// lists every key with its unit and allowed range. SI units throughout, angles in rad.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace spinflate::scenario {
+
+/// Isotropic linear-elastic wall material (St. Venant-Kirchhoff in the shell).
+struct MaterialSpec {
+  double youngs_modulus = 0.0;  ///< E (Pa), > 0
+  double poisson_ratio = 0.0;   ///< nu, in (-1, 0.5)
+  double density = 0.0;         ///< rho (kg/m^3), > 0
+};
+
+/// Structured tube mesh: elements along the axis and around the circumference.
+struct TubeMeshSpec {
+  int axial = 0;            ///< >= 1
+  int circumferential = 0;  ///< >= 3
+  /// Length of the nodal circumferential gradient (core/mesh/tube_mesh.hpp): tangent4 makes the
+  /// cubic edges hug the circle (exact area and mass to 2e-5), arc_length uses unit tangents.
+  enum class TangentScaling { Tangent4, ArcLength };
+  TangentScaling tangent_scaling = TangentScaling::Tangent4;
+};
+
+/// A straight thin-walled circular tube.
+struct TubeSpec {
+  double length = 0.0;     ///< m, > 0
+  double radius = 0.0;     ///< m (mid-surface), > 0
+  double thickness = 0.0;  ///< wall thickness (m), 0 < thickness < radius
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< centre of the first end ring (m)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   ///< unit vector along the tube (normalized by the loader)
+  MaterialSpec material;
+  TubeMeshSpec mesh;
+};
+
+/// Element formulation knobs.
+struct ElementSpec {
+  int quadrature = 4;  ///< Gauss points per direction, in [2, 8]
+};
+
+/// `type: modal` — natural frequencies and mode shapes about the reference state.
+struct ModalAnalysisSpec {
+  enum class Solver { Krylov, Dense };
+  int modes = 10;                 ///< number of elastic modes wanted, >= 1
+  Solver solver = Solver::Krylov;
+  std::optional<double> shift;    ///< spectral shift sigma (rad^2/s^2); nullopt = auto
+};
+
+/// One entry of `analyses:`. `type` names which member is meaningful; later analysis kinds
+/// (static, transient, sweep) add their own member beside `modal`.
+struct AnalysisSpec {
+  std::string type;  ///< "modal"
+  ModalAnalysisSpec modal;
+};
+
+/// Where and how results are written.
+struct OutputSpec {
+  std::string file;         ///< HDF5 file; the loader defaults it to "<scenario>.h5"
+  bool xdmf = true;         ///< write an XDMF file beside the .h5 for ParaView
+  int vis_subdivision = 4;  ///< each element sampled on a (k+1)x(k+1) grid for viewing, in [1, 16]
+};
+
+/// A whole scenario after defaults, overrides and validation.
+struct ScenarioSpec {
+  std::string name;         ///< `scenario:` key
+  std::string description;
+  std::string source_path;  ///< file it was read from (load_scenario_string: the display name)
+  TubeSpec tube;
+  ElementSpec element;
+  std::vector<AnalysisSpec> analyses;
+  OutputSpec output;
+  /// The input after --set overrides: the original text (comments kept) when there are
+  /// none, otherwise the re-emitted tree. Stored in the output as `scenario_yaml`.
+  std::string effective_yaml;
+  /// Where each loaded value came from, by key path ("tube.mesh.axial", "analyses[0].modes"):
+  /// "file:line" or "--set key.path=value". Defaulted values have no entry.
+  std::map<std::string, std::string> origin;
+};
+
+}  // namespace spinflate::scenario

@@ -1,0 +1,353 @@
+// HDF5 and XDMF writers: write small synthetic results, read them back with the plain HDF5
+// C API (independent of the writer's wrappers) and compare element by element.
+#include "core/output/h5_file.hpp"
+#include "core/output/h5_writer.hpp"
+#include "core/output/xdmf_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace spinflate::output {
+namespace {
+
+namespace fs = std::filesystem;
+
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "text does not contain '" << part << "':\n" << text;
+}
+
+// A fresh, empty directory per test, removed afterwards.
+class OutputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / (std::string("spinflate_test_output_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    return names;
+  }
+  fs::path dir_;
+};
+
+// Two rings of two nodes (4 nodes, deliberately non-square matrices everywhere), one shell
+// element, 2 elastic modes with 2 extra non-node coordinates, 1 rigid mode, 5 vis points.
+MeshData synthetic_mesh() {
+  MeshData m;
+  m.nodes.resize(4, 3);
+  for (int i = 0; i < 4; ++i)
+    for (int c = 0; c < 3; ++c) m.nodes(i, c) = 10.0 * i + c + 0.5;
+  m.quads.resize(1, 4);
+  m.quads << 0, 1, 3, 2;
+  m.vis_points.resize(5, 3);
+  for (int i = 0; i < 5; ++i)
+    for (int c = 0; c < 3; ++c) m.vis_points(i, c) = -1.0 * i + 0.1 * c;
+  m.vis_quads.resize(2, 4);
+  m.vis_quads << 0, 1, 2, 3, 1, 2, 3, 4;
+  return m;
+}
+
+ModalData synthetic_modes() {
+  ModalData d;
+  d.frequency_hz.resize(2);
+  d.frequency_hz << 4.9, 13.3;
+  d.eigenvalue.resize(2, 2);
+  d.eigenvalue << -0.01, 30.8, -0.02, 83.6;
+  d.label = {"in_plane_bending", "torsion_breathing"};
+  d.shape.resize(2, 9 * 4 + 2);
+  for (int r = 0; r < d.shape.rows(); ++r)
+    for (int c = 0; c < d.shape.cols(); ++c) d.shape(r, c) = 100.0 * r + c;
+  d.vis_displacement.resize(2, 15);
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 15; ++c) d.vis_displacement(r, c) = 1000.0 * r + 0.25 * c;
+  d.rigid_frequency_hz.resize(1);
+  d.rigid_frequency_hz << 1e-6;
+  d.rigid_shape = Eigen::MatrixXd::Constant(1, d.shape.cols(), 0.5);
+  d.solver = "dense";
+  return d;
+}
+
+RunInfo synthetic_run() { return RunInfo{"scenario: unit\n# comment\n", "0.1.0-test", "spinflate run unit.yaml"}; }
+
+// ---- plain C API readers -----------------------------------------------------------------
+struct Array {
+  std::vector<hsize_t> dims;
+  std::vector<double> values;
+};
+
+std::vector<hsize_t> dims_of(hid_t dataset) {
+  const hid_t space = H5Dget_space(dataset);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Sclose(space);
+  return dims;
+}
+
+Array read_doubles(hid_t file, const std::string& name) {
+  const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  EXPECT_GE(d, 0) << name;
+  Array a;
+  a.dims = dims_of(d);
+  hsize_t n = 1;
+  for (hsize_t x : a.dims) n *= x;
+  a.values.resize(n);
+  if (n > 0) {
+    EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.values.data()), 0);
+  }
+  H5Dclose(d);
+  return a;
+}
+
+std::vector<int> read_ints(hid_t file, const std::string& name, std::vector<hsize_t>* dims) {
+  const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  *dims = dims_of(d);
+  hsize_t n = 1;
+  for (hsize_t x : *dims) n *= x;
+  std::vector<int> v(n);
+  EXPECT_GE(H5Dread(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  H5Dclose(d);
+  return v;
+}
+
+std::string read_string_attribute(hid_t file, const std::string& object, const std::string& name) {
+  const hid_t a = H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  EXPECT_GE(a, 0) << object << "@" << name;
+  if (a < 0) return "";
+  const hid_t type = H5Aget_type(a);
+  EXPECT_TRUE(H5Tis_variable_str(type) > 0);
+  char* text = nullptr;
+  H5Aread(a, type, &text);
+  std::string s = text != nullptr ? text : "";
+  const hid_t space = H5Aget_space(a);
+  H5Dvlen_reclaim(type, space, H5P_DEFAULT, &text);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Aclose(a);
+  return s;
+}
+
+std::vector<std::string> read_strings(hid_t file, const std::string& name) {
+  const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  const std::vector<hsize_t> dims = dims_of(d);
+  std::vector<char*> raw(dims.at(0), nullptr);
+  const hid_t type = H5Dget_type(d);
+  H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data());
+  std::vector<std::string> out(raw.begin(), raw.end());
+  const hid_t space = H5Dget_space(d);
+  H5Dvlen_reclaim(type, space, H5P_DEFAULT, raw.data());
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Dclose(d);
+  return out;
+}
+
+// Element (r, c) of a row-major [rows, cols] array equals m(r, c).
+void expect_matrix(const Array& a, const Eigen::MatrixXd& m, const std::string& name) {
+  ASSERT_EQ(a.dims.size(), 2u) << name;
+  ASSERT_EQ(a.dims[0], static_cast<hsize_t>(m.rows())) << name;
+  ASSERT_EQ(a.dims[1], static_cast<hsize_t>(m.cols())) << name;
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      EXPECT_EQ(a.values[static_cast<std::size_t>(r * m.cols() + c)], m(r, c)) << name << "(" << r << ", " << c << ")";
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ---- HDF5 ----------------------------------------------------------------------------------
+class H5Output : public OutputTest {
+ protected:
+  void SetUp() override {
+    OutputTest::SetUp();
+    write_modal_h5(path("run.h5"), synthetic_run(), mesh_, modes_);
+    file_ = H5Fopen(path("run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file_, 0);
+  }
+  void TearDown() override {
+    if (file_ >= 0) H5Fclose(file_);
+    OutputTest::TearDown();
+  }
+  MeshData mesh_ = synthetic_mesh();
+  ModalData modes_ = synthetic_modes();
+  hid_t file_ = -1;
+};
+
+TEST_F(H5Output, NoPartialFileRemains) {
+  EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
+}
+
+TEST_F(H5Output, RootAttributes) {
+  EXPECT_EQ(read_string_attribute(file_, "/", "scenario_yaml"), "scenario: unit\n# comment\n");
+  EXPECT_EQ(read_string_attribute(file_, "/", "version"), "0.1.0-test");
+  EXPECT_EQ(read_string_attribute(file_, "/", "command"), "spinflate run unit.yaml");
+  EXPECT_EQ(read_string_attribute(file_, "/modal", "solver"), "dense");
+}
+
+TEST_F(H5Output, MeshValues) {
+  expect_matrix(read_doubles(file_, "/mesh/nodes"), mesh_.nodes, "nodes");
+  expect_matrix(read_doubles(file_, "/mesh/vis_points"), mesh_.vis_points, "vis_points");
+  std::vector<hsize_t> dims;
+  const std::vector<int> quads = read_ints(file_, "/mesh/vis_quads", &dims);
+  ASSERT_EQ(dims, (std::vector<hsize_t>{2, 4}));
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(quads[static_cast<std::size_t>(4 * r + c)], mesh_.vis_quads(r, c));
+  EXPECT_EQ(read_ints(file_, "/mesh/quads", &dims), (std::vector<int>{0, 1, 3, 2}));
+}
+
+TEST_F(H5Output, ModalValues) {
+  const Array f = read_doubles(file_, "/modal/frequency_hz");
+  ASSERT_EQ(f.dims, std::vector<hsize_t>{2});
+  EXPECT_EQ(f.values, (std::vector<double>{4.9, 13.3}));
+  expect_matrix(read_doubles(file_, "/modal/eigenvalue"), modes_.eigenvalue, "eigenvalue");
+  expect_matrix(read_doubles(file_, "/modal/shape"), modes_.shape, "shape");
+  expect_matrix(read_doubles(file_, "/modal/rigid_shape"), modes_.rigid_shape, "rigid_shape");
+  EXPECT_EQ(read_doubles(file_, "/modal/rigid_frequency_hz").values, std::vector<double>{1e-6});
+  EXPECT_EQ(read_strings(file_, "/modal/label"), modes_.label);
+}
+
+TEST_F(H5Output, VisDisplacementIsModesByPointsBy3) {
+  const Array v = read_doubles(file_, "/modal/vis_displacement");
+  ASSERT_EQ(v.dims, (std::vector<hsize_t>{2, 5, 3}));
+  for (int k = 0; k < 2; ++k)
+    for (int p = 0; p < 5; ++p)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(v.values[static_cast<std::size_t>((k * 5 + p) * 3 + c)], modes_.vis_displacement(k, 3 * p + c));
+}
+
+TEST_F(H5Output, NodeDisplacementIsPositionPartOfShape) {
+  const Array v = read_doubles(file_, "/modal/node_displacement");
+  ASSERT_EQ(v.dims, (std::vector<hsize_t>{2, 4, 3}));
+  for (int k = 0; k < 2; ++k)
+    for (int n = 0; n < 4; ++n)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(v.values[static_cast<std::size_t>((k * 4 + n) * 3 + c)], modes_.shape(k, 9 * n + c));
+}
+
+TEST_F(H5Output, UnitsOnEveryDataset) {
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"/mesh/nodes", "m"},
+      {"/mesh/quads", "1"},
+      {"/mesh/vis_points", "m"},
+      {"/mesh/vis_quads", "1"},
+      {"/modal/frequency_hz", "Hz"},
+      {"/modal/eigenvalue", "1/s"},
+      {"/modal/label", "1"},
+      {"/modal/shape", "m (mass-normalized)"},
+      {"/modal/vis_displacement", "m"},
+      {"/modal/node_displacement", "m"},
+      {"/modal/rigid_frequency_hz", "Hz"},
+      {"/modal/rigid_shape", "m (mass-normalized)"},
+  };
+  for (const auto& [dataset, units] : expected) {
+    EXPECT_EQ(read_string_attribute(file_, dataset, "units"), units) << dataset;
+  }
+}
+
+TEST_F(OutputTest, NoVisDataMeansNoVisDatasets) {
+  MeshData mesh = synthetic_mesh();
+  ModalData modes = synthetic_modes();
+  mesh.vis_points.resize(0, 3);
+  mesh.vis_quads.resize(0, 4);
+  modes.vis_displacement.resize(0, 0);
+  modes.label.clear();  // empty labels are written as empty strings
+  write_modal_h5(path("plain.h5"), synthetic_run(), mesh, modes);
+  const hid_t file = H5Fopen(path("plain.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  EXPECT_EQ(H5Lexists(file, "/mesh/vis_points", H5P_DEFAULT), 0);
+  EXPECT_EQ(H5Lexists(file, "/modal/vis_displacement", H5P_DEFAULT), 0);
+  EXPECT_EQ(read_strings(file, "/modal/label"), (std::vector<std::string>{"", ""}));
+  H5Fclose(file);
+}
+
+TEST_F(OutputTest, MissingDirectoryThrowsAndLeavesNothing) {
+  const std::string target = path("no_such_dir/run.h5");
+  try {
+    write_modal_h5(target, synthetic_run(), synthetic_mesh(), synthetic_modes());
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), target));
+    EXPECT_TRUE(Contains(e.what(), "does not exist"));
+  }
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(OutputTest, FailedRenameRemovesPartial) {
+  fs::create_directories(path("run.h5/occupied"));  // a non-empty directory where the file should go
+  EXPECT_THROW(write_modal_h5(path("run.h5"), synthetic_run(), synthetic_mesh(), synthetic_modes()),
+               std::runtime_error);
+  EXPECT_EQ(files(), std::vector<std::string>{"run.h5"});
+  EXPECT_TRUE(fs::is_directory(path("run.h5")));
+}
+
+TEST_F(OutputTest, InconsistentSizesRejectedBeforeWriting) {
+  ModalData modes = synthetic_modes();
+  modes.eigenvalue.resize(3, 2);
+  EXPECT_THROW(write_modal_h5(path("bad.h5"), synthetic_run(), synthetic_mesh(), modes), std::invalid_argument);
+  ModalData short_shape = synthetic_modes();
+  short_shape.shape.resize(2, 10);
+  EXPECT_THROW(write_modal_h5(path("bad.h5"), synthetic_run(), synthetic_mesh(), short_shape), std::invalid_argument);
+  EXPECT_TRUE(files().empty());
+}
+
+TEST(H5File, FailureNamesFunctionAndPath) {
+  try {
+    h5::File::create("/nonexistent_spinflate_dir/x.h5");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), "H5Fcreate failed for '/nonexistent_spinflate_dir/x.h5'"));
+  }
+}
+
+// ---- XDMF ----------------------------------------------------------------------------------
+TEST_F(OutputTest, XdmfReferencesVisData) {
+  write_modal_xdmf(path("run.xmf"), "run.h5", synthetic_mesh(), synthetic_modes());
+  EXPECT_EQ(files(), std::vector<std::string>{"run.xmf"});
+  const std::string x = read_text(path("run.xmf"));
+  EXPECT_TRUE(Contains(x, "<Xdmf Version=\"3.0\""));
+  EXPECT_TRUE(Contains(x, "CollectionType=\"Temporal\""));
+  EXPECT_TRUE(Contains(x, "<Time Value=\"1\" />"));
+  EXPECT_TRUE(Contains(x, "<Time Value=\"2\" />"));
+  EXPECT_FALSE(Contains(x, "<Time Value=\"3\" />"));
+  EXPECT_TRUE(Contains(x, "TopologyType=\"Quadrilateral\" NumberOfElements=\"2\""));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"2 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">run.h5:/mesh/vis_quads<"));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"5 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/mesh/vis_points<"));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"2 5 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/modal/vis_displacement<"));
+  EXPECT_TRUE(Contains(x, "<Attribute Name=\"mode_shape\" AttributeType=\"Vector\" Center=\"Node\">"));
+  EXPECT_TRUE(Contains(x, ">0 0 0 1 1 1 1 5 3<"));  // mode 1: start, stride, count
+  EXPECT_TRUE(Contains(x, ">1 0 0 1 1 1 1 5 3<"));  // mode 2
+  EXPECT_TRUE(Contains(x, "<Information Name=\"frequency_hz\" Value=\"13.3\" />"));
+  EXPECT_TRUE(Contains(x, "<Information Name=\"label\" Value=\"torsion_breathing\" />"));
+}
+
+TEST_F(OutputTest, XdmfFallsBackToNodes) {
+  MeshData mesh = synthetic_mesh();
+  ModalData modes = synthetic_modes();
+  mesh.vis_points.resize(0, 3);
+  mesh.vis_quads.resize(0, 4);
+  modes.vis_displacement.resize(0, 0);
+  const std::string x = modal_xdmf_text("a&b.h5", mesh, modes);
+  EXPECT_TRUE(Contains(x, "a&amp;b.h5:/mesh/quads<"));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">a&amp;b.h5:/mesh/nodes<"));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"2 4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">a&amp;b.h5:/modal/node_displacement<"));
+  EXPECT_FALSE(Contains(x, "vis_"));
+}
+
+}  // namespace
+}  // namespace spinflate::output

@@ -1,0 +1,433 @@
+// Scenario loading: values and defaults, then one test per class of user error, each checking
+// that the one-line message names the file, line, key path, value and allowed range.
+#include "core/scenario/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace spinflate::scenario {
+namespace {
+
+// Substring check that prints both strings on failure (gtest only, no gmock needed).
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess() << "'" << text << "' contains '" << part << "'";
+  return ::testing::AssertionFailure() << "'" << text << "'\n    does not contain\n'" << part << "'";
+}
+
+// Line numbers matter: the error tests below refer to them.
+const std::string kBase =
+    "# unit test scenario\n"           // 1
+    "scenario: unit_tube\n"            // 2
+    "tube:\n"                          // 3
+    "  length: 3.0\n"                  // 4
+    "  radius: 0.05\n"                 // 5
+    "  thickness: 1.0e-3\n"            // 6
+    "  material:\n"                    // 7
+    "    youngs_modulus: 2.0e8\n"      // 8
+    "    poisson_ratio: 0.3\n"         // 9
+    "    density: 1600.0\n"            // 10
+    "  mesh:\n"                        // 11
+    "    axial: 60\n"                  // 12
+    "    circumferential: 6\n"         // 13
+    "analyses:\n"                      // 14
+    "  - type: modal\n";               // 15
+
+const std::string kName = "test.yaml";
+
+// kBase with the first occurrence of `from` replaced by `to` (which must exist).
+std::string with(const std::string& from, const std::string& to, const std::string& base = kBase) {
+  const std::size_t at = base.find(from);
+  if (at == std::string::npos) throw std::logic_error("test bug: '" + from + "' not in the base text");
+  return base.substr(0, at) + to + base.substr(at + from.size());
+}
+
+// The message of the ScenarioError that loading `text` throws; fails the test if none.
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scenario_string(text, kName, overrides);
+  } catch (const ScenarioError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "message is not one line: " << message;
+    return message;
+  }
+  ADD_FAILURE() << "no ScenarioError for:\n" << text;
+  return "";
+}
+
+// ------------------------------------------------------------------------------ valid input
+TEST(ScenarioLoad, BaseValuesAreRead) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName);
+  EXPECT_EQ(s.name, "unit_tube");
+  EXPECT_EQ(s.source_path, kName);
+  EXPECT_DOUBLE_EQ(s.tube.length, 3.0);
+  EXPECT_DOUBLE_EQ(s.tube.radius, 0.05);
+  EXPECT_DOUBLE_EQ(s.tube.thickness, 1.0e-3);
+  EXPECT_DOUBLE_EQ(s.tube.material.youngs_modulus, 2.0e8);
+  EXPECT_DOUBLE_EQ(s.tube.material.poisson_ratio, 0.3);
+  EXPECT_DOUBLE_EQ(s.tube.material.density, 1600.0);
+  EXPECT_EQ(s.tube.mesh.axial, 60);
+  EXPECT_EQ(s.tube.mesh.circumferential, 6);
+  ASSERT_EQ(s.analyses.size(), 1u);
+  EXPECT_EQ(s.analyses[0].type, "modal");
+}
+
+TEST(ScenarioLoad, DefaultsApply) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName);
+  EXPECT_EQ(s.description, "");
+  EXPECT_EQ(s.tube.origin, Eigen::Vector3d::Zero());
+  EXPECT_EQ(s.tube.axis, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(s.element.quadrature, 4);
+  EXPECT_EQ(s.analyses[0].modal.modes, 10);
+  EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Krylov);
+  EXPECT_FALSE(s.analyses[0].modal.shift.has_value());
+  EXPECT_EQ(s.output.file, "unit_tube.h5");
+  EXPECT_TRUE(s.output.xdmf);
+  EXPECT_EQ(s.output.vis_subdivision, 4);
+}
+
+TEST(ScenarioLoad, EffectiveYamlKeepsCommentsWithoutOverrides) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName);
+  EXPECT_EQ(s.effective_yaml, kBase);
+}
+
+TEST(ScenarioLoad, OriginRecordsFileAndLine) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName);
+  EXPECT_EQ(s.origin.at("tube.mesh.axial"), "test.yaml:12");
+  EXPECT_EQ(s.origin.at("tube.thickness"), "test.yaml:6");
+  EXPECT_EQ(s.origin.at("analyses[0].type"), "test.yaml:15");
+  EXPECT_EQ(s.origin.count("element.quadrature"), 0u);  // defaulted, not read
+}
+
+TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
+  const std::string text = kBase +
+                           "    modes: 6\n"
+                           "    solver: dense\n"
+                           "    shift: -25.5\n"
+                           "description: \"all keys\"\n"
+                           "element:\n"
+                           "  quadrature: 3\n"
+                           "output:\n"
+                           "  file: out/run.h5\n"
+                           "  xdmf: false\n"
+                           "  vis_subdivision: 16\n";
+  const std::string full = with("  thickness: 1.0e-3\n",
+                                "  thickness: 1.0e-3\n  origin: [1.0, -2.0, 0.5]\n  axis: [0, 0, 2]\n", text);
+  const ScenarioSpec s = load_scenario_string(full, kName);
+  EXPECT_EQ(s.description, "all keys");
+  EXPECT_EQ(s.tube.origin, Eigen::Vector3d(1.0, -2.0, 0.5));
+  EXPECT_EQ(s.tube.axis, Eigen::Vector3d(0.0, 0.0, 1.0));  // normalized
+  EXPECT_EQ(s.element.quadrature, 3);
+  EXPECT_EQ(s.analyses[0].modal.modes, 6);
+  EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Dense);
+  ASSERT_TRUE(s.analyses[0].modal.shift.has_value());
+  EXPECT_DOUBLE_EQ(*s.analyses[0].modal.shift, -25.5);
+  EXPECT_EQ(s.output.file, "out/run.h5");
+  EXPECT_FALSE(s.output.xdmf);
+  EXPECT_EQ(s.output.vis_subdivision, 16);
+}
+
+TEST(ScenarioLoad, ShiftAutoMeansNoShift) {
+  const ScenarioSpec s = load_scenario_string(kBase + "    shift: auto\n", kName);
+  EXPECT_FALSE(s.analyses[0].modal.shift.has_value());
+}
+
+TEST(ScenarioLoad, FromFile) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "spinflate_test_scenario.yaml";
+  {
+    std::ofstream out(path);
+    out << kBase;
+  }
+  const ScenarioSpec s = load_scenario_file(path.string());
+  EXPECT_EQ(s.source_path, path.string());
+  EXPECT_EQ(s.origin.at("tube.length"), path.string() + ":4");
+  std::filesystem::remove(path);
+}
+
+TEST(ScenarioLoad, ShippedFreeTube) {
+  const std::string path = std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/free_tube.yaml";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present yet";
+  const ScenarioSpec s = load_scenario_file(path);
+  EXPECT_EQ(s.name, "free_tube");
+  EXPECT_DOUBLE_EQ(s.tube.thickness, 1.0e-3);  // DESIGN.md §5
+  EXPECT_FALSE(s.analyses.empty());
+}
+
+// ------------------------------------------------------------------------------ file and syntax
+TEST(ScenarioErrors, FileNotFound) {
+  try {
+    load_scenario_file("/nonexistent/dir/missing.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_TRUE(Contains(e.what(), "/nonexistent/dir/missing.yaml"));
+    EXPECT_TRUE(Contains(e.what(), "cannot open the scenario file"));
+    EXPECT_TRUE(Contains(e.what(), "No such file or directory"));
+  }
+}
+
+TEST(ScenarioErrors, DirectoryIsNotAFile) {
+  try {
+    load_scenario_file(std::filesystem::temp_directory_path().string());
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_TRUE(Contains(e.what(), "it is a directory"));
+  }
+}
+
+TEST(ScenarioErrors, YamlSyntaxNamesLine) {
+  const std::string m = error_of(with("  radius: 0.05\n", "  radius: 0.05: 7\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:5:"));
+  EXPECT_TRUE(Contains(m, "YAML syntax error"));
+}
+
+TEST(ScenarioErrors, TopLevelMustBeAMap) {
+  EXPECT_TRUE(Contains(error_of("- a\n- b\n"), "must be a map of keys at the top level, found a sequence"));
+  EXPECT_TRUE(Contains(error_of("# only a comment\n"), "found an empty document"));
+}
+
+// ------------------------------------------------------------------------------ keys
+TEST(ScenarioErrors, UnknownKeySuggestsClosest) {
+  const std::string m = error_of(with("  thickness: 1.0e-3", "  thicknes: 1.0e-3"));
+  EXPECT_TRUE(Contains(m, "test.yaml:6:3: tube.thicknes: unknown key (did you mean 'thickness'?)"));
+  EXPECT_TRUE(Contains(m, "got 'thicknes'"));
+  EXPECT_TRUE(Contains(m, "allowed: length, radius, thickness, origin, axis, material, mesh"));
+}
+
+TEST(ScenarioErrors, UnknownKeyFarFromAnyHasNoSuggestion) {
+  const std::string m = error_of(kBase + "colour: red\n");
+  EXPECT_TRUE(Contains(m, "test.yaml:16:1: colour: unknown key;"));
+  EXPECT_FALSE(Contains(m, "did you mean"));
+  EXPECT_TRUE(Contains(m, "at the top level"));
+}
+
+TEST(ScenarioErrors, UnknownKeyInAnalysis) {
+  const std::string m = error_of(kBase + "    mode: 4\n");
+  EXPECT_TRUE(Contains(m, "test.yaml:16:5: analyses[0].mode: unknown key (did you mean 'modes'?)"));
+  EXPECT_TRUE(Contains(m, "allowed: type, modes, solver, shift"));
+}
+
+TEST(ScenarioErrors, DuplicateKey) {
+  const std::string m = error_of(with("  radius: 0.05\n", "  radius: 0.05\n  radius: 0.06\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:6:3: tube.radius: duplicate key"));
+}
+
+TEST(ScenarioErrors, MissingRequiredKeyPointsAtParent) {
+  const std::string m = error_of(with("    density: 1600.0\n", ""));
+  EXPECT_TRUE(Contains(m, "test.yaml:7:3: tube.material.density: required key 'density' is missing"));
+}
+
+TEST(ScenarioErrors, MissingTopLevelSection) {
+  const std::string m = error_of(with("analyses:\n  - type: modal\n", ""));
+  EXPECT_TRUE(Contains(m, "test.yaml:2:1: analyses: required key 'analyses' is missing"));
+}
+
+TEST(ScenarioErrors, KeyWithoutValue) {
+  const std::string m = error_of(with("  length: 3.0", "  length:"));
+  EXPECT_TRUE(Contains(m, "test.yaml:4:3: tube.length: has no value"));
+  EXPECT_TRUE(Contains(m, "allowed: a number"));
+}
+
+// ------------------------------------------------------------------------------ types
+TEST(ScenarioErrors, StringWhereNumberExpected) {
+  const std::string m = error_of(with("length: 3.0", "length: three"));
+  EXPECT_TRUE(Contains(m, "test.yaml:4:11: tube.length: expected a number; got 'three'"));
+}
+
+TEST(ScenarioErrors, QuotedNumberIsAString) {
+  const std::string m = error_of(with("length: 3.0", "length: \"3.0\""));
+  EXPECT_TRUE(Contains(m, "tube.length: expected a number, found a quoted string; got '3.0'"));
+}
+
+TEST(ScenarioErrors, MapWhereScalarExpected) {
+  const std::string m = error_of(with("length: 3.0", "length: {value: 3.0}"));
+  EXPECT_TRUE(Contains(m, "test.yaml:4:11: tube.length: expected a number, found a map; got '{value: 3.0}'"));
+}
+
+TEST(ScenarioErrors, ScalarWhereMapExpected) {
+  const std::string m = error_of(with("  material:\n    youngs_modulus: 2.0e8\n    poisson_ratio: 0.3\n    density: 1600.0\n",
+                                      "  material: steel\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:7:13: tube.material: expected a map, found a scalar; got 'steel'"));
+}
+
+TEST(ScenarioErrors, NonIntegerCount) {
+  const std::string m = error_of(with("axial: 60", "axial: 6.5"));
+  EXPECT_TRUE(Contains(m, "test.yaml:12:12: tube.mesh.axial: expected an integer; got '6.5'; allowed: an integer"));
+  const std::string m2 = error_of(with("circumferential: 6", "circumferential: six"));
+  EXPECT_TRUE(Contains(m2, "test.yaml:13:22: tube.mesh.circumferential: expected an integer; got 'six'"));
+}
+
+TEST(ScenarioErrors, LeadingZeroIsDecimalNotOctal) {
+  const ScenarioSpec s = load_scenario_string(with("axial: 60", "axial: 010"), kName);
+  EXPECT_EQ(s.tube.mesh.axial, 10);
+}
+
+TEST(ScenarioErrors, BooleanExpected) {
+  const std::string m = error_of(kBase + "output:\n  xdmf: maybe\n");
+  EXPECT_TRUE(Contains(m, "test.yaml:17:9: output.xdmf: expected a boolean; got 'maybe'; allowed: true or false"));
+}
+
+TEST(ScenarioErrors, WrongVectorLength) {
+  const std::string m = error_of(with("  length: 3.0\n", "  length: 3.0\n  origin: [0.0, 1.0]\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:5:11: tube.origin: expected 3 numbers, found 2; got '[0.0, 1.0]'"));
+}
+
+TEST(ScenarioErrors, VectorComponentNotANumber) {
+  const std::string m = error_of(with("  length: 3.0\n", "  length: 3.0\n  origin: [0.0, x, 1.0]\n"));
+  EXPECT_TRUE(Contains(m, "tube.origin[1]: expected a number; got 'x'"));
+}
+
+// ------------------------------------------------------------------------------ values
+TEST(ScenarioErrors, NotFinite) {
+  const std::string m = error_of(with("length: 3.0", "length: .nan"));
+  EXPECT_TRUE(Contains(m, "test.yaml:4:11: tube.length: must be a finite number; got '.nan'"));
+  const std::string m2 = error_of(with("radius: 0.05", "radius: -.inf"));
+  EXPECT_TRUE(Contains(m2, "tube.radius: must be a finite number; got '-.inf'"));
+}
+
+TEST(ScenarioErrors, ThicknessNotBelowRadius) {
+  const std::string m = error_of(with("thickness: 1.0e-3", "thickness: 0.08"));
+  EXPECT_TRUE(Contains(m, "test.yaml:6:14: tube.thickness: must be smaller than the radius; got '0.08'"));
+  EXPECT_TRUE(Contains(m, "allowed: 0 < thickness < radius (0.05 m)"));
+}
+
+TEST(ScenarioErrors, ThicknessNotPositive) {
+  const std::string m = error_of(with("thickness: 1.0e-3", "thickness: 0"));
+  EXPECT_TRUE(Contains(m, "tube.thickness: must be positive; got '0'; allowed: 0 < thickness < radius"));
+}
+
+TEST(ScenarioErrors, LengthNotPositive) {
+  const std::string m = error_of(with("length: 3.0", "length: -3.0"));
+  EXPECT_TRUE(Contains(m, "test.yaml:4:11: tube.length: must be positive; got '-3.0'; allowed: a number > 0 (m)"));
+}
+
+TEST(ScenarioErrors, PoissonRatioOutOfRange) {
+  const std::string m = error_of(with("poisson_ratio: 0.3", "poisson_ratio: 0.5"));
+  EXPECT_TRUE(Contains(m, "test.yaml:9:20: tube.material.poisson_ratio:"));
+  EXPECT_TRUE(Contains(m, "got '0.5'; allowed: -1 < poisson_ratio < 0.5"));
+  EXPECT_TRUE(Contains(error_of(with("poisson_ratio: 0.3", "poisson_ratio: -1")), "got '-1'"));
+}
+
+TEST(ScenarioErrors, DensityAndModulusPositive) {
+  EXPECT_TRUE(Contains(error_of(with("density: 1600.0", "density: 0.0")),
+              "test.yaml:10:14: tube.material.density: must be positive; got '0.0'; allowed: a number > 0 (kg/m^3)"));
+  EXPECT_TRUE(Contains(error_of(with("youngs_modulus: 2.0e8", "youngs_modulus: -2.0e8")),
+              "test.yaml:8:21: tube.material.youngs_modulus: must be positive; got '-2.0e8'; allowed: a number > 0 (Pa)"));
+}
+
+TEST(ScenarioErrors, MeshCounts) {
+  EXPECT_TRUE(Contains(error_of(with("axial: 60", "axial: 0")),
+              "test.yaml:12:12: tube.mesh.axial: must be at least 1; got '0'; allowed: an integer >= 1"));
+  EXPECT_TRUE(Contains(error_of(with("circumferential: 6", "circumferential: 2")),
+              "test.yaml:13:22: tube.mesh.circumferential: must be at least 3; got '2'; allowed: an integer >= 3"));
+}
+
+TEST(ScenarioErrors, QuadratureOutOfRange) {
+  const std::string m = error_of(kBase + "element:\n  quadrature: 9\n");
+  EXPECT_TRUE(Contains(m, "test.yaml:17:15: element.quadrature: out of range; got '9'; allowed: an integer in [2, 8]"));
+}
+
+TEST(ScenarioErrors, VisSubdivisionOutOfRange) {
+  EXPECT_TRUE(Contains(error_of(kBase + "output:\n  vis_subdivision: 0\n"), "allowed: an integer in [1, 16]"));
+}
+
+TEST(ScenarioErrors, AxisOfZeroLength) {
+  const std::string m = error_of(with("  length: 3.0\n", "  length: 3.0\n  axis: [0, 0, 0]\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:5:9: tube.axis: the axis has zero length; got '[0, 0, 0]'"));
+}
+
+TEST(ScenarioErrors, BadScenarioName) {
+  EXPECT_TRUE(Contains(error_of(with("scenario: unit_tube", "scenario: \"my tube\"")),
+              "test.yaml:2:11: scenario: contains a character not allowed"));
+}
+
+// ------------------------------------------------------------------------------ analyses
+TEST(ScenarioErrors, UnknownAnalysisType) {
+  const std::string m = error_of(with("type: modal", "type: static"));
+  EXPECT_TRUE(Contains(m, "test.yaml:15:11: analyses[0].type: unknown analysis type; got 'static'; allowed: modal"));
+}
+
+TEST(ScenarioErrors, EmptyAnalyses) {
+  const std::string m = error_of(with("analyses:\n  - type: modal\n", "analyses: []\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:14:11: analyses: the list of analyses is empty"));
+}
+
+TEST(ScenarioErrors, AnalysisWithoutType) {
+  const std::string m = error_of(with("  - type: modal\n", "  - modes: 3\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:15:5: analyses[0].type: required key 'type' is missing"));
+}
+
+TEST(ScenarioErrors, UnknownSolverAndBadShift) {
+  EXPECT_TRUE(Contains(error_of(kBase + "    solver: lanczos\n"), "test.yaml:16:13: analyses[0].solver: unknown solver; got 'lanczos'; allowed: krylov, dense"));
+  EXPECT_TRUE(Contains(error_of(kBase + "    shift: sometimes\n"), "analyses[0].shift: expected 'auto' or a number; got 'sometimes'; allowed: auto or a finite number"));
+  EXPECT_TRUE(Contains(error_of(kBase + "    shift: .inf\n"), "analyses[0].shift: must be a finite number"));
+}
+
+TEST(ScenarioErrors, ModesAtLeastOne) {
+  EXPECT_TRUE(Contains(error_of(kBase + "    modes: 0\n"), "analyses[0].modes: must be at least 1; got '0'"));
+}
+
+// ------------------------------------------------------------------------------ overrides
+TEST(ScenarioOverrides, Number) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName, {"tube.mesh.axial=30", "tube.length=2.5"});
+  EXPECT_EQ(s.tube.mesh.axial, 30);
+  EXPECT_DOUBLE_EQ(s.tube.length, 2.5);
+  EXPECT_EQ(s.origin.at("tube.mesh.axial"), "--set tube.mesh.axial=30");
+  EXPECT_EQ(s.origin.at("tube.radius"), "test.yaml:5");
+}
+
+TEST(ScenarioOverrides, Vector) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName, {"tube.origin=[0,0,1]"});
+  EXPECT_EQ(s.tube.origin, Eigen::Vector3d(0.0, 0.0, 1.0));
+}
+
+TEST(ScenarioOverrides, LaterOverrideWins) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName, {"tube.mesh.axial=30", "tube.mesh.axial=40"});
+  EXPECT_EQ(s.tube.mesh.axial, 40);
+}
+
+TEST(ScenarioOverrides, WholeMapCreatesSection) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName, {"element={quadrature: 3}"});
+  EXPECT_EQ(s.element.quadrature, 3);
+}
+
+TEST(ScenarioOverrides, EffectiveYamlReflectsOverrides) {
+  const ScenarioSpec s = load_scenario_string(kBase, kName, {"tube.mesh.axial=30"});
+  EXPECT_TRUE(Contains(s.effective_yaml, "axial: 30"));
+  const ScenarioSpec again = load_scenario_string(s.effective_yaml, "effective.yaml");
+  EXPECT_EQ(again.tube.mesh.axial, 30);
+  EXPECT_DOUBLE_EQ(again.tube.thickness, s.tube.thickness);
+}
+
+TEST(ScenarioOverrides, TypoKeyIsNamed) {
+  const std::string m = error_of(kBase, {"tube.thicknes=0.002"});
+  EXPECT_TRUE(Contains(m, "--set tube.thicknes=0.002: tube.thicknes: unknown key (did you mean 'thickness'?)"));
+}
+
+TEST(ScenarioOverrides, BadValueIsLocatedAtOverride) {
+  const std::string m = error_of(kBase, {"tube.thickness=0.2"});
+  EXPECT_TRUE(Contains(m, "--set tube.thickness=0.2: tube.thickness: must be smaller than the radius; got '0.2'"));
+  const std::string m2 = error_of(kBase, {"tube.length=abc"});
+  EXPECT_TRUE(Contains(m2, "--set tube.length=abc: tube.length: expected a number; got 'abc'"));
+}
+
+TEST(ScenarioOverrides, PathThroughScalar) {
+  const std::string m = error_of(kBase, {"tube.length.value=3"});
+  EXPECT_TRUE(Contains(m, "--set tube.length.value=3: tube.length.value: 'tube.length' is not a map"));
+}
+
+TEST(ScenarioOverrides, MissingParent) {
+  const std::string m = error_of(kBase, {"output.file=x.h5"});
+  EXPECT_TRUE(Contains(m, "--set output.file=x.h5: output.file: 'output' does not exist"));
+}
+
+TEST(ScenarioOverrides, EmptyKeyAndMissingEquals) {
+  EXPECT_TRUE(Contains(error_of(kBase, {"tube..length=3"}), "--set tube..length=3: tube..length: empty key"));
+  EXPECT_TRUE(Contains(error_of(kBase, {"tube.length"}), "an override needs the form key.path=value"));
+}
+
+}  // namespace
+}  // namespace spinflate::scenario

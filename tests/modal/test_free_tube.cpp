@@ -1,0 +1,95 @@
+// The free-free tube of seed §2.1 against closed-form theory and against itself (solvers).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "closed_form.hpp"
+#include "core/model/shell_model.hpp"
+#include "modal/free_vibration.hpp"
+#include "modal/tube_mode_labels.hpp"
+
+namespace ms = spinflate::mesh;
+namespace md = spinflate::modal;
+using spinflate::model::ShellModel;
+
+namespace {
+constexpr double kL = 3.0, kR = 0.05, kC = 1e-3, kE = 2e8, kNu = 0.3, kRho = 1600;  // seed §1.1, DESIGN §5
+const double kTwoPi = 2 * std::acos(-1.0);
+
+struct Solved {
+  md::FreeVibrationResult result;
+  ms::ShellMesh mesh;
+};
+
+Solved solve(int axial, int circ, int order, int modes, md::FreeVibrationOptions::Solver solver = md::FreeVibrationOptions::Solver::Krylov,
+             ms::TangentScaling scaling = ms::TangentScaling::Tangent4) {
+  ms::TubeGeometry g;
+  g.length = kL;
+  g.radius = kR;
+  g.axial = axial;
+  g.circumferential = circ;
+  g.tangent_scaling = scaling;
+  const ShellModel model(ms::mesh_tube(g), {kE, kNu, kRho, kC}, order);
+  auto K = spinflate::model::make_matrix(model), M = spinflate::model::make_matrix(model);
+  Eigen::VectorXd F;
+  spinflate::model::assemble_mass(model, M);
+  spinflate::model::assemble_elastic_force_stiffness(model, model.reference_coordinates(), F, K);
+  md::FreeVibrationOptions opt;
+  opt.modes = modes;
+  opt.solver = solver;
+  Solved s{md::free_vibration(K, M, opt), model.mesh()};
+  // Residual and M-orthonormality of what came back.
+  for (int i = 0; i < s.result.shapes.cols(); ++i) {
+    const Eigen::VectorXd phi = s.result.shapes.col(i);
+    const Eigen::VectorXd res = K * phi - s.result.omega2(i) * (M * phi);
+    EXPECT_LT(res.norm(), 1e-6 * (K * phi).norm() + 1e-9) << "mode " << i + 1;
+    EXPECT_NEAR(phi.dot(M * phi), 1.0, 1e-8);
+  }
+  return s;
+}
+}  // namespace
+
+TEST(FreeTube, SixRigidModesReportedApart) {
+  const auto s = solve(12, 6, 4, 6);
+  ASSERT_EQ(s.result.rigid_omega2.size(), 6);
+  EXPECT_EQ(s.result.omega2.size(), 6);
+  const double f1 = s.result.frequency_hz()(0);
+  for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(s.result.rigid_frequency_hz()(i)), 1e-3 * f1);
+}
+
+TEST(FreeTube, KrylovAndDenseAgree) {
+  const auto k = solve(6, 4, 4, 8, md::FreeVibrationOptions::Solver::Krylov);
+  const auto d = solve(6, 4, 4, 8, md::FreeVibrationOptions::Solver::Dense);
+  ASSERT_EQ(k.result.omega2.size(), d.result.omega2.size());
+  for (int i = 0; i < k.result.omega2.size(); ++i)
+    EXPECT_NEAR(k.result.omega2(i), d.result.omega2(i), 1e-8 * d.result.omega2(i)) << "mode " << i + 1;
+}
+
+// Bending pairs against a free-free Timoshenko beam of the thin-walled tube: A = 2πRc, I = πR³c,
+// shear coefficient k = 2(1+ν)/(4+3ν) (Cowper, J. Appl. Mech. 33:335, 1966, thin circular tube).
+TEST(FreeTube, BendingPairsMatchTimoshenko) {
+  const double pi = std::acos(-1.0);
+  const double A = 2 * pi * kR * kC, I = pi * kR * kR * kR * kC;
+  const double G = kE / (2 * (1 + kNu)), k = 2 * (1 + kNu) / (4 + 3 * kNu);
+  const auto w = spinflate::testing::timoshenko_free_free(kE * I, k * G * A, kRho * A, kRho * I, kL, 2);
+  ASSERT_EQ(w.size(), 2u);
+  const auto s = solve(60, 12, 4, 4);
+  const Eigen::VectorXd f = s.result.frequency_hz();
+  for (int pair = 0; pair < 2; ++pair) {
+    const double f_beam = w[static_cast<size_t>(pair)] / kTwoPi;
+    EXPECT_NEAR(f(2 * pair) / f_beam, 1.0, 2e-3) << "beam " << f_beam << " Hz";
+    EXPECT_NEAR(f(2 * pair + 1) / f_beam, 1.0, 2e-3);
+    EXPECT_EQ(md::label_tube_mode(s.mesh, s.result.shapes.col(2 * pair)).label, "bending");
+  }
+}
+
+// The axially uniform n = 2 ovalization against the thin-ring formula (18.28 Hz at c = 1 mm).
+TEST(FreeTube, OvalizationMatchesRingFormula) {
+  const double f_ring = spinflate::testing::ring_mode_omega(kE, kNu, kRho, kC, kR, 2) / kTwoPi;
+  EXPECT_NEAR(f_ring, 18.28, 0.01);  // THEORY.md §0 item 12
+  const auto s = solve(20, 32, 4, 5);
+  EXPECT_NEAR(s.result.frequency_hz()(4) / f_ring, 1.0, 5e-3);
+  const auto label = md::label_tube_mode(s.mesh, s.result.shapes.col(4));
+  EXPECT_EQ(label.label, "shell_n2");
+  EXPECT_GT(label.fraction, 0.9);
+}

@@ -1,0 +1,55 @@
+// spinflate — command line.
+//
+// Sample runs:
+//   spinflate run scenarios/free_tube.yaml
+//   spinflate run scenarios/free_tube.yaml -o /tmp/fine.h5 --set tube.mesh.circumferential=12
+//   spinflate run scenarios/free_tube.yaml --print-scenario
+//
+// Exit status: 0 on success, 2 for bad input (scenario or command line), 1 for a failed run;
+// the reason is one line on stderr.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "core/scenario/scenario_loader.hpp"
+#include "tools/spinflate/run_scenario.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"spinflate " SPINFLATE_VERSION " — inflatable spinning structures: ANCF shell tubes, modal analysis"};
+  app.set_version_flag("--version", SPINFLATE_VERSION);
+  app.require_subcommand(1);
+  auto* run = app.add_subcommand("run", "Run every analysis a scenario lists and write HDF5 (+ XDMF) results");
+  std::string scenario_path, output_path;
+  std::vector<std::string> overrides;
+  bool print_scenario = false;
+  run->add_option("SCENARIO", scenario_path, "Scenario YAML file (SI units)")->required();
+  run->add_option("-o,--output", output_path, "HDF5 output file (default: output.file of the scenario)");
+  run->add_option("--set", overrides, "Override a scenario value: key.path=value (repeatable)");
+  run->add_flag("--print-scenario", print_scenario, "Print the effective scenario (after --set) and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  std::string command;
+  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+  try {
+    const auto spec = spinflate::scenario::load_scenario_file(scenario_path, overrides);
+    if (print_scenario) {
+      std::cout << spec.effective_yaml;
+      if (!spec.effective_yaml.empty() && spec.effective_yaml.back() != '\n') std::cout << '\n';
+      return 0;
+    }
+    spinflate::app::RunOptions opt;
+    opt.output_path = output_path;
+    opt.command = command;
+    spinflate::app::run_scenario(spec, opt, std::cout, std::cerr);
+  } catch (const spinflate::scenario::ScenarioError& e) {
+    std::cerr << "spinflate: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "spinflate: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+// From a validated scenario to results on disk: build only what the scenario names, run each
+// listed analysis, write HDF5 (+ XDMF). The command-line front end is main.cpp; tests call
+// run_scenario directly.
+#pragma once
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "core/model/shell_model.hpp"
+#include "core/output/results.hpp"
+#include "core/scenario/scenario_spec.hpp"
+
+namespace spinflate::app {
+
+/// The tube model a scenario describes.
+model::ShellModel build_model(const scenario::ScenarioSpec& spec);
+
+/// The mesh and its smooth viewing surface (each element sampled on a (k+1)² grid).
+output::MeshData mesh_data(const model::ShellModel& model, int vis_subdivision);
+
+struct RunOptions {
+  std::string output_path;  ///< HDF5 file; empty: spec.output.file
+  std::string command;      ///< stored as the root attribute `command`
+};
+
+struct RunSummary {
+  std::string h5_path, xmf_path;
+  output::ModalData modal;
+};
+
+/// Runs every analysis of `spec`; the results table goes to `out`, progress to `log`.
+/// Throws on failure; no output file is left behind then.
+RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options, std::ostream& out,
+                        std::ostream& log);
+
+}  // namespace spinflate::app
