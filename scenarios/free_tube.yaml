@@ -27,7 +27,7 @@ tube:
     axial: 60
     circumferential: 6
 element:
-  quadrature: 4          # Gauss points per direction (2..8); see docs/performance.md
+  quadrature: 3          # Gauss points per direction (3..8); see docs/performance.md
 analyses:
   - type: modal
     modes: 10

@@ -3,13 +3,21 @@
 
 Sample runs:
     /usr/bin/python3 tools/plot_modes.py free_tube.h5
-    /usr/bin/python3 tools/plot_modes.py free_tube.h5 -o modes.png --modes 9 --scale 20
-    /usr/bin/python3 tools/plot_modes.py free_tube.h5 --section on
+    /usr/bin/python3 tools/plot_modes.py free_tube.h5 -o modes.png --modes 10 --scale 0.2
 
-Each mode gets a 3-D panel: the undeformed surface as a light grey wireframe and the
-deformed surface (reference + scale * displacement) coloured by the displacement magnitude.
-Shell modes (ovalization, breathing), whose motion lies in the cross-section rather than in a
-translation of the rings, also get a panel with the cross-section at mid-length.
+One row per mode (two modes per row from 7 modes on), each with
+  * a side view: the tube projected on the plane spanned by its axis (horizontal) and the
+    direction in which the mode moves most (vertical). The undeformed tube is a light grey band,
+    the deformed tube is drawn as its generator lines (the lines along the tube through the
+    surface points of one angle), coloured by the displacement magnitude, with the deformed
+    centreline dashed. The vertical axis is stretched so that a 3 m x 0.1 m tube stays readable;
+    the panel states both the displacement factor and the stretch.
+  * a cross-section at the axial station where the ring deformation (in-plane displacement
+    relative to the ring's mean translation) is largest, seen from the far end of the axis with
+    the same vertical direction as the side view: reference ring dashed, deformed ring solid,
+    thin lines from material points to their displaced positions. Rings of beam-like modes
+    (bending) hardly deform; there the station of the largest translation is shown, with an
+    arrow for the translation of the ring centre.
 
 The file layout is described in docs/output_format.md. Needs h5py, numpy and matplotlib.
 """
@@ -20,15 +28,23 @@ import sys
 
 import numpy as np
 
-# Fraction of the tube length that the largest displacement of a beam-like mode is drawn as.
-BEAM_MODE_FRACTION = 0.15
-# Fraction of the tube radius that the largest displacement of a shell mode is drawn as:
-# 15 % of the length would turn a 0.05 m ring into a star, and beyond about 20 % an
-# ovalized ring already looks like a peanut.
-SHELL_MODE_FRACTION = 0.15
-# A mode is a shell mode when this share of its motion (RMS) is not a rigid translation of
-# the rings: beam bending moves whole rings, ovalization deforms them.
+# Side view, beam-like modes: the largest displacement is drawn as this fraction of the length.
+BEAM_MODE_FRACTION = 0.08
+# Side view, shell modes: the largest ring deformation is drawn as this fraction of the radius
+# (beyond about 40 % an ovalized ring looks like a peanut).
+SHELL_MODE_FRACTION = 0.30
+# Cross-section: ring deformation drawn as this fraction of the radius ...
+SECTION_DEFORMATION_FRACTION = 0.30
+# ... or, for a ring that mainly translates, the translation drawn as this fraction.
+SECTION_TRANSLATION_FRACTION = 0.50
+# A mode is beam-like when less than this share of its motion (RMS) deforms the rings.
 SHELL_RESIDUAL_SHARE = 0.5
+# Rings with fewer distinct points than this (coarse mesh) are refined by trigonometric
+# interpolation around the circumference, which reproduces n = 0..N/2-1 ring shapes exactly.
+MIN_RING_POINTS = 24
+# Colour map of the deformed generators: dark (no motion) to light (largest), minus the pale
+# end that would vanish on white.
+CMAP_NAME, CMAP_RANGE = "viridis", (0.0, 0.88)
 
 
 def fail(message):
@@ -42,14 +58,17 @@ def parse_args(argv):
     p.add_argument("-o", "--output", help="PNG file to write (default: <h5 name>_modes.png)")
     p.add_argument("--modes", type=int, default=6, help="number of elastic modes to draw (default 6)")
     p.add_argument("--scale", default="auto",
-                   help="displacement scale factor, or 'auto' (largest displacement = 15%% of the "
-                        "length for beam modes, 15%% of the radius for shell modes)")
+                   help="displacement factor of the side views, or 'auto' (largest displacement "
+                        "= 8%% of the length for beam-like modes, largest ring deformation = 30%% "
+                        "of the radius for shell modes); cross-sections always scale themselves")
     p.add_argument("--section", choices=("auto", "on", "off"), default="auto",
-                   help="mid-length cross-section panels: auto = only when a shell mode is drawn")
-    p.add_argument("--dpi", type=int, default=110)
+                   help="cross-section panels: on/auto = for every mode (default), off = none")
+    p.add_argument("--dpi", type=int, default=150)
     args = p.parse_args(argv)
     if args.modes < 1:
         p.error("--modes must be at least 1")
+    if args.dpi < 10:
+        p.error("--dpi must be at least 10")
     if args.scale != "auto":
         try:
             args.scale = float(args.scale)
@@ -58,6 +77,10 @@ def parse_args(argv):
         if not np.isfinite(args.scale) or args.scale <= 0:
             p.error(f"--scale must be a positive finite number, got '{args.scale}'")
     return args
+
+
+# ----------------------------------------------------------------------------------------------
+# Reading
 
 
 def require(f, name, path):
@@ -71,182 +94,397 @@ def as_text(value):
 
 
 def load(path, count):
-    """Reference points [P,3], quads [Q,4], displacements [modes,P,3], frequencies, labels."""
-    import h5py
-
+    """Reference points [P,3], displacements [modes,P,3], frequencies, labels, source name."""
     if not os.path.exists(path):
         fail(f"no such file: {path}")
+    try:
+        import h5py
+    except ImportError:
+        fail("needs the Python package h5py (Debian: apt install python3-h5py)")
     try:
         f = h5py.File(path, "r")
     except OSError as e:
         fail(f"cannot open {path} as HDF5: {e}")
     with f:
-        require(f, "mesh", path)
+        mesh = require(f, "mesh", path)
         modal = require(f, "modal", path)
-        freq = np.asarray(require(f, "modal/frequency_hz", path)[()], dtype=float)
-        labels = [as_text(s) for s in modal["label"][()]] if "label" in modal else [""] * len(freq)
+        freq = np.asarray(require(f, "modal/frequency_hz", path)[()], dtype=float).ravel()
         if len(freq) == 0:
             fail(f"{path} holds no elastic modes")
+        labels = [as_text(s) for s in modal["label"][()]] if "label" in modal else []
+        labels = (labels + [""] * len(freq))[:len(freq)]
         n = min(count, len(freq))
-        if "vis_points" in f["mesh"] and "vis_displacement" in modal:
-            points = f["mesh/vis_points"][()]
-            quads = f["mesh/vis_quads"][()]
-            disp = modal["vis_displacement"][:n]
+        if "vis_points" in mesh and "vis_displacement" in modal:
+            points = np.asarray(mesh["vis_points"][()], dtype=float)
+            disp = np.asarray(modal["vis_displacement"][:n], dtype=float)
+            source = "viewing surface (/mesh/vis_points)"
         else:
             # The coarse mesh: node positions and the r part of each node's [r, r_x, r_y].
-            points = require(f, "mesh/nodes", path)[()]
-            quads = require(f, "mesh/quads", path)[()]
-            per_node = int(f["mesh"].attrs.get("coords_per_node", 9))
-            shape = require(f, "modal/shape", path)[:n]
-            nodes = points.shape[0]
+            points = np.asarray(require(f, "mesh/nodes", path)[()], dtype=float)
+            per_node = int(mesh.attrs.get("coords_per_node", 9))
+            shape = require(f, "modal/shape", path)
+            nodes = points.shape[0] if points.ndim == 2 else 0
+            if shape.ndim != 2 or shape.shape[1] < per_node * nodes:
+                fail(f"{path}: /modal/shape has {shape.shape} columns, expected at least "
+                     f"{per_node} x {nodes} nodes")
+            shape = np.asarray(shape[:n], dtype=float)
             cols = (per_node * np.arange(nodes)[:, None] + np.arange(3)[None, :]).ravel()
             disp = shape[:, cols].reshape(n, nodes, 3)
-    return points, quads, disp, freq[:n], labels[:n]
+            source = "mesh nodes (/mesh/nodes, /modal/shape)"
+    if points.ndim != 2 or points.shape[1] != 3 or len(points) < 4:
+        fail(f"{path}: reference points have shape {points.shape}, expected [points, 3]")
+    if disp.shape[1:] != points.shape:
+        fail(f"{path}: displacements have shape {disp.shape[1:]} per mode, points {points.shape}")
+    return points, disp, freq[:n], labels[:n], source
 
 
-def tube_frame(points):
-    """Centre, unit axis (largest principal direction) and two unit vectors across it."""
-    centre = points.mean(axis=0)
-    _, _, vt = np.linalg.svd(points - centre, full_matrices=False)
-    axis = vt[0]
-    e1 = vt[1] - axis * (vt[1] @ axis)
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(axis, e1)
-    return centre, axis, e1, e2
+# ----------------------------------------------------------------------------------------------
+# Tube geometry: rings (axial stations) and generators (angles)
 
 
-def ring_ids(points, centre, axis):
-    """Index of the ring (axial station) of every point."""
-    s = (points - centre) @ axis
-    span = max(s.max() - s.min(), 1e-300)
-    keys = np.round((s - s.min()) / span * 1e6).astype(np.int64)
-    _, ids = np.unique(keys, return_inverse=True)
-    return ids, s
+class Tube:
+    """Distinct surface points arranged by ring and angle.
+
+    centre, axis: a point on and the unit direction of the tube axis; e1, e2 span the
+    cross-section. s: axial coordinate of every point (0 at the first ring); theta: angle.
+    ring[i], gen[i]: ring and generator number of point i; rings / gens: point lists, each
+    sorted by angle / by s.
+    """
+
+    def __init__(self, points):
+        centre = points.mean(axis=0)
+        _, _, vt = np.linalg.svd(points - centre, full_matrices=False)
+        axis = vt[0]
+        e1 = vt[1] - axis * (vt[1] @ axis)
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(axis, e1)
+        s = (points - centre) @ axis
+        self.points, self.centre, self.axis, self.e1, self.e2 = points, centre, axis, e1, e2
+        self.s = s - s.min()
+        self.length = float(self.s.max())
+        rel = points - centre - np.outer(s, axis)
+        self.radius = float(np.median(np.linalg.norm(rel, axis=1)))
+        self.theta = np.mod(np.arctan2(rel @ e2, rel @ e1), 2 * np.pi)
+        # Ring and generator keys, tolerant to round-off.
+        ring_key = np.round(self.s / max(self.length, 1e-300) * 1e6).astype(np.int64)
+        gen_key = np.mod(np.round(self.theta / (2 * np.pi) * 1e5).astype(np.int64), 100000)
+        _, self.ring = np.unique(ring_key, return_inverse=True)
+        _, self.gen = np.unique(gen_key, return_inverse=True)
+        self.ring, self.gen = self.ring.ravel(), self.gen.ravel()
+        self.ring_s = np.bincount(self.ring, self.s) / np.bincount(self.ring)
+        self.ring_centre = np.stack([np.bincount(self.ring, points[:, c]) / np.bincount(self.ring)
+                                     for c in range(3)], axis=1)
+        self.rings = [self._sorted(self.ring == r, self.theta) for r in range(self.ring.max() + 1)]
+        self.gens = [self._sorted(self.gen == g, self.s) for g in range(self.gen.max() + 1)]
+
+    @staticmethod
+    def _sorted(mask, key):
+        idx = np.flatnonzero(mask)
+        return idx[np.argsort(key[idx], kind="stable")]
 
 
-def shell_share(u, rings):
-    """Share (RMS) of the displacement that is not the mean translation of its ring."""
-    count = np.bincount(rings)
-    mean = np.stack([np.bincount(rings, weights=u[:, c]) / count for c in range(3)], axis=1)
-    residual = u - mean[rings]
-    total = np.sqrt((u ** 2).sum())
-    return 0.0 if total == 0 else float(np.sqrt((residual ** 2).sum()) / total)
+def distinct(points, disp):
+    """Drop repeated points (element borders of the viewing surface list them twice)."""
+    span = max(float(np.ptp(points, axis=0).max()), 1e-300)
+    keys = np.round(points / (span * 1e-7)).astype(np.int64)
+    _, first = np.unique(keys, axis=0, return_index=True)
+    first = np.sort(first)
+    return points[first], disp[:, first]
 
 
-def local_frame(centre, axis, e1, u):
-    """Rows of a rotation into plotting coordinates: X along the tube, Z the direction in
-    which this mode moves most (so bending is seen in the vertical plane), Y the third."""
-    across = u - np.outer(u @ axis, axis)
-    if np.abs(across).max() == 0:
-        bend = e1
-    else:
-        _, _, vt = np.linalg.svd(across, full_matrices=False)
-        bend = vt[0] - axis * (vt[0] @ axis)
-        bend /= np.linalg.norm(bend)
-    return np.stack([axis, np.cross(bend, axis), bend])
+def refine_rings(points, disp, factor):
+    """Trigonometric interpolation around the rings of a structured coarse mesh (same number of
+    equally spaced points on every ring). Returns the inputs unchanged when not structured."""
+    tube = Tube(points)
+    counts = {len(r) for r in tube.rings}
+    if len(counts) != 1 or factor <= 1:
+        return points, disp
+    n = counts.pop()
+    grid = np.stack(tube.rings)                       # [rings, n], sorted by angle
+    dtheta = np.diff(np.concatenate([tube.theta[grid], tube.theta[grid[:, :1]] + 2 * np.pi], 1))
+    if n < 3 or np.abs(dtheta - 2 * np.pi / n).max() > 1e-3:
+        return points, disp
+    m = n * factor
+
+    def interp(v):                                    # v [..., rings, n, 3] -> [..., rings, m, 3]
+        c = np.fft.fft(v, axis=-2)
+        out = np.zeros(v.shape[:-2] + (m, 3), dtype=complex)
+        half = n // 2
+        out[..., :half + 1, :] = c[..., :half + 1, :]
+        out[..., m - (n - half - 1):, :] = c[..., half + 1:, :]
+        if n % 2 == 0:                                # split the Nyquist term evenly
+            out[..., half, :] *= 0.5
+            out[..., m - half, :] = out[..., half, :]
+        return np.real(np.fft.ifft(out, axis=-2)) * (m / n)
+
+    fine_points = interp(points[grid]).reshape(-1, 3)
+    fine_disp = interp(disp[:, grid]).reshape(len(disp), -1, 3)
+    return fine_points, fine_disp
 
 
-def set_equal_axes(ax, xyz):
-    lo, hi = xyz.min(axis=0), xyz.max(axis=0)
-    span = np.maximum(hi - lo, 1e-3 * (hi - lo).max())
-    mid = 0.5 * (lo + hi)
-    ax.set_xlim(mid[0] - span[0] / 2, mid[0] + span[0] / 2)
-    ax.set_ylim(mid[1] - span[1] / 2, mid[1] + span[1] / 2)
-    ax.set_zlim(mid[2] - span[2] / 2, mid[2] + span[2] / 2)
-    ax.set_box_aspect(span)  # one metre is as long on every axis
+# ----------------------------------------------------------------------------------------------
+# Per-mode analysis
 
 
-def draw_3d(ax, points, quads, u, scale, title, shell):
-    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
-    import matplotlib.cm as cm
+class ModeView:
+    """What is drawn of one mode: side-view frame and scale, cross-section station and scale."""
 
-    edges = points[quads[:, [0, 1, 1, 2, 2, 3, 3, 0]]].reshape(-1, 2, 3)
-    ax.add_collection3d(Line3DCollection(edges, colors=(0.65, 0.65, 0.65, 0.35), linewidths=0.3))
-    deformed = points + scale * u
-    magnitude = np.linalg.norm(u, axis=1)
-    face_value = magnitude[quads].mean(axis=1) / max(magnitude.max(), 1e-300)
-    faces = Poly3DCollection(deformed[quads], facecolors=cm.viridis(face_value),
-                             edgecolors="none", linewidths=0.0)
-    ax.add_collection3d(faces)
-    set_equal_axes(ax, np.vstack([points, deformed]))
-    ax.set_title(title, fontsize=10)
-    ax.set_xlabel("along the tube (m)", fontsize=7, labelpad=-4)
-    ax.set_yticks([])  # the depth axis is too short for readable ticks
-    ax.tick_params(labelsize=6, pad=-2)
-    # Beam modes: from the side, bending in the picture plane. Shell modes move within the
-    # cross-section, too small to see at equal scaling: the section panel shows them.
-    if shell:
-        ax.view_init(elev=20, azim=-60)
-    else:
-        ax.view_init(elev=12, azim=-80)
+    def __init__(self, tube, u, scale_arg):
+        axis = tube.axis
+        counts = np.bincount(tube.ring)
+        inplane = u - np.outer(u @ axis, axis)
+        trans = np.stack([np.bincount(tube.ring, inplane[:, c]) / counts for c in range(3)], 1)
+        mean3 = np.stack([np.bincount(tube.ring, u[:, c]) / counts for c in range(3)], 1)
+        resid = inplane - trans[tube.ring]
+        deform = np.bincount(tube.ring, np.linalg.norm(resid, axis=1) ** 2) / counts
+        deform_peak = np.zeros(len(counts))
+        np.maximum.at(deform_peak, tube.ring, np.linalg.norm(resid, axis=1))
+        trans_norm = np.linalg.norm(trans, axis=1)
+        total = np.sqrt((u ** 2).sum())
+        resid3 = np.sqrt(((u - mean3[tube.ring]) ** 2).sum())
+        self.magnitude = np.linalg.norm(u, axis=1)
+        self.peak = float(self.magnitude.max())
+        self.shell = total > 0 and resid3 / total > SHELL_RESIDUAL_SHARE
+        self.inplane_share = float(np.linalg.norm(inplane, axis=1).max() / self.peak) if self.peak else 0.0
+
+        # Vertical direction of the side view: the plane of the ring translations for beam-like
+        # modes; for shell modes the direction of the largest in-plane displacement (the n = 2
+        # lobes), because their in-plane motion has no preferred direction on average.
+        if not self.shell and trans_norm.max() > 0:
+            _, _, vt = np.linalg.svd(trans, full_matrices=False)
+            up = vt[0]
+        else:
+            i = int(np.argmax(np.linalg.norm(inplane, axis=1)))
+            up = inplane[i] if np.linalg.norm(inplane[i]) > 0 else tube.e1
+        up = up - axis * (up @ axis)
+        up = up / np.linalg.norm(up) if np.linalg.norm(up) > 0 else tube.e1
+
+        # Cross-section station: largest ring deformation, or largest translation when the rings
+        # mostly translate (bending).
+        self.section_is_deformation = deform_peak.max() >= 0.5 * trans_norm.max()
+        if self.section_is_deformation:
+            # Ties (symmetric modes): prefer the larger RMS deformation, then the first ring.
+            best = deform_peak.max()
+            candidates = np.flatnonzero(deform_peak >= best * (1 - 1e-6))
+            self.station = int(candidates[np.argmax(deform[candidates])])
+            k_ref = deform_peak[self.station]
+            fraction = SECTION_DEFORMATION_FRACTION
+        else:
+            self.station = int(np.argmax(trans_norm))
+            k_ref = trans_norm[self.station]
+            fraction = SECTION_TRANSLATION_FRACTION
+        self.section_scale = fraction * tube.radius / k_ref if k_ref > 0 else 0.0
+        self.trans = trans[self.station]
+
+        # Sign: the side view shows the largest motion upwards.
+        if self.shell:
+            i = int(np.argmax(np.linalg.norm(inplane, axis=1)))
+            sign = np.sign(inplane[i] @ up)
+        else:
+            sign = np.sign(trans[int(np.argmax(trans_norm))] @ up)
+        self.up = up * (sign if sign != 0 else 1.0)
+        self.side = np.cross(self.up, axis)   # (side, up, axis) right-handed: axis toward viewer
+
+        if scale_arg != "auto":
+            self.scale = float(scale_arg)
+        elif self.shell:
+            peak = np.linalg.norm(resid, axis=1).max()
+            self.scale = SHELL_MODE_FRACTION * tube.radius / peak if peak > 0 else 0.0
+        else:
+            self.scale = BEAM_MODE_FRACTION * tube.length / self.peak if self.peak > 0 else 0.0
 
 
-def draw_section(ax, points, u, rings, s, centre, e1, e2, radius):
-    """Mid-length ring: reference and deformed, in the cross-section plane."""
-    mid = 0.5 * (s.min() + s.max())
-    ring_s = np.array([s[rings == r].mean() for r in range(rings.max() + 1)])
-    ring = np.argmin(np.abs(ring_s - mid))
-    idx = np.flatnonzero(rings == ring)
-    p = points[idx] - centre
-    a, b = p @ e1, p @ e2
-    order = np.argsort(np.arctan2(b, a))
-    idx, a, b = idx[order], a[order], b[order]
-    du = u[idx]
-    peak = np.linalg.norm(du, axis=1).max()
-    k = 0.0 if peak == 0 else SHELL_MODE_FRACTION * radius / peak
-    da, db = a + k * (du @ e1), b + k * (du @ e2)
+# ----------------------------------------------------------------------------------------------
+# Drawing
+
+
+def colormap():
+    import matplotlib
+    from matplotlib.colors import ListedColormap
+    base = matplotlib.colormaps[CMAP_NAME]
+    return ListedColormap(base(np.linspace(*CMAP_RANGE, 256)))
+
+
+def fmt_factor(k):
+    return f"{k:.3g}" if k < 1e4 else f"{k:.2e}"
+
+
+def draw_side(ax, tube, mv, u, cmap, size_in):
+    from matplotlib.collections import LineCollection
+
+    p = tube.points
+    x_ref = tube.s
+    z_ref = (p - tube.centre) @ mv.up
+    x_def = x_ref + mv.scale * (u @ tube.axis)
+    z_def = z_ref + mv.scale * (u @ mv.up)
+
+    # Undeformed: the band between the lowest and highest reference point of every ring.
+    lo = np.array([z_ref[r].min() for r in tube.rings])
+    hi = np.array([z_ref[r].max() for r in tube.rings])
+    ax.fill_between(tube.ring_s, lo, hi, color="0.88", lw=0, zorder=1)
+    ax.plot(tube.ring_s, lo, color="0.62", lw=0.8, zorder=2)
+    ax.plot(tube.ring_s, hi, color="0.62", lw=0.8, zorder=2)
+
+    # Deformed generators, coloured by |u| relative to the mode's largest.
+    value = mv.magnitude / mv.peak if mv.peak > 0 else np.zeros_like(mv.magnitude)
+    segments, colours = [], []
+    for g in tube.gens:
+        if len(g) < 2:
+            continue
+        xy = np.column_stack([x_def[g], z_def[g]])
+        segments.append(np.stack([xy[:-1], xy[1:]], axis=1))
+        colours.append(0.5 * (value[g][:-1] + value[g][1:]))
+    if segments:
+        lines = LineCollection(np.concatenate(segments), cmap=cmap, linewidths=0.9, zorder=3)
+        lines.set_array(np.concatenate(colours))
+        lines.set_clim(0.0, 1.0)
+        ax.add_collection(lines)
+
+    # Deformed centreline (mean of each ring) and the cross-section station.
+    cx = np.bincount(tube.ring, x_def) / np.bincount(tube.ring)
+    cz = np.bincount(tube.ring, z_def) / np.bincount(tube.ring)
+    ax.plot(cx, cz, color="k", lw=0.8, ls=(0, (4, 2)), zorder=4)
+    xs = tube.ring_s[mv.station]
+    ax.axvline(xs, color="tab:red", lw=0.9, ls=":", zorder=5)
+
+    xlo, xhi = min(x_def.min(), 0.0), max(x_def.max(), tube.length)
+    pad = 0.015 * (xhi - xlo)
+    zmax = 1.15 * max(np.abs(z_def).max(), np.abs(z_ref).max())
+    ax.set_xlim(xlo - pad, xhi + pad)
+    ax.set_ylim(-zmax, zmax)
+    ax.tick_params(labelsize=7, length=2.5, pad=1.5)
+    ax.set_ylabel("vertical (m)", fontsize=7, labelpad=1)
+    # How much taller than true proportion one metre is drawn vertically.
+    width_in, height_in = size_in
+    return ((xhi - xlo + 2 * pad) / width_in) / (2 * zmax / height_in)
+
+
+def draw_section(ax, tube, mv, u):
+    ring = tube.rings[mv.station]
+    c = tube.ring_centre[mv.station]
+    rel = tube.points[ring] - c
+    a, b = rel @ mv.side, rel @ mv.up
+    k = mv.section_scale
+    da, db = a + k * (u[ring] @ mv.side), b + k * (u[ring] @ mv.up)
     close = lambda v: np.append(v, v[0])
-    ax.plot(close(a), close(b), color="0.6", lw=1.0, ls="--", label="reference")
-    ax.plot(close(da), close(db), color="tab:blue", lw=1.5, label="deformed")
+    ax.plot(close(a), close(b), color="0.55", lw=0.9, ls=(0, (3, 2)), zorder=2)
+    # Material points: about 12 around, each joined to its displaced position.
+    step = max(1, len(ring) // 12)
+    for i in range(0, len(ring), step):
+        ax.plot([a[i], da[i]], [b[i], db[i]], color="0.45", lw=0.6, zorder=3)
+    ax.plot(da[::step], db[::step], "o", ms=2.2, color="tab:blue", zorder=5)
+    ax.plot(close(da), close(db), color="tab:blue", lw=1.6, zorder=4)
+    if not mv.section_is_deformation:
+        t = k * np.array([mv.trans @ mv.side, mv.trans @ mv.up])
+        ax.plot([0], [0], "+", color="0.4", ms=5, zorder=3)
+        ax.annotate("", xy=t, xytext=(0, 0), zorder=6,
+                    arrowprops=dict(arrowstyle="-|>", color="tab:red", lw=1.0, shrinkA=0, shrinkB=0))
+    r = tube.radius
+    lim = 1.62 * r
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")
-    ax.set_title(f"cross-section at mid-length (x{k:.3g})", fontsize=8)
-    ax.tick_params(labelsize=6)
-    ax.legend(fontsize=6, loc="upper right")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for spine in ax.spines.values():
+        spine.set_color("0.7")
+    what = "ring deformation" if mv.section_is_deformation else "ring translation"
+    ax.set_title(f"section at x = {tube.ring_s[mv.station]:.2f} m\n{what} ×{fmt_factor(k)}",
+                 fontsize=7, pad=2.5, color="0.15")
+    up = ", ".join(f"{v:+.2f}" for v in mv.up)
+    ax.text(0.03, 0.03, f"up = ({up})", transform=ax.transAxes, fontsize=5.5, color="0.35")
+    if mv.inplane_share < 0.1:
+        ax.text(0.5, 0.5, f"in-plane motion\n≤ {100 * mv.inplane_share:.2g} % of max |u|",
+                transform=ax.transAxes, ha="center", va="center", fontsize=6, color="tab:red")
 
 
 def main(argv):
     args = parse_args(argv)
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        fail("needs the Python package matplotlib (Debian: apt install python3-matplotlib)")
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
 
-    points, quads, disp, freq, labels = load(args.h5, args.modes)
-    centre, axis, e1, e2 = tube_frame(points)
-    rings, s = ring_ids(points, centre, axis)
-    length = s.max() - s.min()
-    radius = float(np.median(np.linalg.norm((points - centre) - np.outer(s, axis), axis=1)))
-    shell = [shell_share(u, rings) > SHELL_RESIDUAL_SHARE for u in disp]
-    with_section = args.section == "on" or (args.section == "auto" and any(shell))
+    points, disp, freq, labels, source = load(args.h5, args.modes)
+    points, disp = distinct(points, disp)
+    coarse = Tube(points)
+    counts = {len(r) for r in coarse.rings}
+    if len(counts) == 1 and min(counts) < MIN_RING_POINTS:
+        factor = -(-MIN_RING_POINTS // min(counts))
+        points, disp = refine_rings(points, disp, factor)
+        if len(points) != len(coarse.points):
+            source += f", rings interpolated ×{factor}"
+    tube = Tube(points)
+    views = [ModeView(tube, u, args.scale) for u in disp]
+    with_section = args.section != "off"
 
+    # Layout in inches: one block (side view + section) per mode, 1 or 2 blocks per row.
     n = len(freq)
-    cols = min(3, n)
+    cols = 1 if n <= 6 else 2
     rows = -(-n // cols)
-    per_row = [2.6, 2.0] if with_section else [2.6]
-    fig = plt.figure(figsize=(5.4 * cols, sum(per_row) * rows + 0.6))
-    grid = fig.add_gridspec(rows * len(per_row), cols, height_ratios=per_row * rows)
+    side_w = 8.0 if cols == 1 else 6.6
+    sec_w = 1.45 if with_section else 0.0
+    left, gap, right = 0.62, 0.32 if with_section else 0.0, 0.22
+    block_w = left + side_w + gap + sec_w + right
+    row_h, axes_h = 1.95, 1.45
+    top, bottom = 1.0, 0.95
+    fig_w, fig_h = cols * block_w + 0.1, top + rows * row_h + bottom
+    fig = plt.figure(figsize=(fig_w, fig_h))
+    cmap = colormap()
+
+    def axes_at(x_in, y_in, w_in, h_in):
+        return fig.add_axes([x_in / fig_w, y_in / fig_h, w_in / fig_w, h_in / fig_h])
+
     for k in range(n):
-        rotation = local_frame(centre, axis, e1, disp[k])
-        p, u = (points - centre) @ rotation.T, disp[k] @ rotation.T
-        peak = np.linalg.norm(u, axis=1).max()
-        if args.scale != "auto":
-            scale = args.scale
-        elif peak == 0:
-            scale = 0.0
-        else:
-            target = SHELL_MODE_FRACTION * radius if shell[k] else BEAM_MODE_FRACTION * length
-            scale = target / peak
         row, col = divmod(k, cols)
-        ax = fig.add_subplot(grid[row * len(per_row), col], projection="3d")
-        label = f" ({labels[k]})" if labels[k] else ""
-        draw_3d(ax, p, quads, u, scale, f"mode {k + 1}: f = {freq[k]:.3f} Hz{label}\n"
-                                         f"deformation x{scale:.3g}", shell[k])
-        if with_section and (shell[k] or args.section == "on"):
-            section = fig.add_subplot(grid[row * len(per_row) + 1, col])
-            draw_section(section, points, disp[k], rings, s, centre, e1, e2, radius)
-    fig.suptitle(f"{os.path.basename(args.h5)}: first {n} elastic modes "
-                 f"(colour: |displacement| relative to the mode's largest; grey: undeformed;\n"
-                 f"vertical: the direction in which the mode moves most; equal scale on all axes)", fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
+        x0 = 0.05 + col * block_w
+        y0 = fig_h - top - (row + 1) * row_h + 0.3
+        ax = axes_at(x0 + left, y0, side_w, axes_h)
+        mv = views[k]
+        stretch = draw_side(ax, tube, mv, disp[k], cmap, (side_w, axes_h))
+        label = f" · {labels[k]}" if labels[k] else ""
+        ax.set_title(f"mode {k + 1} · f = {freq[k]:.3f} Hz{label}", loc="left", fontsize=9.5,
+                     fontweight="bold", pad=3)
+        ax.set_title(f"displacement ×{fmt_factor(mv.scale)} · vertical scale {stretch:.2g}× "
+                     f"horizontal", loc="right", fontsize=7, color="0.3", pad=3)
+        if row == rows - 1 or k + cols >= n:
+            ax.set_xlabel("position along the tube axis (m)", fontsize=7.5, labelpad=1.5)
+        if with_section:
+            sec = axes_at(x0 + left + side_w + gap, y0 + (axes_h - sec_w) / 2 - 0.05, sec_w, sec_w)
+            draw_section(sec, tube, mv, disp[k])
+
+    fig.text(0.5, 1 - 0.18 / fig_h,
+             f"{os.path.basename(args.h5)}: first {n} elastic modes "
+             f"(tube L = {tube.length:.3g} m, R = {tube.radius:.3g} m; drawn from the {source})",
+             ha="center", va="top", fontsize=11)
+    fig.text(0.5, 1 - 0.45 / fig_h,
+             "Side views: tube axis horizontal, vertical = the direction in which the mode moves "
+             "most; displacements and the vertical axis exaggerated as stated. "
+             "Sections: seen from the far end of the axis, same vertical, at the station of the "
+             "largest ring deformation (dotted red line)\n"
+             "or, where the rings only translate (bending), of the largest translation "
+             "(red arrow); grey lines join material points to their displaced positions.",
+             ha="center", va="top", fontsize=7.5, color="0.25", linespacing=1.4)
+    handles = [Patch(facecolor="0.88", edgecolor="0.62", label="undeformed tube"),
+               Line2D([], [], color=cmap(0.55), lw=1.2, label="deformed generator lines"),
+               Line2D([], [], color="k", lw=0.8, ls=(0, (4, 2)), label="deformed centreline"),
+               Line2D([], [], color="tab:red", lw=0.9, ls=":", label="section station")]
+    if with_section:
+        handles += [Line2D([], [], color="0.55", lw=0.9, ls=(0, (3, 2)), label="reference ring"),
+                    Line2D([], [], color="tab:blue", lw=1.6, marker="o", ms=2.2,
+                           label="deformed ring")]
+    fig.legend(handles=handles, loc="lower left", bbox_to_anchor=(0.05 / fig_w, 0.12 / fig_h),
+               ncol=len(handles), fontsize=7, frameon=False, handlelength=2.2, columnspacing=1.4)
+    cax = axes_at(fig_w - 0.3 - min(3.2, 0.3 * fig_w), 0.42, min(3.2, 0.3 * fig_w), 0.1)
+    bar = fig.colorbar(matplotlib.cm.ScalarMappable(norm=matplotlib.colors.Normalize(0, 1),
+                                                    cmap=cmap), cax=cax, orientation="horizontal")
+    bar.set_label("|u| / largest |u| of the mode", fontsize=7, labelpad=1.5)
+    bar.ax.tick_params(labelsize=6.5, length=2, pad=1)
+
     out = args.output or os.path.splitext(args.h5)[0] + "_modes.png"
     try:
         fig.savefig(out, dpi=args.dpi)

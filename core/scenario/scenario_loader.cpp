@@ -122,7 +122,7 @@ TubeSpec read_tube(MapReader& map) {
 ElementSpec read_element(MapReader& map) {
   map.expect_keys({"quadrature"});
   ElementSpec e;
-  e.quadrature = read_int_in(map, "quadrature", 2, 8, e.quadrature);
+  e.quadrature = read_int_in(map, "quadrature", 3, 8, e.quadrature);
   map.finish();
   return e;
 }

@@ -41,7 +41,7 @@ struct TubeSpec {
 
 /// Element formulation knobs.
 struct ElementSpec {
-  int quadrature = 4;  ///< Gauss points per direction, in [2, 8]
+  int quadrature = 3;  ///< Gauss points per direction, in [3, 8] (2 is rank-deficient: hourglass modes)
 };
 
 /// `type: modal` — natural frequencies and mode shapes about the reference state.

@@ -108,8 +108,9 @@ void shell_force_stiffness(const ShellElementReference& ref, const ElementVector
   using Eigen::Vector3d;
   force.setZero();
   Eigen::Map<Eigen::Matrix<double, 3, 12>> fmat(force.data());
-  std::array<Eigen::Matrix<double, 12, 12>, 6> k_il;
-  for (auto& k : k_il) k.setZero();
+  // The six 12×12 blocks K^(il), stacked: rows 12·pair .. 12·pair+11.
+  Eigen::Matrix<double, 72, 12> k_stack = Eigen::Matrix<double, 72, 12>::Zero();
+  Eigen::Matrix<double, 72, 5> w_stack;
 
   for (const auto& gp : ref.gp) {
     const auto st = shell_point_state<double>(gp, e);
@@ -172,22 +173,24 @@ void shell_force_stiffness(const ShellElementReference& ref, const ElementVector
       X.block<3, 3>(0, 6 + 3 * a) += M(a) * Y_xi.transpose();
     }
 
-    // Scatter: K^(il) += c X^(il) cᵀ.
+    // Scatter: K^(il) += c X^(il) cᵀ, as one stacked product (72×5)·(5×12) for all six pairs.
     for (size_t pair = 0; pair < kComponentPairs.size(); ++pair) {
       const int ci = kComponentPairs[pair][0], cl = kComponentPairs[pair][1];
       Eigen::Matrix<double, 5, 5> x5;
       for (int p = 0; p < 5; ++p)
         for (int q = 0; q < 5; ++q) x5(p, q) = X(3 * p + ci, 3 * q + cl);
-      k_il[pair].noalias() += c * (x5 * c.transpose());
+      w_stack.middleRows<12>(12 * static_cast<int>(pair)).noalias() = c * x5;
     }
+    k_stack.noalias() += w_stack * c.transpose();
   }
 
   for (size_t pair = 0; pair < kComponentPairs.size(); ++pair) {
     const int ci = kComponentPairs[pair][0], cl = kComponentPairs[pair][1];
     for (int j = 0; j < 12; ++j) {
       for (int k = 0; k < 12; ++k) {
-        stiffness(3 * j + ci, 3 * k + cl) = k_il[pair](j, k);
-        stiffness(3 * k + cl, 3 * j + ci) = k_il[pair](j, k);
+        const double v = k_stack(12 * static_cast<int>(pair) + j, k);
+        stiffness(3 * j + ci, 3 * k + cl) = v;
+        stiffness(3 * k + cl, 3 * j + ci) = v;
       }
     }
   }

@@ -19,12 +19,15 @@
 // Energy U = ½ Σ_g w_g dA_g [c εᵀE^ε ε + (c³/12) κᵀE^ε κ], ε = T E, κ = T K          (S3)
 // F = ∂U/∂e (the elastic force of seed Eq. 9), K_T = ∂F/∂e (symmetric).
 //
-// Quadrature: an n×n Gauss rule, n a parameter (2…8). The membrane strain of a deformed
-// element is a high-degree polynomial, and n = 4 integrates the linearized membrane energy of
-// a flat element exactly; lower n under-integrates the membrane part, which softens the
-// inextensional (ovalization) modes that suffer membrane locking — a speed/accuracy knob that
-// docs/performance.md measures. The mass matrix always uses max(n, 4), which is exact for flat
-// elements.
+// Quadrature: an n×n Gauss rule, n a parameter (3…8; the kernel accepts 1…8). n = 4 integrates
+// the linearized membrane energy of a flat element exactly; n = 3 under-integrates the membrane
+// part, which relieves the membrane locking of the inextensional (ovalization) modes — on the
+// seed's 60×6 tube the n = 2 ring mode drops from 23.2 Hz (n = 4) to 20.0 Hz (n = 3), toward the
+// converged 18.3 Hz, with the bending modes unchanged to 5 digits and 40 % less work. n = 3 still
+// has full rank (9 points × 6 strains ≥ 30 deformation modes; tests check the six zero modes of a
+// free tube); n = 2 does not (spurious zero-energy modes) and scenarios reject it. The default is
+// n = 3; docs/performance.md measures the trade. The mass matrix always uses max(n, 4), which is
+// exact for flat elements.
 #pragma once
 
 #include <Eigen/Core>

@@ -79,13 +79,15 @@ TEST(ShellInvariants, TangentIsSymmetric) {
 // The assembled stiffness of an unsupported tube has exactly six zero modes (three translations,
 // three rotations): six generalized eigenvalues of (K, M) vanish, with a clear gap to the first
 // elastic one.
-TEST(ShellInvariants, FreeTubeHasExactlySixZeroModes) {
+class FreeTubeZeroModes : public ::testing::TestWithParam<int> {};
+
+TEST_P(FreeTubeZeroModes, ExactlySix) {
   spinflate::mesh::TubeGeometry g;
   g.length = 0.6;
   g.radius = 0.05;
   g.axial = 3;
   g.circumferential = 6;
-  const spinflate::model::ShellModel model(spinflate::mesh::mesh_tube(g), st::seed_material(), 4);
+  const spinflate::model::ShellModel model(spinflate::mesh::mesh_tube(g), st::seed_material(), GetParam());
   auto K = spinflate::model::make_matrix(model), M = spinflate::model::make_matrix(model);
   Eigen::VectorXd F;
   spinflate::model::assemble_elastic_force_stiffness(model, model.reference_coordinates(), F, K);
@@ -98,3 +100,7 @@ TEST(ShellInvariants, FreeTubeHasExactlySixZeroModes) {
   for (int i = 0; i < 6; ++i) EXPECT_LT(sorted[static_cast<size_t>(i)], 1e-12 * lmax) << "zero mode " << i;
   EXPECT_GT(sorted[6], 1e-8 * lmax) << "a seventh zero mode (mechanism)";
 }
+
+// Order 2 (4 points × 6 strains = 24 < 30 deformation modes of an element) is rank-deficient and
+// is not offered; 3 and up are checked.
+INSTANTIATE_TEST_SUITE_P(QuadratureOrders, FreeTubeZeroModes, ::testing::Values(3, 4, 5, 6));

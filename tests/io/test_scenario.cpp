@@ -81,7 +81,7 @@ TEST(ScenarioLoad, DefaultsApply) {
   EXPECT_EQ(s.description, "");
   EXPECT_EQ(s.tube.origin, Eigen::Vector3d::Zero());
   EXPECT_EQ(s.tube.axis, Eigen::Vector3d::UnitX());
-  EXPECT_EQ(s.element.quadrature, 4);
+  EXPECT_EQ(s.element.quadrature, 3);
   EXPECT_EQ(s.analyses[0].modal.modes, 10);
   EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Krylov);
   EXPECT_FALSE(s.analyses[0].modal.shift.has_value());
@@ -110,7 +110,7 @@ TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
                            "    shift: -25.5\n"
                            "description: \"all keys\"\n"
                            "element:\n"
-                           "  quadrature: 3\n"
+                           "  quadrature: 5\n"
                            "output:\n"
                            "  file: out/run.h5\n"
                            "  xdmf: false\n"
@@ -121,7 +121,7 @@ TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
   EXPECT_EQ(s.description, "all keys");
   EXPECT_EQ(s.tube.origin, Eigen::Vector3d(1.0, -2.0, 0.5));
   EXPECT_EQ(s.tube.axis, Eigen::Vector3d(0.0, 0.0, 1.0));  // normalized
-  EXPECT_EQ(s.element.quadrature, 3);
+  EXPECT_EQ(s.element.quadrature, 5);
   EXPECT_EQ(s.analyses[0].modal.modes, 6);
   EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Dense);
   ASSERT_TRUE(s.analyses[0].modal.shift.has_value());
@@ -327,7 +327,7 @@ TEST(ScenarioErrors, MeshCounts) {
 
 TEST(ScenarioErrors, QuadratureOutOfRange) {
   const std::string m = error_of(kBase + "element:\n  quadrature: 9\n");
-  EXPECT_TRUE(Contains(m, "test.yaml:17:15: element.quadrature: out of range; got '9'; allowed: an integer in [2, 8]"));
+  EXPECT_TRUE(Contains(m, "test.yaml:17:15: element.quadrature: out of range; got '9'; allowed: an integer in [3, 8]"));
 }
 
 TEST(ScenarioErrors, VisSubdivisionOutOfRange) {
@@ -390,8 +390,8 @@ TEST(ScenarioOverrides, LaterOverrideWins) {
 }
 
 TEST(ScenarioOverrides, WholeMapCreatesSection) {
-  const ScenarioSpec s = load_scenario_string(kBase, kName, {"element={quadrature: 3}"});
-  EXPECT_EQ(s.element.quadrature, 3);
+  const ScenarioSpec s = load_scenario_string(kBase, kName, {"element={quadrature: 6}"});
+  EXPECT_EQ(s.element.quadrature, 6);
 }
 
 TEST(ScenarioOverrides, EffectiveYamlReflectsOverrides) {
