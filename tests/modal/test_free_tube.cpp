@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "closed_form.hpp"
 #include "core/model/shell_model.hpp"
@@ -77,6 +78,7 @@ TEST(FreeTube, BendingPairsMatchTimoshenko) {
   const Eigen::VectorXd f = s.result.frequency_hz();
   for (int pair = 0; pair < 2; ++pair) {
     const double f_beam = w[static_cast<size_t>(pair)] / kTwoPi;
+    std::printf("[timoshenko] pair %d: beam %.4f Hz, shell 60x12 %.4f Hz\n", pair + 1, f_beam, f(2 * pair));
     EXPECT_NEAR(f(2 * pair) / f_beam, 1.0, 2e-3) << "beam " << f_beam << " Hz";
     EXPECT_NEAR(f(2 * pair + 1) / f_beam, 1.0, 2e-3);
     EXPECT_EQ(md::label_tube_mode(s.mesh, s.result.shapes.col(2 * pair)).label, "bending");
@@ -88,6 +90,7 @@ TEST(FreeTube, OvalizationMatchesRingFormula) {
   const double f_ring = spinflate::testing::ring_mode_omega(kE, kNu, kRho, kC, kR, 2) / kTwoPi;
   EXPECT_NEAR(f_ring, 18.28, 0.01);  // THEORY.md §0 item 12
   const auto s = solve(20, 32, 4, 5);
+  std::printf("[ring] n = 2: ring formula %.4f Hz, shell 20x32 %.4f Hz\n", f_ring, s.result.frequency_hz()(4));
   EXPECT_NEAR(s.result.frequency_hz()(4) / f_ring, 1.0, 5e-3);
   const auto label = md::label_tube_mode(s.mesh, s.result.shapes.col(4));
   EXPECT_EQ(label.label, "shell_n2");
