@@ -24,6 +24,7 @@ The file layout is described in docs/output_format.md. Needs h5py, numpy and mat
 
 import argparse
 import os
+import textwrap
 import sys
 
 import numpy as np
@@ -42,6 +43,8 @@ SHELL_RESIDUAL_SHARE = 0.5
 # Rings with fewer distinct points than this (coarse mesh) are refined by trigonometric
 # interpolation around the circumference, which reproduces n = 0..N/2-1 ring shapes exactly.
 MIN_RING_POINTS = 24
+# Side views draw this many generator lines, evenly spaced from the top to the bottom silhouette.
+SIDE_GENERATORS = 13
 # Colour map of the deformed generators: dark (no motion) to light (largest), minus the pale
 # end that would vanish on white.
 CMAP_NAME, CMAP_RANGE = "viridis", (0.0, 0.88)
@@ -236,7 +239,6 @@ class ModeView:
         trans = np.stack([np.bincount(tube.ring, inplane[:, c]) / counts for c in range(3)], 1)
         mean3 = np.stack([np.bincount(tube.ring, u[:, c]) / counts for c in range(3)], 1)
         resid = inplane - trans[tube.ring]
-        deform = np.bincount(tube.ring, np.linalg.norm(resid, axis=1) ** 2) / counts
         deform_peak = np.zeros(len(counts))
         np.maximum.at(deform_peak, tube.ring, np.linalg.norm(resid, axis=1))
         trans_norm = np.linalg.norm(trans, axis=1)
@@ -247,26 +249,12 @@ class ModeView:
         self.shell = total > 0 and resid3 / total > SHELL_RESIDUAL_SHARE
         self.inplane_share = float(np.linalg.norm(inplane, axis=1).max() / self.peak) if self.peak else 0.0
 
-        # Vertical direction of the side view: the plane of the ring translations for beam-like
-        # modes; for shell modes the direction of the largest in-plane displacement (the n = 2
-        # lobes), because their in-plane motion has no preferred direction on average.
-        if not self.shell and trans_norm.max() > 0:
-            _, _, vt = np.linalg.svd(trans, full_matrices=False)
-            up = vt[0]
-        else:
-            i = int(np.argmax(np.linalg.norm(inplane, axis=1)))
-            up = inplane[i] if np.linalg.norm(inplane[i]) > 0 else tube.e1
-        up = up - axis * (up @ axis)
-        up = up / np.linalg.norm(up) if np.linalg.norm(up) > 0 else tube.e1
-
         # Cross-section station: largest ring deformation, or largest translation when the rings
         # mostly translate (bending).
         self.section_is_deformation = deform_peak.max() >= 0.5 * trans_norm.max()
         if self.section_is_deformation:
-            # Ties (symmetric modes): prefer the larger RMS deformation, then the first ring.
-            best = deform_peak.max()
-            candidates = np.flatnonzero(deform_peak >= best * (1 - 1e-6))
-            self.station = int(candidates[np.argmax(deform[candidates])])
+            # Ties (symmetric modes, both ends alike): the first ring.
+            self.station = int(np.flatnonzero(deform_peak >= deform_peak.max() * (1 - 1e-3))[0])
             k_ref = deform_peak[self.station]
             fraction = SECTION_DEFORMATION_FRACTION
         else:
@@ -276,13 +264,35 @@ class ModeView:
         self.section_scale = fraction * tube.radius / k_ref if k_ref > 0 else 0.0
         self.trans = trans[self.station]
 
-        # Sign: the side view shows the largest motion upwards.
-        if self.shell:
-            i = int(np.argmax(np.linalg.norm(inplane, axis=1)))
-            sign = np.sign(inplane[i] @ up)
+        # Vertical direction of the side view, pointing where the mode moves most: for beam-like
+        # modes the plane of the ring translations; for shell modes the radius through the
+        # station's largest outward bulge (an n = 2 lobe), because their in-plane motion has no
+        # preferred direction on average.
+        if not self.shell and trans_norm.max() > 0:
+            _, _, vt = np.linalg.svd(trans, full_matrices=False)
+            main = trans[int(np.argmax(trans_norm))]
+            up = vt[0]
         else:
-            sign = np.sign(trans[int(np.argmax(trans_norm))] @ up)
-        self.up = up * (sign if sign != 0 else 1.0)
+            # The station's largest outward bulge goes on top (a lobe, not a dent), its angle
+            # refined between the ring's points by a parabola through the three largest.
+            ring = tube.rings[self.station]                       # sorted by angle
+            rel = tube.points[ring] - tube.ring_centre[self.station]
+            rel -= np.outer(rel @ axis, axis)
+            outward = np.einsum("ij,ij->i", resid[ring], rel)
+            j = int(np.argmax(outward))
+            if outward[j] > 0 and len(ring) >= 3:
+                th = np.unwrap(tube.theta[ring][[j - 1, j, (j + 1) % len(ring)]])
+                f0, f1, f2 = outward[[j - 1, j, (j + 1) % len(ring)]]
+                curv = f0 - 2 * f1 + f2
+                shift = 0.5 * (f0 - f2) / curv if curv < 0 else 0.0
+                angle = th[1] + np.clip(shift, -0.5, 0.5) * 0.5 * (th[2] - th[0])
+                main = np.cos(angle) * tube.e1 + np.sin(angle) * tube.e2
+            else:
+                main = resid[ring[0]]
+            up = main if np.linalg.norm(main) > 0 else tube.e1
+        up = up - axis * (up @ axis)
+        up = up / np.linalg.norm(up) if np.linalg.norm(up) > 0 else tube.e1
+        self.up = -up if main @ up < 0 else up
         self.side = np.cross(self.up, axis)   # (side, up, axis) right-handed: axis toward viewer
 
         if scale_arg != "auto":
@@ -327,15 +337,29 @@ def draw_side(ax, tube, mv, u, cmap, size_in):
 
     # Deformed generators, coloured by |u| relative to the mode's largest.
     value = mv.magnitude / mv.peak if mv.peak > 0 else np.zeros_like(mv.magnitude)
+    # Only the near half of the surface, as in a real side view (the far half would repeat it
+    # for mirror-symmetric modes, or clutter it), and at most SIDE_GENERATORS lines from the top
+    # silhouette round to the bottom one.
+    rel = p - tube.centre
+    phi = np.arctan2(rel @ mv.side, rel @ mv.up)          # 0 on top, pi at the bottom
+    gen_phi = np.array([np.angle(np.exp(1j * phi[g]).mean()) for g in tube.gens])
+    chosen = set()
+    for target in np.linspace(0.0, np.pi, SIDE_GENERATORS):
+        gap = np.abs(np.angle(np.exp(1j * (gen_phi - target))))
+        gap[(gen_phi < -1e-3) & (gen_phi > -np.pi + 1e-3)] = np.inf   # far half
+        if np.isfinite(gap.min()):
+            chosen.add(int(np.argmin(gap)))
     segments, colours = [], []
-    for g in tube.gens:
+    for j in sorted(chosen):
+        g = tube.gens[j]
         if len(g) < 2:
             continue
         xy = np.column_stack([x_def[g], z_def[g]])
         segments.append(np.stack([xy[:-1], xy[1:]], axis=1))
         colours.append(0.5 * (value[g][:-1] + value[g][1:]))
     if segments:
-        lines = LineCollection(np.concatenate(segments), cmap=cmap, linewidths=0.9, zorder=3)
+        lines = LineCollection(np.concatenate(segments), cmap=cmap, linewidths=0.9, zorder=3,
+                               capstyle="round")
         lines.set_array(np.concatenate(colours))
         lines.set_clim(0.0, 1.0)
         ax.add_collection(lines)
@@ -352,6 +376,7 @@ def draw_side(ax, tube, mv, u, cmap, size_in):
     zmax = 1.15 * max(np.abs(z_def).max(), np.abs(z_ref).max())
     ax.set_xlim(xlo - pad, xhi + pad)
     ax.set_ylim(-zmax, zmax)
+    ax.plot([xs], [zmax], marker="v", ms=5, color="tab:red", clip_on=False, zorder=6)
     ax.tick_params(labelsize=7, length=2.5, pad=1.5)
     ax.set_ylabel("vertical (m)", fontsize=7, labelpad=1)
     # How much taller than true proportion one metre is drawn vertically.
@@ -431,7 +456,7 @@ def main(argv):
     left, gap, right = 0.62, 0.32 if with_section else 0.0, 0.22
     block_w = left + side_w + gap + sec_w + right
     row_h, axes_h = 1.95, 1.45
-    top, bottom = 1.0, 0.95
+    top, bottom = 1.2, 0.95
     fig_w, fig_h = cols * block_w + 0.1, top + rows * row_h + bottom
     fig = plt.figure(figsize=(fig_w, fig_h))
     cmap = colormap()
@@ -449,7 +474,7 @@ def main(argv):
         label = f" · {labels[k]}" if labels[k] else ""
         ax.set_title(f"mode {k + 1} · f = {freq[k]:.3f} Hz{label}", loc="left", fontsize=9.5,
                      fontweight="bold", pad=3)
-        ax.set_title(f"displacement ×{fmt_factor(mv.scale)} · vertical scale {stretch:.2g}× "
+        ax.set_title(f"displacement ×{fmt_factor(mv.scale)} · vertical scale {stretch:.2f}× "
                      f"horizontal", loc="right", fontsize=7, color="0.3", pad=3)
         if row == rows - 1 or k + cols >= n:
             ax.set_xlabel("position along the tube axis (m)", fontsize=7.5, labelpad=1.5)
@@ -458,16 +483,19 @@ def main(argv):
             draw_section(sec, tube, mv, disp[k])
 
     fig.text(0.5, 1 - 0.18 / fig_h,
-             f"{os.path.basename(args.h5)}: first {n} elastic modes "
-             f"(tube L = {tube.length:.3g} m, R = {tube.radius:.3g} m; drawn from the {source})",
+             f"{os.path.basename(args.h5)} · first {n} elastic mode{'s' if n > 1 else ''} · "
+             f"tube L = {tube.length:.3g} m, R = {tube.radius:.3g} m",
              ha="center", va="top", fontsize=11)
-    fig.text(0.5, 1 - 0.45 / fig_h,
-             "Side views: tube axis horizontal, vertical = the direction in which the mode moves "
-             "most; displacements and the vertical axis exaggerated as stated. "
-             "Sections: seen from the far end of the axis, same vertical, at the station of the "
-             "largest ring deformation (dotted red line)\n"
-             "or, where the rings only translate (bending), of the largest translation "
-             "(red arrow); grey lines join material points to their displaced positions.",
+    caption = (f"Drawn from the {source}. Side views (near half of the surface): tube axis "
+               "horizontal, vertical = the direction in which the mode moves most; displacements "
+               "and the vertical axis exaggerated as stated. Sections, seen from the far end with "
+               "the same vertical: at the station of the largest ring deformation (red marker) "
+               "or, where rings only translate (bending), of the largest translation (red arrow); "
+               "grey lines join material points to their displaced positions; 'up' is the "
+               "vertical in global coordinates.")
+    if not with_section:
+        caption = caption[:caption.index(" Sections")]
+    fig.text(0.5, 1 - 0.45 / fig_h, textwrap.fill(caption, width=int(17 * fig_w)),
              ha="center", va="top", fontsize=7.5, color="0.25", linespacing=1.4)
     handles = [Patch(facecolor="0.88", edgecolor="0.62", label="undeformed tube"),
                Line2D([], [], color=cmap(0.55), lw=1.2, label="deformed generator lines"),
