@@ -3,6 +3,7 @@ add_library(spinflate_scenario
   scenario_error.cpp
   yaml_reader.cpp
   overrides.cpp
+  body_reader.cpp
   scenario_loader.cpp
 )
 target_include_directories(spinflate_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)

@@ -1,6 +1,8 @@
 #include "core/scenario/scenario_loader.hpp"
 
+#include "core/scenario/body_reader.hpp"
 #include "core/scenario/overrides.hpp"
+#include "core/scenario/range_readers.hpp"
 #include "core/scenario/yaml_reader.hpp"
 
 #include <cctype>
@@ -13,39 +15,6 @@
 
 namespace spinflate::scenario {
 namespace {
-
-std::string number_text(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-// --- small range readers: each states its allowed range once, in the words the error shows.
-
-double read_positive(MapReader& map, const std::string& key, const std::string& unit) {
-  const ValueReader v = map.required(key);
-  const double x = v.as_double();
-  if (!(x > 0.0)) v.fail("must be positive", "a number > 0 (" + unit + ")");
-  return x;
-}
-
-int read_int_at_least(MapReader& map, const std::string& key, int lowest, std::optional<int> fallback) {
-  const std::optional<ValueReader> v = fallback ? map.optional(key) : std::optional<ValueReader>(map.required(key));
-  if (!v) return *fallback;
-  const int n = v->as_int();
-  if (n < lowest) v->fail("must be at least " + std::to_string(lowest), "an integer >= " + std::to_string(lowest));
-  return n;
-}
-
-int read_int_in(MapReader& map, const std::string& key, int lowest, int highest, int fallback) {
-  const std::optional<ValueReader> v = map.optional(key);
-  if (!v) return fallback;
-  const int n = v->as_int();
-  if (n < lowest || n > highest) {
-    v->fail("out of range", "an integer in [" + std::to_string(lowest) + ", " + std::to_string(highest) + "]");
-  }
-  return n;
-}
 
 // The scenario name becomes the default output file name, so it is kept to characters that
 // are safe in a file name on every system.
@@ -94,8 +63,8 @@ TubeMeshSpec read_tube_mesh(MapReader& map) {
   return mesh;
 }
 
-TubeSpec read_tube(MapReader& map) {
-  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh"});
+TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
+  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh", "ends"});
   TubeSpec tube;
   tube.length = read_positive(map, "length", "m");
   tube.radius = read_positive(map, "radius", "m");
@@ -115,6 +84,7 @@ TubeSpec read_tube(MapReader& map) {
   tube.material = read_material(material);
   MapReader mesh = map.required("mesh").as_map();
   tube.mesh = read_tube_mesh(mesh);
+  if (const auto ends = map.optional("ends")) tube.ends = read_tube_ends(*ends, bodies);
   map.finish();
   return tube;
 }
@@ -142,12 +112,12 @@ ModalAnalysisSpec read_modal(MapReader& map) {
     }
   }
   if (const auto shift = map.optional("shift")) {
-    const std::string allowed = "auto or a finite number (rad^2/s^2)";
+    const std::string allowed = "auto or a positive number: the real frequency shift alpha (1/s)";
     if (shift->is_null()) shift->fail("has no value", allowed);
     if (!shift->is_plain_scalar("auto")) {
       const std::optional<double> sigma = shift->parse_number();
       if (!sigma) shift->fail("expected 'auto' or a number", allowed);
-      if (!std::isfinite(*sigma)) shift->fail("must be a finite number", allowed);
+      if (!std::isfinite(*sigma) || !(*sigma > 0.0)) shift->fail("must be a finite positive number", allowed);
       m.shift = *sigma;
     }
     shift->as_string();  // records where the value came from
@@ -194,12 +164,13 @@ OutputSpec read_output(MapReader& map, const std::string& scenario_name) {
 
 ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
   MapReader map(ctx, root, "", root.Mark());
-  map.expect_keys({"scenario", "description", "tube", "element", "analyses", "output"});
+  map.expect_keys({"scenario", "description", "tube", "bodies", "element", "analyses", "output"});
   ScenarioSpec spec;
   spec.name = read_scenario_name(map);
   if (const auto description = map.optional("description")) spec.description = description->as_string();
+  if (const auto bodies = map.optional("bodies")) spec.bodies = read_bodies(*bodies);
   MapReader tube = map.required("tube").as_map();
-  spec.tube = read_tube(tube);
+  spec.tube = read_tube(tube, spec.bodies);
   if (const auto element = map.optional("element")) {
     MapReader e = element->as_map();
     spec.element = read_element(e);
@@ -232,7 +203,7 @@ ScenarioSpec load_scenario_string(const std::string& yaml_text, const std::strin
                               : root.IsSequence()                ? "a sequence"
                                                                  : "a scalar";
     throw ScenarioError(display_name, "", "the scenario must be a map of keys at the top level, found " + found,
-                        std::nullopt, "scenario, description, tube, element, analyses, output");
+                        std::nullopt, "scenario, description, tube, bodies, element, analyses, output");
   }
 
   std::map<std::string, std::string> override_locations = apply_overrides(root, overrides);

@@ -28,6 +28,13 @@ struct TubeMeshSpec {
   TangentScaling tangent_scaling = TangentScaling::Tangent4;
 };
 
+/// What a tube end is joined to: a body name, or empty for a free end. A joined end has every
+/// node of its ring pinned (position only) to the body point it touches (DESIGN §5).
+struct TubeEndsSpec {
+  std::string root;  ///< body at the ring of the tube origin
+  std::string tip;   ///< body at the ring at origin + length·axis
+};
+
 /// A straight thin-walled circular tube.
 struct TubeSpec {
   double length = 0.0;     ///< m, > 0
@@ -37,6 +44,31 @@ struct TubeSpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   ///< unit vector along the tube (normalized by the loader)
   MaterialSpec material;
   TubeMeshSpec mesh;
+  TubeEndsSpec ends;
+};
+
+/// How a rigid body is held: free, fixed in place, or turning about a fixed axis.
+struct SupportSpec {
+  enum class Type { Free, Fixed, Revolute };
+  Type type = Type::Free;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< revolute: axis direction (normalized)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< revolute: a point on the axis (m)
+};
+
+/// A rigid satellite, modelled in natural coordinates (THEORY §2).
+struct BodySpec {
+  std::string name;
+  enum class Shape { HexagonalPrism, Box };
+  Shape shape = Shape::Box;
+  double mass = 0.0;                                  ///< kg, > 0
+  double side = 0.0;                                  ///< hexagonal_prism: hexagon side (m)
+  double height = 0.0;                                ///< hexagonal_prism: height along body z (m)
+  Eigen::Vector3d edges = Eigen::Vector3d::Zero();    ///< box: edge lengths along body x, y, z (m)
+  /// Inertia tensor about the centroid in body axes (kg·m²); nullopt: the uniform solid's.
+  std::optional<Eigen::Matrix3d> inertia;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero(); ///< m
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); ///< columns: body x, y, z in global axes
+  SupportSpec support;
 };
 
 /// Element formulation knobs.
@@ -49,7 +81,9 @@ struct ModalAnalysisSpec {
   enum class Solver { Krylov, Dense };
   int modes = 10;                 ///< number of elastic modes wanted, >= 1
   Solver solver = Solver::Krylov;
-  std::optional<double> shift;    ///< spectral shift sigma (rad^2/s^2); nullopt = auto
+  /// Real frequency shift α (1/s) of seed Eq. (30): the solver factors P(α) = α²M̄ + αC̄ + K̄ and
+  /// returns the eigenvalues nearest α first (for free vibration, K + α²M). nullopt = auto.
+  std::optional<double> shift;
 };
 
 /// One entry of `analyses:`. `type` names which member is meaningful; later analysis kinds
@@ -72,6 +106,7 @@ struct ScenarioSpec {
   std::string description;
   std::string source_path;  ///< file it was read from (load_scenario_string: the display name)
   TubeSpec tube;
+  std::vector<BodySpec> bodies;
   ElementSpec element;
   std::vector<AnalysisSpec> analyses;
   OutputSpec output;

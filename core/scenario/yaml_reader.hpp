@@ -63,6 +63,8 @@ class ValueReader {
   const std::string& path() const { return path_; }
   YAML::Mark mark() const { return node_.Mark(); }
   bool is_null() const { return node_.IsNull(); }
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
 
   /// A finite real number written as a plain (unquoted) scalar.
   double as_double() const;

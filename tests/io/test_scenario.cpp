@@ -107,7 +107,7 @@ TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
   const std::string text = kBase +
                            "    modes: 6\n"
                            "    solver: dense\n"
-                           "    shift: -25.5\n"
+                           "    shift: 25.5\n"
                            "description: \"all keys\"\n"
                            "element:\n"
                            "  quadrature: 5\n"
@@ -125,7 +125,7 @@ TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
   EXPECT_EQ(s.analyses[0].modal.modes, 6);
   EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Dense);
   ASSERT_TRUE(s.analyses[0].modal.shift.has_value());
-  EXPECT_DOUBLE_EQ(*s.analyses[0].modal.shift, -25.5);
+  EXPECT_DOUBLE_EQ(*s.analyses[0].modal.shift, 25.5);
   EXPECT_EQ(s.output.file, "out/run.h5");
   EXPECT_FALSE(s.output.xdmf);
   EXPECT_EQ(s.output.vis_subdivision, 16);
@@ -362,8 +362,9 @@ TEST(ScenarioErrors, AnalysisWithoutType) {
 
 TEST(ScenarioErrors, UnknownSolverAndBadShift) {
   EXPECT_TRUE(Contains(error_of(kBase + "    solver: lanczos\n"), "test.yaml:16:13: analyses[0].solver: unknown solver; got 'lanczos'; allowed: krylov, dense"));
-  EXPECT_TRUE(Contains(error_of(kBase + "    shift: sometimes\n"), "analyses[0].shift: expected 'auto' or a number; got 'sometimes'; allowed: auto or a finite number"));
-  EXPECT_TRUE(Contains(error_of(kBase + "    shift: .inf\n"), "analyses[0].shift: must be a finite number"));
+  EXPECT_TRUE(Contains(error_of(kBase + "    shift: sometimes\n"), "analyses[0].shift: expected 'auto' or a number; got 'sometimes'; allowed: auto or a positive number"));
+  EXPECT_TRUE(Contains(error_of(kBase + "    shift: .inf\n"), "analyses[0].shift: must be a finite positive number"));
+  EXPECT_TRUE(Contains(error_of(kBase + "    shift: -2\n"), "analyses[0].shift: must be a finite positive number"));
 }
 
 TEST(ScenarioErrors, ModesAtLeastOne) {

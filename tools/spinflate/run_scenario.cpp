@@ -61,7 +61,7 @@ output::ModalData run_modal(const scenario::ScenarioSpec& spec, const scenario::
 
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;
-  opt.shift = ms.shift;
+  if (ms.shift) opt.shift = -(*ms.shift) * (*ms.shift);  // K + α²M = K − σM with σ = −α²
   opt.solver = ms.solver == scenario::ModalAnalysisSpec::Solver::Dense ? modal::FreeVibrationOptions::Solver::Dense
                                                                         : modal::FreeVibrationOptions::Solver::Krylov;
   const auto t1 = Clock::now();

@@ -1,0 +1,44 @@
+// Small typed readers shared by the section readers: each states its allowed range once, in
+// the words the error message shows.
+#pragma once
+
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "core/scenario/yaml_reader.hpp"
+
+namespace spinflate::scenario {
+
+inline std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+inline double read_positive(MapReader& map, const std::string& key, const std::string& unit) {
+  const ValueReader v = map.required(key);
+  const double x = v.as_double();
+  if (!(x > 0.0)) v.fail("must be positive", "a number > 0 (" + unit + ")");
+  return x;
+}
+
+inline int read_int_at_least(MapReader& map, const std::string& key, int lowest, std::optional<int> fallback) {
+  const std::optional<ValueReader> v = fallback ? map.optional(key) : std::optional<ValueReader>(map.required(key));
+  if (!v) return *fallback;
+  const int n = v->as_int();
+  if (n < lowest) v->fail("must be at least " + std::to_string(lowest), "an integer >= " + std::to_string(lowest));
+  return n;
+}
+
+inline int read_int_in(MapReader& map, const std::string& key, int lowest, int highest, int fallback) {
+  const std::optional<ValueReader> v = map.optional(key);
+  if (!v) return fallback;
+  const int n = v->as_int();
+  if (n < lowest || n > highest) {
+    v->fail("out of range", "an integer in [" + std::to_string(lowest) + ", " + std::to_string(highest) + "]");
+  }
+  return n;
+}
+
+}  // namespace spinflate::scenario
