@@ -1,13 +1,19 @@
-# spinflate_core: the model — shell element, tube mesher, sparse assembly.
+# Rigid bodies in natural coordinates (a library of its own: no dependency on the shell).
+add_subdirectory(body)
+
+# spinflate_core: the model — shell element, tube mesher, constraints, sparse assembly.
 add_library(spinflate_core
   shell/quadrature.cpp
   shell/ancf_reduced_shell.cpp
   mesh/tube_mesh.cpp
   assembly/block_pattern.cpp
   model/shell_model.cpp
+  model/system_model.cpp
+  constraints/constraint_kernels.cpp
+  constraints/constraint_set.cpp
 )
 target_include_directories(spinflate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(spinflate_core PUBLIC Eigen3::Eigen PRIVATE spinflate_warnings)
+target_link_libraries(spinflate_core PUBLIC spinflate_body Eigen3::Eigen PRIVATE spinflate_warnings)
 if(SPINFLATE_OPENMP)
   target_link_libraries(spinflate_core PUBLIC OpenMP::OpenMP_CXX)
   target_compile_definitions(spinflate_core PUBLIC SPINFLATE_HAVE_OPENMP=1)

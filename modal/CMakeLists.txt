@@ -1,7 +1,11 @@
+add_subdirectory(constrained)
+
 # spinflate_modal: eigen analysis (free vibration now; constrained/gyroscopic QEP in later issues).
 add_library(spinflate_modal
   free_vibration.cpp
   tube_mode_labels.cpp
+  structure_mode_labels.cpp
 )
 target_include_directories(spinflate_modal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(spinflate_modal PUBLIC spinflate_core Eigen3::Eigen Spectra::Spectra PRIVATE spinflate_warnings)
+target_link_libraries(spinflate_modal PUBLIC spinflate_core spinflate_constrained_eigen Eigen3::Eigen Spectra::Spectra
+                      PRIVATE spinflate_warnings)

@@ -15,6 +15,8 @@ function(spinflate_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(body)
+add_subdirectory(constrained)
 add_subdirectory(io)
 add_subdirectory(modal)
 add_subdirectory(cli)

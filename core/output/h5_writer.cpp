@@ -44,6 +44,14 @@ void write_vector(const h5::Object& group, const std::string& name, const Eigen:
 void write_mesh(const h5::File& file, const MeshData& mesh) {
   h5::Group g = h5::Group::create(file, "mesh");
   h5::write_attribute(g, "coords_per_node", mesh.coords_per_node);
+  h5::write_attribute(g, "tube_vis_points",
+                      mesh.tube_vis_points < 0 ? static_cast<int>(mesh.vis_points.rows()) : mesh.tube_vis_points);
+  if (!mesh.body_names.empty()) {
+    std::string names;
+    for (size_t b = 0; b < mesh.body_names.size(); ++b)
+      names += (b ? "," : "") + mesh.body_names[b] + ":" + std::to_string(mesh.body_vis_offsets[b]);
+    h5::write_attribute(g, "bodies", names);
+  }
   write_matrix(g, "nodes", mesh.nodes, "m");
   write_index_matrix(g, "quads", mesh.quads);
   if (mesh.vis_points.rows() > 0) {

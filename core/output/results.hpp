@@ -16,6 +16,12 @@ struct MeshData {
   /// Optional smooth surface for viewing: each element sampled on a (k+1)x(k+1) grid.
   Eigen::MatrixX3d vis_points;  ///< [vis points, 3] reference positions (m); empty if not produced
   Eigen::MatrixX4i vis_quads;   ///< [vis cells, 4] indices into vis_points
+  /// The first tube_vis_points rows of vis_points sample the tube; any after them are the
+  /// surfaces of rigid bodies. −1: all of them are the tube.
+  int tube_vis_points = -1;
+  /// Rigid bodies, for reports: name and the first vis point of each body's surface.
+  std::vector<std::string> body_names;
+  std::vector<int> body_vis_offsets;
 };
 
 /// A modal analysis result. Elastic modes are numbered 1..n in ascending frequency;

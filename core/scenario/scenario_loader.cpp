@@ -107,8 +107,10 @@ ModalAnalysisSpec read_modal(MapReader& map) {
       m.solver = ModalAnalysisSpec::Solver::Krylov;
     } else if (s == "dense") {
       m.solver = ModalAnalysisSpec::Solver::Dense;
+    } else if (s == "null_space") {
+      m.solver = ModalAnalysisSpec::Solver::NullSpace;
     } else {
-      solver->fail("unknown solver", "krylov, dense");
+      solver->fail("unknown solver", "krylov, dense, null_space");
     }
   }
   if (const auto shift = map.optional("shift")) {

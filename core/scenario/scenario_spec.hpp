@@ -78,7 +78,9 @@ struct ElementSpec {
 
 /// `type: modal` — natural frequencies and mode shapes about the reference state.
 struct ModalAnalysisSpec {
-  enum class Solver { Krylov, Dense };
+  /// krylov: shift-invert Krylov; dense: dense (QZ for constrained models); null_space: dense on
+  /// the constraint null space (constrained models only).
+  enum class Solver { Krylov, Dense, NullSpace };
   int modes = 10;                 ///< number of elastic modes wanted, >= 1
   Solver solver = Solver::Krylov;
   /// Real frequency shift α (1/s) of seed Eq. (30): the solver factors P(α) = α²M̄ + αC̄ + K̄ and

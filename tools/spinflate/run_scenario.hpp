@@ -3,21 +3,13 @@
 // run_scenario directly.
 #pragma once
 
-#include <functional>
 #include <ostream>
 #include <string>
 
-#include "core/model/shell_model.hpp"
 #include "core/output/results.hpp"
 #include "core/scenario/scenario_spec.hpp"
 
 namespace spinflate::app {
-
-/// The tube model a scenario describes.
-model::ShellModel build_model(const scenario::ScenarioSpec& spec);
-
-/// The mesh and its smooth viewing surface (each element sampled on a (k+1)² grid).
-output::MeshData mesh_data(const model::ShellModel& model, int vis_subdivision);
 
 struct RunOptions {
   std::string output_path;  ///< HDF5 file; empty: spec.output.file
@@ -27,6 +19,7 @@ struct RunOptions {
 struct RunSummary {
   std::string h5_path, xmf_path;
   output::ModalData modal;
+  std::vector<double> label_fraction;  ///< per elastic mode: share behind its label
 };
 
 /// Runs every analysis of `spec`; the results table goes to `out`, progress to `log`.

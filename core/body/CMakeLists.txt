@@ -1,0 +1,7 @@
+# spinflate_body: rigid bodies in natural coordinates (THEORY §2) and satellite mass properties.
+add_library(spinflate_body
+  ncf_body.cpp
+  rigid_shapes.cpp
+)
+target_include_directories(spinflate_body PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spinflate_body PUBLIC Eigen3::Eigen PRIVATE spinflate_warnings)

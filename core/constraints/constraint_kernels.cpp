@@ -1,0 +1,60 @@
+#include "core/constraints/constraint_kernels.hpp"
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+
+namespace spinflate::constraints {
+
+namespace {
+template <size_t N>
+void fill_range(std::array<int, N>& a, size_t from, int start, size_t count) {
+  for (size_t k = 0; k < count; ++k) a[from + k] = start + static_cast<int>(k);
+}
+
+// Two unit vectors spanning the plane normal to `axis`.
+Eigen::Matrix<double, 3, 2> normal_basis(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d a = axis.normalized();
+  const Eigen::Vector3d ref = std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  Eigen::Matrix<double, 3, 2> B;
+  B.col(0) = (ref - ref.dot(a) * a).normalized();
+  B.col(1) = a.cross(B.col(0));
+  return B;
+}
+}  // namespace
+
+NodeToBody::NodeToBody(int node_r_offset, int body_offset, const Eigen::Vector3d& c) {
+  fill_range(coords, 0, node_r_offset, 3);
+  fill_range(coords, 3, body_offset, 12);
+  G << Eigen::Matrix3d::Identity(), -body::body_point_map(c);
+  g.setZero();
+}
+
+NodeToGround::NodeToGround(int node_r_offset, const Eigen::Vector3d& r0) {
+  fill_range(coords, 0, node_r_offset, 3);
+  G.setIdentity();
+  g = r0;
+}
+
+BodyFixed::BodyFixed(int body_offset, const Eigen::Matrix<double, 12, 1>& e0) {
+  fill_range(coords, 0, body_offset, 12);
+  G.setIdentity();
+  g = e0;
+}
+
+BodyRevolute::BodyRevolute(int body_offset, const Eigen::Vector3d& c_point, const Eigen::Vector3d& point,
+                           const Eigen::Vector3d& c_axis, const Eigen::Vector3d& axis_point,
+                           const Eigen::Vector3d& axis) {
+  if (!(axis.norm() > 0.0)) throw std::invalid_argument("BodyRevolute: zero axis");
+  fill_range(coords, 0, body_offset, 12);
+  const Eigen::Matrix<double, 3, 2> B = normal_basis(axis);
+  G.topRows<3>() = body::body_point_map(c_point);
+  G.bottomRows<2>() = B.transpose() * body::body_point_map(c_axis);
+  g.head<3>() = point;
+  g.tail<2>() = B.transpose() * axis_point;
+}
+
+BodyRigidity::BodyRigidity(int body_offset, const body::NcfBodyFrame& ref) : reference(ref) {
+  fill_range(coords, 0, body_offset, 12);
+}
+
+}  // namespace spinflate::constraints

@@ -1,0 +1,81 @@
+// Constraint kernels: each computes its residual Φ, Jacobian Φ_x and weighted Hessian Σλ_k∇²Φ_k
+// from its own local coordinates x (gathered by the caller from the global q through `coords`),
+// with fixed-size Eigen types and no allocation. Kernels know nothing of the global system;
+// ConstraintSet (constraint_set.hpp) stacks them and scatters into sparse matrices.
+//
+// Coordinates of an NCF body (THEORY §2.1): e = [r_i, r_j, u, v], 12 numbers from its offset;
+// a body point with coefficients c sits at r = C(c) e, C = [(1−c1)I, c1 I, c2 I, c3 I] (seed Eq. 13).
+// Of the kernels here only the rigidity constraints are nonlinear (quadratic, constant Hessians);
+// the joints are linear in q, so their Hessians vanish.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "core/body/ncf_body.hpp"
+
+namespace spinflate::constraints {
+
+/// Template for kernels whose Φ is affine in x: Φ = G x − g, Φ_x = G, no Hessian.
+template <int Eq, int Nx>
+struct AffineKernel {
+  static constexpr int kEquations = Eq;
+  static constexpr int kCoords = Nx;
+  std::array<int, Nx> coords{};          ///< global coordinate index of each local coordinate
+  Eigen::Matrix<double, Eq, Nx> G;       ///< constant Jacobian
+  Eigen::Matrix<double, Eq, 1> g;        ///< constant offset
+
+  void evaluate(const Eigen::Matrix<double, Nx, 1>& x, Eigen::Matrix<double, Eq, 1>& phi,
+                Eigen::Matrix<double, Eq, Nx>& jac) const {
+    phi.noalias() = G * x - g;
+    jac = G;
+  }
+  void hessian_weighted(const Eigen::Matrix<double, Eq, 1>&, Eigen::Matrix<double, Nx, Nx>& H) const { H.setZero(); }
+};
+
+/// A shell node's position joined to a body point ("pinned" tube end, DESIGN §5):
+/// Φ = r_node − C(c) e_body (3 equations; local x = [r_node (3), e_body (12)]).
+struct NodeToBody : AffineKernel<3, 15> {
+  NodeToBody(int node_r_offset, int body_offset, const Eigen::Vector3d& c);
+};
+
+/// A shell node's position held fixed: Φ = r_node − r0 (3 equations).
+struct NodeToGround : AffineKernel<3, 3> {
+  NodeToGround(int node_r_offset, const Eigen::Vector3d& r0);
+};
+
+/// A body held fixed in its reference placement: Φ = e − e0 (12 equations). The body's
+/// rigidity constraints are then redundant and must not be added (ConstraintSet does this).
+struct BodyFixed : AffineKernel<12, 12> {
+  BodyFixed(int body_offset, const Eigen::Matrix<double, 12, 1>& e0);
+};
+
+/// A body turning about a fixed axis (revolute to ground, "the main satellite only rotates about
+/// Z"): the body point at `point` stays put (3 equations) and the body point at point + ℓ·axis stays
+/// on the axis (2 equations, the components normal to the axis). ℓ sets only the row scale.
+/// c_point, c_axis: body coefficients of the two points.
+struct BodyRevolute : AffineKernel<5, 12> {
+  BodyRevolute(int body_offset, const Eigen::Vector3d& c_point, const Eigen::Vector3d& point,
+               const Eigen::Vector3d& c_axis, const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis);
+};
+
+/// The six rigidity conditions of an NCF body against its reference placement (THEORY §2.3,
+/// equations (N5)–(N6) of core/body/ncf_body.hpp, whose functions this kernel wraps).
+struct BodyRigidity {
+  static constexpr int kEquations = 6;
+  static constexpr int kCoords = 12;
+  std::array<int, 12> coords{};
+  body::NcfBodyFrame reference;
+
+  BodyRigidity(int body_offset, const body::NcfBodyFrame& ref);
+  void evaluate(const Eigen::Matrix<double, 12, 1>& e, Eigen::Matrix<double, 6, 1>& phi,
+                Eigen::Matrix<double, 6, 12>& jac) const {
+    phi = body::rigidity_residual(reference, e);
+    jac = body::rigidity_jacobian(e);
+  }
+  void hessian_weighted(const Eigen::Matrix<double, 6, 1>& lambda, Eigen::Matrix<double, 12, 12>& H) const {
+    H = body::rigidity_hessian_weighted(lambda);
+  }
+};
+
+}  // namespace spinflate::constraints

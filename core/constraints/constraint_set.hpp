@@ -1,0 +1,72 @@
+// The constraints of a model, stacked: Φ(q) (m), Φ_q (m × n, sparse, with a pattern that does
+// not depend on q) and Σ_k λ_k ∇²Φ_k (n × n).
+// Rows follow the order in which kernels were added; each kernel's rows are contiguous.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/constraints/constraint_kernels.hpp"
+
+namespace spinflate::constraints {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class ConstraintSet {
+ public:
+  explicit ConstraintSet(int n_coordinates) : n_(n_coordinates) {}
+
+  // Adders return the first row of the kernel. `what` names it in diagnostics.
+  int add(const NodeToBody& k, const std::string& what) { return add_kernel(std::get<0>(kernels_), k, what); }
+  int add(const NodeToGround& k, const std::string& what) { return add_kernel(std::get<1>(kernels_), k, what); }
+  int add(const BodyFixed& k, const std::string& what) { return add_kernel(std::get<2>(kernels_), k, what); }
+  int add(const BodyRevolute& k, const std::string& what) { return add_kernel(std::get<3>(kernels_), k, what); }
+  int add(const BodyRigidity& k, const std::string& what) { return add_kernel(std::get<4>(kernels_), k, what); }
+
+  int n_equations() const { return m_; }
+  int n_coordinates() const { return n_; }
+  /// Name of the kernel owning constraint row `row`.
+  const std::string& row_owner(int row) const;
+
+  /// Φ(q).
+  Eigen::VectorXd residual(const Eigen::VectorXd& q) const;
+  /// Φ_q(q) into J (resized to m × n).
+  void jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const;
+  /// Triplets of Σ_k λ_k ∇²Φ_k (n × n), appended to `out`.
+  void hessian_weighted(const Eigen::VectorXd& lambda, std::vector<Eigen::Triplet<double>>& out) const;
+
+ private:
+  template <class K>
+  struct Entry {
+    K kernel;
+    int row;
+    std::string what;
+  };
+  template <class K>
+  int add_kernel(std::vector<Entry<K>>& list, const K& k, const std::string& what) {
+    for (int c : k.coords)
+      if (c < 0 || c >= n_) throw std::invalid_argument("ConstraintSet: coordinate out of range in " + what);
+    list.push_back({k, m_, what});
+    owners_.push_back({m_, what});
+    m_ += K::kEquations;
+    return m_ - K::kEquations;
+  }
+  template <class F>
+  void for_each(F&& f) const {
+    std::apply([&](const auto&... lists) { (for_each_in(lists, f), ...); }, kernels_);
+  }
+  template <class L, class F>
+  static void for_each_in(const L& list, F& f) {
+    for (const auto& e : list) f(e.kernel, e.row);
+  }
+
+  int n_ = 0, m_ = 0;
+  std::tuple<std::vector<Entry<NodeToBody>>, std::vector<Entry<NodeToGround>>, std::vector<Entry<BodyFixed>>,
+             std::vector<Entry<BodyRevolute>>, std::vector<Entry<BodyRigidity>>>
+      kernels_;
+  std::vector<std::pair<int, std::string>> owners_;
+};
+
+}  // namespace spinflate::constraints

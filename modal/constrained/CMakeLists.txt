@@ -1,0 +1,10 @@
+# spinflate_constrained_eigen: eigenvalues of the linearised constrained, gyroscopic system
+# (augmented Lagrange form with scaled multipliers; THEORY §3.4). Kept apart from spinflate_modal
+# so it depends on linear algebra only.
+add_library(spinflate_constrained_eigen
+  constrained_eigen.cpp
+)
+target_include_directories(spinflate_constrained_eigen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spinflate_constrained_eigen
+  PUBLIC Eigen3::Eigen Spectra::Spectra SuiteSparse::KLU
+  PRIVATE spinflate_warnings)

@@ -1,0 +1,95 @@
+#include "modal/structure_mode_labels.hpp"
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+
+namespace spinflate::modal {
+
+namespace {
+enum Category { kInPlane, kOutOfPlane, kTorsion, kAxial, kShell, kCount };
+const std::array<const char*, kCount> kNames{"in_plane_bending", "out_of_plane_bending", "torsion_breathing", "axial",
+                                             "shell"};
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+}  // namespace
+
+StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eigen::VectorXd& phi,
+                                        const Eigen::Vector3d& spin_axis) {
+  const auto& mesh = sys.tube().mesh();
+  // Tube frame: a along the tube, p in the spin plane ⊥ a, o = a × p (out of the plane).
+  const Eigen::Vector3d a = mesh.axis;
+  Eigen::Vector3d p = spin_axis.cross(a);
+  if (p.norm() < 1e-9) p = mesh.radial1;  // tube along the spin axis: no spin plane, any lateral
+  p.normalize();
+  const Eigen::Vector3d o = a.cross(p);
+
+  std::array<double, kCount> e{};
+  const int nc = mesh.circumferential;
+  const double node_mass = sys.tube().total_mass() / (nc * mesh.axial);
+  for (int i = 0; i <= mesh.axial; ++i) {
+    const double w = (i == 0 || i == mesh.axial) ? 0.5 * node_mass : node_mass;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int j = 0; j < nc; ++j) mean += phi.segment<3>(9 * mesh.node(i, j));
+    mean /= nc;
+    double tangential = 0.0, radial = 0.0, deformation = 0.0;
+    for (int j = 0; j < nc; ++j) {
+      const int node = mesh.node(i, j);
+      const Eigen::Vector3d d = phi.segment<3>(9 * node);
+      Eigen::Vector3d er = mesh.node_coords[static_cast<size_t>(node)].head<3>() - mesh.origin;
+      er -= er.dot(a) * a;
+      er.normalize();
+      const Eigen::Vector3d et = a.cross(er);
+      const Eigen::Vector3d in_section = (d - mean) - (d - mean).dot(a) * a;
+      tangential += in_section.dot(et);
+      radial += in_section.dot(er);
+      deformation += in_section.squaredNorm();
+      e[kAxial] += w * d.dot(a) * d.dot(a);
+    }
+    tangential /= nc;
+    radial /= nc;
+    const double n0 = nc * (tangential * tangential + radial * radial);  // n = 0 part of Σ|δ|²
+    e[kTorsion] += w * n0;
+    e[kShell] += w * std::max(0.0, deformation - n0);
+    e[kInPlane] += w * nc * mean.dot(p) * mean.dot(p);
+    e[kOutOfPlane] += w * nc * mean.dot(o) * mean.dot(o);
+  }
+
+  for (const auto& b : sys.bodies()) {
+    const body::NcfVector eb = phi.segment<body::kNcfCoords>(b.offset);
+    const Eigen::Vector3d cg = body::body_point_coefficients(b.frame, b.inertia.centroid);
+    const Eigen::Vector3d vg = body::body_point_position(cg, eb);  // linear map: displacement of G
+    // Small rotation ω from δd = ω × d0, δu = ω × u0, δv = ω × v0 (least squares).
+    const Eigen::Vector3d d0 = b.frame.rj - b.frame.ri;
+    Eigen::Matrix<double, 9, 3> A;
+    A << -skew(d0), -skew(b.frame.u), -skew(b.frame.v);
+    Eigen::Matrix<double, 9, 1> rhs;
+    rhs << eb.segment<3>(3) - eb.segment<3>(0), eb.segment<3>(6), eb.segment<3>(9);
+    const Eigen::Vector3d w = A.colPivHouseholderQr().solve(rhs);
+    const double m = b.inertia.mass;
+    e[kAxial] += m * vg.dot(a) * vg.dot(a);
+    e[kInPlane] += m * vg.dot(p) * vg.dot(p);
+    e[kOutOfPlane] += m * vg.dot(o) * vg.dot(o);
+    const Eigen::Matrix3d& I = b.inertia.inertia_about_centroid;
+    e[kTorsion] += w.dot(a) * w.dot(a) * a.dot(I * a);
+    e[kInPlane] += w.dot(o) * w.dot(o) * o.dot(I * o);  // turning about the out-of-plane axis
+    e[kOutOfPlane] += w.dot(p) * w.dot(p) * p.dot(I * p);
+  }
+
+  double total = 0.0;
+  int best = 0;
+  for (int k = 0; k < kCount; ++k) {
+    total += e[static_cast<size_t>(k)];
+    if (e[static_cast<size_t>(k)] > e[static_cast<size_t>(best)]) best = k;
+  }
+  StructureModeLabel out;
+  out.label = kNames[static_cast<size_t>(best)];
+  out.fraction = total > 0.0 ? e[static_cast<size_t>(best)] / total : 0.0;
+  return out;
+}
+
+}  // namespace spinflate::modal

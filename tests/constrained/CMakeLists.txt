@@ -1,0 +1,1 @@
+spinflate_test(test_constrained_eigen SOURCES test_constrained_eigen.cpp LIBS spinflate_constrained_eigen)

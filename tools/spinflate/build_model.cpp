@@ -1,0 +1,137 @@
+#include "tools/spinflate/build_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/body/rigid_shapes.hpp"
+
+namespace spinflate::app {
+
+namespace {
+
+// The NCF coordinates of a body (THEORY §2.1, seed Fig. 4): r_i at the centroid, r_j on the body
+// x axis at the face (half the extent: L of the order of the body, which keeps Φ_q well scaled),
+// u, v the body y and z axes.
+body::NcfBodyFrame ncf_frame(const scenario::BodySpec& b) {
+  const double half_x =
+      b.shape == scenario::BodySpec::Shape::Box ? 0.5 * b.edges.x() : 0.5 * std::sqrt(3.0) * b.side;
+  body::NcfBodyFrame f;
+  f.ri = b.centroid;
+  f.rj = b.centroid + half_x * b.axes.col(0);
+  f.u = b.axes.col(1);
+  f.v = b.axes.col(2);
+  return f;
+}
+
+body::RigidInertia inertia_of(const scenario::BodySpec& b) {
+  if (b.inertia) return body::explicit_inertia(b.mass, b.centroid, b.axes * *b.inertia * b.axes.transpose());
+  if (b.shape == scenario::BodySpec::Shape::Box) return body::box_inertia(b.mass, b.edges, b.centroid, b.axes);
+  return body::hexagonal_prism_inertia(b.mass, b.side, b.height, b.centroid, b.axes);
+}
+
+// Viewing surface: a box's 8 corners and 6 faces; a hexagonal prism (flat faces normal to ±x) as
+// 12 corners, 6 side faces and each hexagonal cap as two quads.
+void surface_of(const scenario::BodySpec& b, model::BodyModel& m) {
+  std::vector<Eigen::Vector3d> local;
+  if (b.shape == scenario::BodySpec::Shape::Box) {
+    const Eigen::Vector3d h = 0.5 * b.edges;
+    for (int k = 0; k < 8; ++k)
+      local.emplace_back((k & 1 ? 1 : -1) * h.x(), (k & 2 ? 1 : -1) * h.y(), (k & 4 ? 1 : -1) * h.z());
+    m.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  } else {
+    const double pi = std::acos(-1.0);
+    for (int z = 0; z < 2; ++z)
+      for (int k = 0; k < 6; ++k) {
+        const double t = pi / 6 + k * pi / 3;  // vertices at ±30°: a flat face normal to +x
+        local.emplace_back(b.side * std::cos(t), b.side * std::sin(t), (z ? 0.5 : -0.5) * b.height);
+      }
+    for (int k = 0; k < 6; ++k) m.faces.push_back({k, (k + 1) % 6, 6 + (k + 1) % 6, 6 + k});
+    for (int z = 0; z < 2; ++z) {
+      const int o = 6 * z;
+      m.faces.push_back({o + 0, o + 1, o + 2, o + 3});
+      m.faces.push_back({o + 3, o + 4, o + 5, o + 0});
+    }
+  }
+  for (const auto& p : local) m.vertices.push_back(b.centroid + b.axes * p);
+}
+
+}  // namespace
+
+model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
+  mesh::TubeGeometry g;
+  g.length = spec.tube.length;
+  g.radius = spec.tube.radius;
+  g.origin = spec.tube.origin;
+  g.axis = spec.tube.axis;
+  g.axial = spec.tube.mesh.axial;
+  g.circumferential = spec.tube.mesh.circumferential;
+  g.tangent_scaling = spec.tube.mesh.tangent_scaling == scenario::TubeMeshSpec::TangentScaling::ArcLength
+                          ? mesh::TangentScaling::ArcLength
+                          : mesh::TangentScaling::Tangent4;
+  const shell::ShellMaterial mat{spec.tube.material.youngs_modulus, spec.tube.material.poisson_ratio,
+                                 spec.tube.material.density, spec.tube.thickness};
+  return model::ShellModel(mesh::mesh_tube(g), mat, spec.element.quadrature);
+}
+
+bool needs_system(const scenario::ScenarioSpec& spec) {
+  return !spec.bodies.empty() || !spec.tube.ends.root.empty() || !spec.tube.ends.tip.empty();
+}
+
+model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
+  model::ShellModel tube = build_tube(spec);
+  const int n_tube = tube.n_coordinates();
+  std::vector<model::BodyModel> bodies;
+  for (const auto& b : spec.bodies) {
+    model::BodyModel m;
+    m.name = b.name;
+    m.frame = ncf_frame(b);
+    m.inertia = inertia_of(b);
+    try {
+      m.mass_scalar = body::ncf_mass_scalar(m.frame, m.inertia);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("body '" + b.name + "': " + e.what());
+    }
+    m.offset = n_tube + body::kNcfCoords * static_cast<int>(bodies.size());
+    surface_of(b, m);
+    bodies.push_back(std::move(m));
+  }
+  const int n = n_tube + body::kNcfCoords * static_cast<int>(bodies.size());
+  constraints::ConstraintSet cs(n);
+
+  for (size_t k = 0; k < bodies.size(); ++k) {
+    const auto& b = spec.bodies[k];
+    const auto& m = bodies[k];
+    using Type = scenario::SupportSpec::Type;
+    if (b.support.type == Type::Fixed) {
+      cs.add(constraints::BodyFixed(m.offset, body::reference_coordinates(m.frame)), "bodies." + b.name + " fixed");
+      continue;
+    }
+    cs.add(constraints::BodyRigidity(m.offset, m.frame), "bodies." + b.name + " rigidity");
+    if (b.support.type == Type::Revolute) {
+      const double ell = (m.frame.rj - m.frame.ri).norm();  // body-sized lever for the axis rows
+      const Eigen::Vector3d p = b.support.point, pa = p + ell * b.support.axis;
+      cs.add(constraints::BodyRevolute(m.offset, body::body_point_coefficients(m.frame, p), p,
+                                       body::body_point_coefficients(m.frame, pa), pa, b.support.axis),
+             "bodies." + b.name + " revolute");
+    }
+  }
+
+  const auto& mesh = tube.mesh();
+  auto join = [&](const std::string& body_name, int ring, const std::string& end) {
+    if (body_name.empty()) return;
+    size_t k = 0;
+    while (k < bodies.size() && bodies[k].name != body_name) ++k;
+    if (k == bodies.size()) throw std::invalid_argument("tube." + end + ": unknown body '" + body_name + "'");
+    for (int j = 0; j < mesh.circumferential; ++j) {
+      const int node = mesh.node(ring, j);
+      const Eigen::Vector3d p = mesh.node_coords[static_cast<size_t>(node)].head<3>();
+      cs.add(constraints::NodeToBody(9 * node, bodies[k].offset, body::body_point_coefficients(bodies[k].frame, p)),
+             "tube.ends." + end + " node " + std::to_string(node) + " to " + body_name);
+    }
+  };
+  join(spec.tube.ends.root, 0, "root");
+  join(spec.tube.ends.tip, mesh.axial, "tip");
+  return model::SystemModel(std::move(tube), std::move(bodies), std::move(cs));
+}
+
+}  // namespace spinflate::app
