@@ -48,6 +48,8 @@ SIDE_GENERATORS = 13
 # Colour map of the deformed generators: dark (no motion) to light (largest), minus the pale
 # end that would vanish on white.
 CMAP_NAME, CMAP_RANGE = "viridis", (0.0, 0.88)
+# Rigid bodies: displaced body filled translucent, undeformed outline light grey.
+BODY_FACE, BODY_EDGE, BODY_ALPHA, BODY_REF_EDGE = "tab:orange", "#a04a00", 0.28, "0.62"
 
 
 def fail(message):
@@ -117,10 +119,17 @@ def load(path, count):
         labels = [as_text(s) for s in modal["label"][()]] if "label" in modal else []
         labels = (labels + [""] * len(freq))[:len(freq)]
         n = min(count, len(freq))
+        bodies = []
         if "vis_points" in mesh and "vis_displacement" in modal:
             points = np.asarray(mesh["vis_points"][()], dtype=float)
             disp = np.asarray(modal["vis_displacement"][:n], dtype=float)
             source = "viewing surface (/mesh/vis_points)"
+            if disp.shape[1:] != points.shape:
+                fail(f"{path}: displacements have shape {disp.shape[1:]} per mode, "
+                     f"points {points.shape}")
+            cells = np.asarray(mesh["vis_quads"][()], dtype=np.int64) if "vis_quads" in mesh \
+                else np.zeros((0, 4), dtype=np.int64)
+            points, disp, bodies = split_bodies(path, mesh.attrs, points, disp, cells)
         else:
             # The coarse mesh: node positions and the r part of each node's [r, r_x, r_y].
             points = np.asarray(require(f, "mesh/nodes", path)[()], dtype=float)
@@ -138,7 +147,72 @@ def load(path, count):
         fail(f"{path}: reference points have shape {points.shape}, expected [points, 3]")
     if disp.shape[1:] != points.shape:
         fail(f"{path}: displacements have shape {disp.shape[1:]} per mode, points {points.shape}")
-    return points, disp, freq[:n], labels[:n], source
+    return points, disp, freq[:n], labels[:n], source, bodies
+
+
+class Body:
+    """A rigid body's viewing surface: vertices [V,3], displacements [modes,V,3], faces (local
+    vertex indices) and the edges worth drawing (not the diagonals splitting a flat polygon)."""
+
+    def __init__(self, name, points, disp, faces):
+        self.name, self.points, self.disp, self.faces = name, points, disp, faces
+        self.centroid = points.mean(axis=0)
+        normals = []
+        for face in faces:
+            q = points[face]
+            nrm = np.cross(q[2] - q[0], q[3] - q[1])
+            normals.append(nrm / max(np.linalg.norm(nrm), 1e-300))
+        owners = {}
+        for f_i, face in enumerate(faces):
+            for a, b in zip(face, np.roll(face, -1)):
+                if a != b:
+                    owners.setdefault((min(a, b), max(a, b)), []).append(f_i)
+        self.edges = [e for e, fs in owners.items()
+                      if not (len(fs) == 2 and abs(normals[fs[0]] @ normals[fs[1]]) > 1 - 1e-6)]
+
+    def rotation(self, k):
+        """Least-squares rigid motion of mode k: translation of the centroid, rotation vector."""
+        r = self.points - self.centroid
+        a = np.zeros((3 * len(r), 6))
+        for i, (x, y, z) in enumerate(r):
+            a[3 * i:3 * i + 3, :3] = np.eye(3)
+            a[3 * i:3 * i + 3, 3:] = [[0, z, -y], [-z, 0, x], [y, -x, 0]]
+        sol = np.linalg.lstsq(a, self.disp[k].ravel(), rcond=None)[0]
+        return sol[:3], sol[3:]
+
+
+def split_bodies(path, attrs, points, disp, cells):
+    """Rows before the /mesh attribute tube_vis_points are the tube; the rest are rigid-body
+    vertices, grouped by the attribute bodies ("name:first_row,..."), with the cells after the
+    tube's cells as their faces."""
+    total = len(points)
+    tube_n = int(attrs.get("tube_vis_points", total))
+    if not 4 <= tube_n <= total:
+        fail(f"{path}: /mesh attribute tube_vis_points = {tube_n}, but there are {total} vis points")
+    if tube_n == total:
+        return points, disp, []
+    starts = []
+    text = as_text(attrs.get("bodies", "")).strip()
+    for item in filter(None, (s.strip() for s in text.split(","))):
+        name, _, first = item.rpartition(":")
+        try:
+            starts.append((int(first), name or f"body {len(starts) + 1}"))
+        except ValueError:
+            fail(f"{path}: cannot read /mesh attribute bodies = '{text}'")
+    if not starts:
+        starts = [(tube_n, "body")]
+    starts.sort()
+    if starts[0][0] != tube_n or any(not tube_n <= f < total for f, _ in starts):
+        fail(f"{path}: /mesh attribute bodies = '{text}' does not fit tube_vis_points = {tube_n} "
+             f"and {total} vis points")
+    ends = [f for f, _ in starts[1:]] + [total]
+    body_cells = cells[(cells >= tube_n).all(axis=1)]
+    bodies = []
+    for (first, name), end in zip(starts, ends):
+        faces = body_cells[((body_cells >= first) & (body_cells < end)).all(axis=1)] - first
+        if end - first >= 1:
+            bodies.append(Body(name, points[first:end], disp[:, first:end], faces))
+    return points[:tube_n], disp[:, :tube_n], bodies
 
 
 # ----------------------------------------------------------------------------------------------
@@ -163,7 +237,8 @@ class Tube:
         e2 = np.cross(axis, e1)
         s = (points - centre) @ axis
         self.points, self.centre, self.axis, self.e1, self.e2 = points, centre, axis, e1, e2
-        self.s = s - s.min()
+        self.s0 = float(s.min())        # axial coordinate (from centre) of the first ring
+        self.s = s - self.s0
         self.length = float(self.s.max())
         rel = points - centre - np.outer(s, axis)
         self.radius = float(np.median(np.linalg.norm(rel, axis=1)))
@@ -319,7 +394,38 @@ def fmt_factor(k):
     return f"{k:.3g}" if k < 1e4 else f"{k:.2e}"
 
 
-def draw_side(ax, tube, mv, u, cmap, size_in):
+def hull(xy):
+    """Convex hull of 2-D points, counter-clockwise (monotone chain)."""
+    pts = sorted(set(map(tuple, np.round(xy, 12))))
+    if len(pts) < 3:
+        return np.array(pts)
+
+    def half(seq):
+        out = []
+        for q in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (q[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (q[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(q)
+        return out[:-1]
+    return np.array(half(pts) + half(pts[::-1]))
+
+
+def draw_body(ax, body, ref_xy, def_xy, zorder=2.2):
+    """Undeformed outline light grey, displaced body filled translucent with its edges."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import Polygon
+    ax.add_patch(Polygon(hull(ref_xy), closed=True, fill=False, ec=BODY_REF_EDGE, lw=0.9,
+                         zorder=zorder - 0.1))
+    ax.add_patch(Polygon(hull(def_xy), closed=True, fc=BODY_FACE, ec="none", alpha=BODY_ALPHA,
+                         zorder=zorder))
+    ax.add_collection(LineCollection([def_xy[list(e)] for e in body.edges], colors=BODY_EDGE,
+                                     linewidths=0.7, alpha=0.8, zorder=zorder + 0.05))
+    ax.add_patch(Polygon(hull(def_xy), closed=True, fill=False, ec=BODY_EDGE, lw=1.0,
+                         zorder=zorder + 0.1))
+
+
+def draw_side(ax, tube, mv, u, cmap, size_in, bodies=(), k=0):
     from matplotlib.collections import LineCollection
 
     p = tube.points
@@ -372,15 +478,39 @@ def draw_side(ax, tube, mv, u, cmap, size_in):
     ax.axvline(xs, color="tab:red", lw=0.9, ls=":", zorder=5)
 
     xlo, xhi = min(x_def.min(), 0.0), max(x_def.max(), tube.length)
-    pad = 0.015 * (xhi - xlo)
     zmax = 1.15 * max(np.abs(z_def).max(), np.abs(z_ref).max())
+    width_in, height_in = size_in
+    # Rigid bodies, in the same frame and with the same displacement factor as the tube.
+    frames = []
+    for body in bodies:
+        q = body.points - tube.centre
+        bx, bz = q @ tube.axis - tube.s0, q @ mv.up
+        bu = body.disp[k]
+        bxd, bzd = bx + mv.scale * (bu @ tube.axis), bz + mv.scale * (bu @ mv.up)
+        frames.append((body, np.column_stack([bx, bz]), np.column_stack([bxd, bzd])))
+        xlo, xhi = min(xlo, bx.min(), bxd.min()), max(xhi, bx.max(), bxd.max())
+    pad = 0.015 * (xhi - xlo)
+    if frames:
+        # Bodies may widen the vertical range up to true proportions, no further: a body taller
+        # than that (the hub) is clipped, which the panel says.
+        true_half = 0.5 * (xhi - xlo + 2 * pad) / width_in * height_in
+        fits = [max(np.abs(r[:, 1]).max(), np.abs(d[:, 1]).max()) for _, r, d in frames
+                if np.abs(r[:, 1]).max() <= true_half]
+        zmax = max([zmax, min(1.08 * max(np.abs(r[:, 1]).max() for _, r, _ in frames), true_half)]
+                   + [1.08 * z for z in fits])
+        for body, ref_xy, def_xy in frames:
+            draw_body(ax, body, ref_xy, def_xy)
+            height = np.ptp(ref_xy[:, 1])
+            if max(np.abs(ref_xy[:, 1]).max(), np.abs(def_xy[:, 1]).max()) > zmax:
+                ax.text(ref_xy[:, 0].mean(), 0.96 * zmax, f"{body.name}\n{height:.2f} m tall, clipped",
+                        ha="center", va="top", fontsize=6, color="0.25", zorder=7,
+                        bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
     ax.set_xlim(xlo - pad, xhi + pad)
     ax.set_ylim(-zmax, zmax)
     ax.plot([xs], [zmax], marker="v", ms=5, color="tab:red", clip_on=False, zorder=6)
     ax.tick_params(labelsize=7, length=2.5, pad=1.5)
     ax.set_ylabel("vertical (m)", fontsize=7, labelpad=1)
     # How much taller than true proportion one metre is drawn vertically.
-    width_in, height_in = size_in
     return ((xhi - xlo + 2 * pad) / width_in) / (2 * zmax / height_in)
 
 
@@ -434,7 +564,7 @@ def main(argv):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    points, disp, freq, labels, source = load(args.h5, args.modes)
+    points, disp, freq, labels, source, bodies = load(args.h5, args.modes)
     points, disp = distinct(points, disp)
     coarse = Tube(points)
     counts = {len(r) for r in coarse.rings}
@@ -470,7 +600,7 @@ def main(argv):
         y0 = fig_h - top - (row + 1) * row_h + 0.3
         ax = axes_at(x0 + left, y0, side_w, axes_h)
         mv = views[k]
-        stretch = draw_side(ax, tube, mv, disp[k], cmap, (side_w, axes_h))
+        stretch = draw_side(ax, tube, mv, disp[k], cmap, (side_w, axes_h), bodies, k)
         label = f" · {labels[k]}" if labels[k] else ""
         ax.set_title(f"mode {k + 1} · f = {freq[k]:.3f} Hz{label}", loc="left", fontsize=9.5,
                      fontweight="bold", pad=3)

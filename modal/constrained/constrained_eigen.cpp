@@ -128,6 +128,28 @@ std::vector<Root> one_per_pair(std::vector<Root> all) {
   return kept;
 }
 
+// A zero mode can come back as one root or as a tiny pair ±ε with the same shape. Keeps, in
+// order, the shapes that are not M-linear combinations of those kept before (modified
+// Gram–Schmidt, a shape counts as new when > 30 % of its M-norm is new), compacts them to the
+// front of `shapes` (and their roots in `r`): one entry per distinct zero mode.
+void keep_distinct(Eigen::VectorXcd& r, Eigen::MatrixXcd& shapes, const SparseMatrix& M) {
+  std::vector<Eigen::VectorXcd> basis;
+  Eigen::Index kept = 0;
+  for (Eigen::Index k = 0; k < shapes.cols(); ++k) {
+    Eigen::VectorXcd w = shapes.col(k);
+    const double norm0 = std::sqrt(std::abs((w.adjoint() * (M * w)).value()));
+    for (const auto& b : basis) w -= b * (b.adjoint() * (M * w)).value();
+    const double norm = std::sqrt(std::abs((w.adjoint() * (M * w)).value()));
+    if (norm0 > 0.0 && norm > 0.3 * norm0) {
+      basis.push_back(w / norm);
+      r(kept) = r(k);
+      shapes.col(kept++) = shapes.col(k);
+    }
+  }
+  r.conservativeResize(kept);
+  shapes.conservativeResize(Eigen::NoChange, kept);
+}
+
 void finish(std::vector<Root> roots, const ConstrainedProblem& p, const ConstrainedEigenOptions& opt,
             const Prepared& d, ConstrainedEigenResult& res) {
   roots = one_per_pair(std::move(roots));
@@ -156,6 +178,7 @@ void finish(std::vector<Root> roots, const ConstrainedProblem& p, const Constrai
   };
   store(modes, res.r, res.shapes);
   store(zero, res.zero_r, res.zero_shapes);
+  keep_distinct(res.zero_r, res.zero_shapes, p.M);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -69,7 +69,7 @@ struct ConstrainedEigenOptions {
 struct ConstrainedEigenResult {
   Eigen::VectorXcd r;            ///< [modes] roots β + iω (Im ≥ 0), sorted by |Im r| then |r|
   Eigen::MatrixXcd shapes;       ///< [n, modes] coordinate part v, vᴴ M v = 1, largest entry real > 0
-  Eigen::VectorXcd zero_r;       ///< roots classified as zero (Im ≥ 0), by |r|
+  Eigen::VectorXcd zero_r;       ///< one root per distinct zero (rigid) mode, by |r|
   Eigen::MatrixXcd zero_shapes;  ///< [n, zero roots], normalized as shapes
   double alpha = 0.0;            ///< shift α used (Krylov)
   double scale = 0.0;            ///< constraint scaling s

@@ -297,8 +297,7 @@ TEST(ConstrainedEigen, FreeRotationIsAZeroMode) {
     const auto res = solve(p, s);
     ASSERT_EQ(res.r.size(), 1);
     EXPECT_NEAR(res.r(0).imag(), omega, 1e-10 * omega);
-    ASSERT_GE(res.zero_r.size(), 1);
-    ASSERT_LE(res.zero_r.size(), 2);
+    ASSERT_EQ(res.zero_r.size(), 1);  // one free rotation: one zero mode, however the solver splits the root
     for (Eigen::Index i = 0; i < res.zero_r.size(); ++i) {
       EXPECT_LT(std::abs(res.zero_r(i)), 1e-6 * omega);
       EXPECT_NEAR(std::abs(res.zero_shapes(1, i)), 1 / std::sqrt(2 * m), 1e-6);  // pure rotation: y1 = −y2

@@ -47,6 +47,56 @@ inline std::vector<double> timoshenko_free_free(double EI, double kGA, double rh
   return roots;
 }
 
+/// Timoshenko cantilever (clamped at x = 0) carrying at x = L a rigid body of mass Mt, rotary
+/// inertia Jt about its centroid, the centroid a distance e beyond the tip. Same ODE as above;
+/// y(0) = [0, 0, M0, V0]. With V the force the right-hand part exerts across a section and M its
+/// moment, the body (displacement w_G = w + eψ, rotation ψ) obeys −ω²Mt w_G = −V(L) and
+/// −ω²Jt ψ = −M(L) + e V(L), i.e. V(L) = ω²Mt(w + eψ), M(L) = ω²Jt ψ + e V(L): two homogeneous
+/// equations in (M0, V0) whose determinant vanishes at the natural frequencies (rad/s).
+inline std::vector<double> timoshenko_cantilever_tip_body(double EI, double kGA, double rhoA, double rhoI, double L,
+                                                          double Mt, double Jt, double e, int count) {
+  auto det = [&](double w) {
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    A(0, 1) = 1.0;
+    A(0, 3) = 1.0 / kGA;
+    A(1, 2) = 1.0 / EI;
+    A(2, 3) = -1.0;
+    A(2, 1) = -w * w * rhoI;
+    A(3, 0) = -w * w * rhoA;
+    const Eigen::Matrix4d P = (A * L).exp();
+    // Columns 2, 3 of P map (M0, V0) to y(L) = [w, ψ, M, V].
+    Eigen::Matrix2d D;
+    for (int c = 0; c < 2; ++c) {
+      const double wl = P(0, 2 + c), psi = P(1, 2 + c), m = P(2, 2 + c), v = P(3, 2 + c);
+      const double v_body = w * w * Mt * (wl + e * psi);
+      D(0, c) = v - v_body;
+      D(1, c) = m - (w * w * Jt * psi + e * v_body);
+    }
+    return D.determinant();
+  };
+  std::vector<double> roots;
+  const double step = 0.01;
+  double d0 = det(step);
+  for (double w1 = 2 * step; roots.size() < static_cast<size_t>(count) && w1 < 1e4; w1 += step) {
+    const double d1 = det(w1);
+    if ((d0 < 0) != (d1 < 0)) {
+      double lo = w1 - step, hi = w1, dlo = d0;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi), dm = det(mid);
+        if ((dm < 0) == (dlo < 0)) {
+          lo = mid;
+          dlo = dm;
+        } else {
+          hi = mid;
+        }
+      }
+      roots.push_back(0.5 * (lo + hi));
+    }
+    d0 = d1;
+  }
+  return roots;
+}
+
 /// Thin-ring in-plane flexural mode n of a long cylindrical shell (plane strain, D = Ec³/12(1−ν²)):
 /// ω² = D/(ρcR⁴) · n²(n²−1)²/(n²+1) (Love; Soedel, "Vibrations of Shells and Plates", ring modes).
 inline double ring_mode_omega(double E, double nu, double rho, double c, double R, int n) {

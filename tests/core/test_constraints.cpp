@@ -1,0 +1,142 @@
+// Constraint kernels and their stacking: residuals vanish on the motions a joint allows and not
+// on the others; Jacobians and weighted Hessians against central differences.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+#include "core/body/ncf_body.hpp"
+#include "core/constraints/constraint_set.hpp"
+
+namespace cs = spinflate::constraints;
+namespace bd = spinflate::body;
+
+namespace {
+
+bd::NcfBodyFrame frame() {
+  bd::NcfBodyFrame f;
+  f.ri = Eigen::Vector3d(1.0, 0.5, -0.2);
+  f.rj = f.ri + Eigen::Vector3d(0.3, 0.1, 0.0);
+  f.u = Eigen::Vector3d(-0.1, 1.0, 0.2).normalized();
+  f.v = Eigen::Vector3d(0.0, -0.2, 1.0).normalized();
+  return f;
+}
+
+// The body moved rigidly: x → R(x − p) + p + t.
+bd::NcfVector moved(const bd::NcfBodyFrame& f, const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Eigen::Vector3d& t) {
+  bd::NcfVector e;
+  e << R * (f.ri - p) + p + t, R * (f.rj - p) + p + t, R * f.u, R * f.v;
+  return e;
+}
+
+// Central differences of Φ and of λᵀΦ_q against the analytic Jacobian and weighted Hessian.
+void check_derivatives(const cs::ConstraintSet& set, const Eigen::VectorXd& q, double tol) {
+  cs::SparseMatrix J;
+  set.jacobian(q, J);
+  const Eigen::MatrixXd Jd(J);
+  const double h = 1e-6;
+  Eigen::MatrixXd Jfd(set.n_equations(), q.size());
+  for (int i = 0; i < q.size(); ++i) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp(i) += h;
+    qm(i) -= h;
+    Jfd.col(i) = (set.residual(qp) - set.residual(qm)) / (2 * h);
+  }
+  EXPECT_LT((Jd - Jfd).norm(), tol * (1.0 + Jd.norm()));
+
+  std::mt19937 gen(3);
+  std::normal_distribution<double> nd;
+  Eigen::VectorXd lambda(set.n_equations());
+  for (int i = 0; i < lambda.size(); ++i) lambda(i) = nd(gen);
+  std::vector<Eigen::Triplet<double>> t;
+  set.hessian_weighted(lambda, t);
+  cs::SparseMatrix H(q.size(), q.size());
+  H.setFromTriplets(t.begin(), t.end());
+  Eigen::MatrixXd Hfd(q.size(), q.size());
+  for (int i = 0; i < q.size(); ++i) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp(i) += h;
+    qm(i) -= h;
+    cs::SparseMatrix Jp, Jm;
+    set.jacobian(qp, Jp);
+    set.jacobian(qm, Jm);
+    Hfd.col(i) = (Eigen::MatrixXd(Jp).transpose() * lambda - Eigen::MatrixXd(Jm).transpose() * lambda) / (2 * h);
+  }
+  EXPECT_LT((Eigen::MatrixXd(H) - Hfd).norm(), tol * (1.0 + Hfd.norm()));
+}
+
+}  // namespace
+
+TEST(Constraints, NodeToBodyHoldsUnderRigidMotionAndDerivatives) {
+  const auto f = frame();
+  const Eigen::Vector3d node(1.2, 0.7, 0.1);  // a body point, named by its reference position
+  // q = [node r (3), body (12)].
+  cs::ConstraintSet set(15);
+  set.add(cs::NodeToBody(0, 3, bd::body_point_coefficients(f, node)), "pin");
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 0.5).normalized()).toRotationMatrix();
+  const Eigen::Vector3d p(0.2, 0.0, 0.0), t(0.5, -1.0, 2.0);
+  Eigen::VectorXd q(15);
+  q << R * (node - p) + p + t, moved(f, R, p, t);
+  EXPECT_LT(set.residual(q).norm(), 1e-13);
+  q(0) += 1e-3;  // the node leaves the body point
+  EXPECT_NEAR(set.residual(q).norm(), 1e-3, 1e-12);
+  check_derivatives(set, q, 1e-8);
+}
+
+TEST(Constraints, RevoluteAllowsOnlyRotationAboutItsAxis) {
+  const auto f = frame();
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, -0.1, 1.0).normalized(), point(1.1, 0.4, 0.0);
+  const double ell = 0.5;
+  cs::ConstraintSet set(12);
+  set.add(cs::BodyRevolute(0, bd::body_point_coefficients(f, point), point,
+                           bd::body_point_coefficients(f, point + ell * axis), point + ell * axis, axis),
+          "revolute");
+  set.add(cs::BodyRigidity(0, f), "rigidity");
+  EXPECT_EQ(set.n_equations(), 11);  // 12 coordinates − 11 = one degree of freedom
+  const Eigen::Matrix3d about_axis = Eigen::AngleAxisd(1.3, axis).toRotationMatrix();
+  EXPECT_LT(set.residual(moved(f, about_axis, point, Eigen::Vector3d::Zero())).norm(), 1e-13);
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.1, axis.unitOrthogonal()).toRotationMatrix();
+  EXPECT_GT(set.residual(moved(f, tilt, point, Eigen::Vector3d::Zero())).norm(), 1e-3);
+  EXPECT_GT(set.residual(moved(f, about_axis, point, Eigen::Vector3d(0, 0, 0.01))).norm(), 1e-3);
+  // The Jacobian has full row rank, and its null space is the rotation about the axis.
+  cs::SparseMatrix J;
+  const bd::NcfVector e0 = bd::reference_coordinates(f);
+  set.jacobian(e0, J);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu{Eigen::MatrixXd(J)};
+  EXPECT_EQ(lu.rank(), 11);
+  bd::NcfVector spin;  // d/dθ of the placement rotated about the axis through `point`
+  const Eigen::Matrix3d W = (Eigen::Matrix3d() << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0).finished();
+  spin << W * (f.ri - point), W * (f.rj - point), W * f.u, W * f.v;
+  EXPECT_LT((Eigen::MatrixXd(J) * spin).norm(), 1e-13);
+  check_derivatives(set, moved(f, tilt, point, Eigen::Vector3d(0.01, 0, 0)), 1e-7);
+}
+
+TEST(Constraints, FixedBodyAndNodeToGround) {
+  const auto f = frame();
+  cs::ConstraintSet set(15);
+  const int first = set.add(cs::BodyFixed(3, bd::reference_coordinates(f)), "fixed");
+  const int second = set.add(cs::NodeToGround(0, Eigen::Vector3d(1, 2, 3)), "node");
+  EXPECT_EQ(first, 0);
+  EXPECT_EQ(second, 12);
+  EXPECT_EQ(set.row_owner(13), "node");
+  EXPECT_EQ(set.row_owner(11), "fixed");
+  Eigen::VectorXd q(15);
+  q << 1, 2, 3, bd::reference_coordinates(f);
+  EXPECT_LT(set.residual(q).norm(), 1e-15);
+  check_derivatives(set, q + Eigen::VectorXd::Constant(15, 0.01), 1e-8);
+}
+
+TEST(Constraints, RigidityThroughTheSetMatchesDifferences) {
+  const auto f = frame();
+  cs::ConstraintSet set(12);
+  set.add(cs::BodyRigidity(0, f), "rigidity");
+  bd::NcfVector e = bd::reference_coordinates(f);
+  for (int i = 0; i < 12; ++i) e(i) += 0.05 * std::sin(1.0 + i);  // distorted: Φ ≠ 0
+  EXPECT_GT(set.residual(e).norm(), 1e-3);
+  check_derivatives(set, e, 1e-7);
+}
+
+TEST(Constraints, RejectsCoordinatesOutOfRange) {
+  cs::ConstraintSet set(10);
+  EXPECT_THROW(set.add(cs::NodeToGround(9, Eigen::Vector3d::Zero()), "node"), std::invalid_argument);
+}

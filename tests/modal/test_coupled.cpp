@@ -1,0 +1,213 @@
+// The constrained eigenproblem on rigid bodies and on the rigid–flexible structure, against
+// closed-form references and across the three solvers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "closed_form.hpp"
+#include "core/body/ncf_body.hpp"
+#include "core/constraints/constraint_set.hpp"
+#include "core/scenario/scenario_loader.hpp"
+#include "modal/constrained/constrained_eigen.hpp"
+#include "modal/structure_mode_labels.hpp"
+#include "tools/spinflate/build_model.hpp"
+
+namespace bd = spinflate::body;
+namespace cs = spinflate::constraints;
+namespace md = spinflate::modal;
+
+namespace {
+const double kPi = std::acos(-1.0);
+
+Eigen::SparseMatrix<double> sparse(const Eigen::MatrixXd& A) { return A.sparseView(0.0, 0.0); }
+
+// λ with Φ_qᵀλ = Q (least squares; exact at an equilibrium).
+Eigen::VectorXd multipliers(const Eigen::MatrixXd& Jq, const Eigen::VectorXd& Q) {
+  return Jq.transpose().colPivHouseholderQr().solve(Q);
+}
+
+Eigen::MatrixXd weighted_hessian(const cs::ConstraintSet& set, const Eigen::VectorXd& lambda, int n) {
+  std::vector<Eigen::Triplet<double>> t;
+  set.hessian_weighted(lambda, t);
+  Eigen::SparseMatrix<double> H(n, n);
+  H.setFromTriplets(t.begin(), t.end());
+  return Eigen::MatrixXd(H);
+}
+}  // namespace
+
+// A box hanging from a horizontal revolute axis a distance d above its centroid, under gravity:
+// ω² = m g d / (I_G + m d²). The restoring stiffness comes only from the constraint-Hessian term
+// (the rigidity conditions carry the internal forces), so dropping it must lose the pendulum.
+TEST(ConstrainedModes, CompoundPendulumOnARevoluteJoint) {
+  const double m = 2.0, g = 9.81, d = 0.3;
+  const Eigen::Vector3d edges(0.2, 0.4, 0.1);
+  bd::NcfBodyFrame f;  // r_i at the centroid (origin), axes global
+  f.rj = Eigen::Vector3d(0.1, 0, 0);
+  bd::RigidInertia in{m, Eigen::Vector3d::Zero(),
+                      (m / 12.0 * Eigen::Vector3d(edges.y() * edges.y() + edges.z() * edges.z(),
+                                                 edges.x() * edges.x() + edges.z() * edges.z(),
+                                                 edges.x() * edges.x() + edges.y() * edges.y()))
+                          .asDiagonal()};
+  const Eigen::Vector3d pivot(0, 0, d), axis = Eigen::Vector3d::UnitY();
+  cs::ConstraintSet set(12);
+  set.add(cs::BodyRigidity(0, f), "rigidity");
+  set.add(cs::BodyRevolute(0, bd::body_point_coefficients(f, pivot), pivot,
+                           bd::body_point_coefficients(f, pivot + axis), pivot + axis, axis),
+          "revolute");
+  const bd::NcfVector e0 = bd::reference_coordinates(f);
+  cs::SparseMatrix J;
+  set.jacobian(e0, J);
+  const bd::NcfVector Q = bd::point_force_generalized(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -m * g));
+  const Eigen::VectorXd lambda = multipliers(Eigen::MatrixXd(J), Q);
+  ASSERT_LT((Eigen::MatrixXd(J).transpose() * lambda - Q).norm(), 1e-12);  // an equilibrium
+
+  md::ConstrainedProblem p;
+  p.M = sparse(bd::ncf_mass_matrix(bd::ncf_mass_scalar(f, in)));
+  p.K = sparse(weighted_hessian(set, lambda, 12));
+  p.Phi_q = J;
+  md::ConstrainedEigenOptions opt;
+  opt.modes = 1;
+  opt.solver = md::ConstrainedEigenOptions::Solver::NullSpaceDense;
+  const auto r = md::constrained_eigen(p, opt);
+  const double omega = std::sqrt(m * g * d / (in.inertia_about_centroid(1, 1) + m * d * d));
+  ASSERT_EQ(r.r.size(), 1);
+  EXPECT_NEAR(r.r(0).imag(), omega, 1e-9 * omega);
+  EXPECT_NEAR(r.r(0).real(), 0.0, 1e-9 * omega);
+
+  // The stiffness of the swing itself: t = d/dθ of the placement turned about the axis through
+  // the pivot; tᵀ K_T t = m g d with the Hessian term, and nothing without it.
+  const Eigen::Matrix3d W = (Eigen::Matrix3d() << 0, 0, 1, 0, 0, 0, -1, 0, 0).finished();  // [e_y]×
+  bd::NcfVector t;
+  t << W * (f.ri - pivot), W * (f.rj - pivot), W * f.u, W * f.v;
+  ASSERT_LT((Eigen::MatrixXd(J) * t).norm(), 1e-14);
+  EXPECT_NEAR(t.dot(Eigen::MatrixXd(p.K) * t), m * g * d, 1e-12 * m * g * d);
+}
+
+// THEORY §3.3: the seed's sub-satellite (5 kg, I = diag(6.9, 6.9, 11.8)) pinned at its centre of
+// mass and spinning about its axis 3 at Ω = 2 rad/s, in the rotating frame:
+// M q̈ + 2Ω(m̂⊗E) q̇ + (−Ω²(m̂⊗P) + Σλ∇²Φ) q + Φ_qᵀλ = 0. Nutation Ω(I3 − I1)/I1 = 1.42029 rad/s and
+// the tilt of the axis at Ω; without the Hessian term a spurious divergence appears.
+TEST(ConstrainedModes, SpinningBodyNeedsTheConstraintHessian) {
+  const double Omega = 2.0;
+  bd::NcfBodyFrame f;
+  f.rj = Eigen::Vector3d(0.2, 0, 0);
+  const bd::RigidInertia in{5.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(6.9, 6.9, 11.8).asDiagonal()};
+  const bd::NcfScalarMatrix mhat = bd::ncf_mass_scalar(f, in);
+  cs::ConstraintSet set(12);
+  set.add(cs::BodyRigidity(0, f), "rigidity");
+  set.add(cs::NodeToGround(0, Eigen::Vector3d::Zero()), "pin r_i");  // r_i is the centroid
+  const bd::NcfVector q0 = bd::reference_coordinates(f);
+  Eigen::Matrix3d E, P;
+  E << 0, -1, 0, 1, 0, 0, 0, 0, 0;
+  P = Eigen::Vector3d(1, 1, 0).asDiagonal();
+  Eigen::MatrixXd G(12, 12), Pm(12, 12);
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      G.block<3, 3>(3 * a, 3 * b) = mhat(a, b) * E;
+      Pm.block<3, 3>(3 * a, 3 * b) = mhat(a, b) * P;
+    }
+  cs::SparseMatrix J;
+  set.jacobian(q0, J);
+  const Eigen::VectorXd lambda = multipliers(Eigen::MatrixXd(J), Omega * Omega * Pm * q0);
+  ASSERT_LT((Eigen::MatrixXd(J).transpose() * lambda - Omega * Omega * Pm * q0).norm(), 1e-10);
+  EXPECT_NEAR(lambda(0), 295.0, 0.5);  // THEORY §3.3: λ = [295, 11.8, 0, ...]
+  EXPECT_NEAR(lambda(1), 11.8, 1e-9);
+
+  md::ConstrainedProblem p;
+  p.M = sparse(bd::ncf_mass_matrix(mhat));
+  p.C = sparse(2 * Omega * G);
+  p.K = sparse(-Omega * Omega * Pm + weighted_hessian(set, lambda, 12));
+  p.Phi_q = J;
+  md::ConstrainedEigenOptions opt;
+  opt.modes = 2;
+  opt.solver = md::ConstrainedEigenOptions::Solver::DenseQZ;
+  const auto r = md::constrained_eigen(p, opt);
+  ASSERT_EQ(r.r.size(), 2);
+  const double nutation = Omega * (11.8 - 6.9) / 6.9;
+  EXPECT_NEAR(r.r(0).imag(), nutation, 1e-8);
+  EXPECT_NEAR(r.r(1).imag(), Omega, 1e-8);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(r.r(i).real(), 0.0, 1e-8);
+
+  p.K = sparse(-Omega * Omega * Pm);  // seed Eq. (28) as written
+  opt.modes = 4;
+  const auto seed = md::constrained_eigen(p, opt);
+  bool divergence = false;
+  for (Eigen::Index i = 0; i < seed.r.size(); ++i) divergence = divergence || (seed.r(i).real() > 1.0 && std::abs(seed.r(i).imag()) < 1e-8);
+  EXPECT_TRUE(divergence) << "the literal Eq. (28) should show the spurious real pair ±2";
+}
+
+namespace {
+// Scenario text for a tube between two bodies; `hub_support` and the mesh are parameters.
+std::string structure_yaml(const std::string& hub_support, int axial, int circ) {
+  return "scenario: t\n"
+         "bodies:\n"
+         "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0],\n"
+         "     support: " + hub_support + "}\n"
+         "  - {name: sub, shape: box, mass: 5.0, edges: [0.4, 0.4, 0.4], centroid: [3.503109, 0, 0]}\n"
+         "tube:\n"
+         "  length: 3.0\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0, 0]\n"
+         "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
+         "  mesh: {axial: " + std::to_string(axial) + ", circumferential: " + std::to_string(circ) + "}\n"
+         "  ends: {root: hub, tip: sub}\n"
+         "analyses: [{type: modal}]\n";
+}
+
+md::ConstrainedProblem problem_of(const spinflate::model::SystemModel& sys) {
+  md::ConstrainedProblem p;
+  p.M = sys.mass_matrix();
+  p.K = sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());
+  p.Phi_q = sys.constraint_jacobian(sys.reference_coordinates());
+  return p;
+}
+}  // namespace
+
+// Tube cantilevered from a fixed hub, the cube at its tip, against a Timoshenko cantilever with
+// a rigid tip body (mass 5 kg, J_G = m a²/6, centroid 0.2 m beyond the tip).
+TEST(ConstrainedModes, CantileverWithTipBodyMatchesTimoshenko) {
+  const auto spec = spinflate::scenario::load_scenario_string(structure_yaml("fixed", 30, 8), "t.yaml");
+  const auto sys = spinflate::app::build_system(spec);
+  md::ConstrainedEigenOptions opt;
+  opt.modes = 4;
+  const auto r = md::constrained_eigen(problem_of(sys), opt);
+  EXPECT_EQ(r.zero_r.size(), 0);
+  const double A = 2 * kPi * 0.05 * 1e-3, I = kPi * std::pow(0.05, 3) * 1e-3, E = 2e8, nu = 0.3, rho = 1600;
+  const double k = 2 * (1 + nu) / (4 + 3 * nu), G = E / (2 * (1 + nu));
+  const auto w = spinflate::testing::timoshenko_cantilever_tip_body(E * I, k * G * A, rho * A, rho * I, 3.0, 5.0,
+                                                                    5.0 * 0.16 / 6.0, 0.2, 2);
+  ASSERT_EQ(w.size(), 2u);
+  const Eigen::VectorXd f = r.frequency_hz();
+  std::printf("[cantilever] beam %.4f / %.4f Hz, shell %.4f %.4f / %.4f %.4f Hz\n", w[0] / (2 * kPi), w[1] / (2 * kPi),
+              f(0), f(1), f(2), f(3));
+  // Modes 1–2: the first bending pair (both planes, the hub being fixed).
+  EXPECT_NEAR(f(0) / (w[0] / (2 * kPi)), 1.0, 5e-3);
+  EXPECT_NEAR(f(1) / (w[0] / (2 * kPi)), 1.0, 5e-3);
+  // Mode 3 is the torsion of tube and cube (no beam counterpart); mode 4 the second bending.
+  EXPECT_NEAR(f(3) / (w[1] / (2 * kPi)), 1.0, 5e-3);
+}
+
+// Augmented (Krylov), null-space and dense QZ solvers agree; the modes satisfy Φ_q V = 0.
+TEST(ConstrainedModes, SolversAgreeOnTheStructure) {
+  const auto spec = spinflate::scenario::load_scenario_string(
+      structure_yaml("{type: revolute, axis: [0, 0, 1]}", 4, 4), "t.yaml");
+  const auto sys = spinflate::app::build_system(spec);
+  const auto p = problem_of(sys);
+  md::ConstrainedEigenOptions opt;
+  opt.modes = 8;
+  opt.solver = md::ConstrainedEigenOptions::Solver::Krylov;
+  const auto kr = md::constrained_eigen(p, opt);
+  opt.solver = md::ConstrainedEigenOptions::Solver::NullSpaceDense;
+  const auto ns = md::constrained_eigen(p, opt);
+  opt.solver = md::ConstrainedEigenOptions::Solver::DenseQZ;
+  const auto qz = md::constrained_eigen(p, opt);
+  ASSERT_EQ(kr.r.size(), 8);
+  ASSERT_EQ(ns.r.size(), 8);
+  ASSERT_EQ(qz.r.size(), 8);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_NEAR(kr.r(i).imag(), ns.r(i).imag(), 1e-8 * ns.r(i).imag()) << "mode " << i + 1;
+    EXPECT_NEAR(qz.r(i).imag(), ns.r(i).imag(), 1e-8 * ns.r(i).imag()) << "mode " << i + 1;
+    EXPECT_LT((p.Phi_q * kr.shapes.col(i)).norm(), 1e-8 * kr.shapes.col(i).norm());
+  }
+  EXPECT_EQ(kr.zero_r.size(), 1);  // the free rotation about Z
+  EXPECT_EQ(ns.zero_r.size(), 1);
+}
