@@ -38,6 +38,12 @@ SHELL_MODE_FRACTION = 0.30
 SECTION_DEFORMATION_FRACTION = 0.30
 # ... or, for a ring that mainly translates, the translation drawn as this fraction.
 SECTION_TRANSLATION_FRACTION = 0.50
+# A section ring twists (torsion) when a rigid turn about the axis is more than this share (RMS)
+# of its deformation.
+TWIST_SHARE = 0.7
+# End-on view of the tip body: its largest motion across the axis drawn as this fraction of its
+# half-width.
+END_FRACTION = 0.30
 # A mode is beam-like when less than this share of its motion (RMS) deforms the rings.
 SHELL_RESIDUAL_SHARE = 0.5
 # Rings with fewer distinct points than this (coarse mesh) are refined by trigonometric
@@ -338,6 +344,15 @@ class ModeView:
             fraction = SECTION_TRANSLATION_FRACTION
         self.section_scale = fraction * tube.radius / k_ref if k_ref > 0 else 0.0
         self.trans = trans[self.station]
+        # Share of the station's ring deformation that is a rigid turn about the axis (torsion).
+        ring = tube.rings[self.station]
+        rel = tube.points[ring] - tube.ring_centre[self.station]
+        rel -= np.outer(rel @ axis, axis)
+        self.twist = float((np.cross(rel, resid[ring]) @ axis).sum() / max((rel ** 2).sum(), 1e-300))
+        turned = self.twist * np.cross(axis, rel)
+        size = np.sqrt((resid[ring] ** 2).sum())
+        self.twist_share = float(np.sqrt((turned ** 2).sum()) / size) if size > 0 else 0.0
+        self.twisting = self.section_is_deformation and self.twist_share > TWIST_SHARE
 
         # Vertical direction of the side view, pointing where the mode moves most: for beam-like
         # modes the plane of the ring translations; for shell modes the radius through the
@@ -347,6 +362,10 @@ class ModeView:
             _, _, vt = np.linalg.svd(trans, full_matrices=False)
             main = trans[int(np.argmax(trans_norm))]
             up = vt[0]
+        elif self.twisting or self.inplane_share < 0.1:
+            # Torsion and axial modes have no preferred direction across the axis: the global
+            # axis most nearly perpendicular to the tube axis (Z before Y before X on ties) goes up.
+            up = main = np.eye(3)[min((2, 1, 0), key=lambda j: abs(axis[j]) + 1e-9 * (2 - j))]
         else:
             # The station's largest outward bulge goes on top (a lobe, not a dent), its angle
             # refined between the ring's points by a parabola through the three largest.
@@ -535,6 +554,8 @@ def draw_section(ax, tube, mv, u):
         ax.annotate("", xy=t, xytext=(0, 0), zorder=6,
                     arrowprops=dict(arrowstyle="-|>", color="tab:red", lw=1.0, shrinkA=0, shrinkB=0))
     r = tube.radius
+    if mv.twisting:
+        turn_arrow(ax, 1.3 * r, mv.twist * k)
     lim = 1.62 * r
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
@@ -543,7 +564,8 @@ def draw_section(ax, tube, mv, u):
     ax.set_yticks([])
     for spine in ax.spines.values():
         spine.set_color("0.7")
-    what = "ring deformation" if mv.section_is_deformation else "ring translation"
+    what = "ring twist" if mv.twisting else \
+        "ring deformation" if mv.section_is_deformation else "ring translation"
     ax.set_title(f"section at x = {tube.ring_s[mv.station]:.2f} m\n{what} ×{fmt_factor(k)}",
                  fontsize=7, pad=2.5, color="0.15")
     up = ", ".join(f"{v:+.2f}" for v in mv.up)
@@ -551,6 +573,69 @@ def draw_section(ax, tube, mv, u):
     if mv.inplane_share < 0.1:
         ax.text(0.5, 0.5, f"in-plane motion\n≤ {100 * mv.inplane_share:.2g} % of max |u|",
                 transform=ax.transAxes, ha="center", va="center", fontsize=6, color="tab:red")
+
+
+def turn_arrow(ax, radius, angle):
+    """Curved red arrow at the given radius: the sense of a turn about the viewing axis (which
+    points at the viewer, so a positive angle is counter-clockwise)."""
+    sense = 1.0 if angle >= 0 else -1.0
+    th = np.linspace(np.pi / 2 - sense * 0.55, np.pi / 2 + sense * 0.55, 30)
+    ax.plot(radius * np.cos(th[:-1]), radius * np.sin(th[:-1]), color="tab:red", lw=1.0, zorder=6)
+    ax.annotate("", xy=(radius * np.cos(th[-1]), radius * np.sin(th[-1])),
+                xytext=(radius * np.cos(th[-3]), radius * np.sin(th[-3])), zorder=6,
+                arrowprops=dict(arrowstyle="-|>", color="tab:red", lw=1.0, shrinkA=0, shrinkB=0))
+
+
+def tip_body(tube, bodies):
+    """The body at the far end of the tube (largest axial position), or None."""
+    if not bodies:
+        return None
+    s = [(b.centroid - tube.centre) @ tube.axis - tube.s0 for b in bodies]
+    return bodies[int(np.argmax(s))]
+
+
+def body_turns(tube, body, k):
+    """Whether mode k mainly turns the body about the tube axis (torsion)."""
+    t, w = body.rotation(k)
+    half = np.linalg.norm(body.points - body.centroid, axis=1).max()
+    twist = abs(w @ tube.axis)
+    peak = np.linalg.norm(body.disp[k], axis=1).max()
+    return peak > 0 and twist * half > 0.3 * peak and twist > 0.5 * np.linalg.norm(w) and \
+        twist * half > np.linalg.norm(t - tube.axis * (t @ tube.axis))
+
+
+def draw_end(ax, tube, mv, body, k):
+    """The tip body seen from the far end of the axis (same frame as the sections), with the
+    tube's end ring for scale; its motion across the axis scaled to END_FRACTION of its size."""
+    from matplotlib.patches import Circle
+    axis = tube.axis
+    c = tube.centre + axis * ((body.centroid - tube.centre) @ axis)
+    rel = body.points - c
+    a, b = rel @ mv.side, rel @ mv.up
+    u = body.disp[k]
+    across = u - np.outer(u @ axis, axis)
+    half = max(np.abs(a).max(), np.abs(b).max())
+    peak = np.linalg.norm(across, axis=1).max()
+    kb = END_FRACTION * half / peak if peak > 0 else 0.0
+    da, db = a + kb * (u @ mv.side), b + kb * (u @ mv.up)
+    draw_body(ax, body, np.column_stack([a, b]), np.column_stack([da, db]))
+    for i in range(len(a)):
+        ax.plot([a[i], da[i]], [b[i], db[i]], color="0.45", lw=0.6, zorder=3)
+    ax.plot(da, db, "o", ms=2.0, color=BODY_EDGE, zorder=4)
+    ax.add_patch(Circle((0, 0), tube.radius, fill=False, ec="0.45", lw=0.7, ls=(0, (2, 1.5)),
+                        zorder=3))
+    reach = max(np.hypot(a, b).max(), np.hypot(da, db).max())
+    turn_arrow(ax, 1.1 * reach, body.rotation(k)[1] @ axis)
+    lim = 1.25 * reach
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for spine in ax.spines.values():
+        spine.set_color("0.7")
+    ax.set_title(f"{body.name} end-on, turning\nmotion across axis ×{fmt_factor(kb)}",
+                 fontsize=7, pad=2.5, color="0.15")
 
 
 def main(argv):
@@ -576,6 +661,11 @@ def main(argv):
     tube = Tube(points)
     views = [ModeView(tube, u, args.scale) for u in disp]
     with_section = args.section != "off"
+    tip = tip_body(tube, bodies)
+    # End-on view of the tip body, for the modes that turn it about the tube axis (torsion).
+    turning = [tip is not None and len(tip.points) >= 3 and body_turns(tube, tip, k)
+               for k in range(len(views))]
+    with_end = any(turning)
 
     # Layout in inches: one block (side view + section) per mode, 1 or 2 blocks per row.
     n = len(freq)
@@ -584,7 +674,10 @@ def main(argv):
     side_w = 8.0 if cols == 1 else 6.6
     sec_w = 1.45 if with_section else 0.0
     left, gap, right = 0.62, 0.32 if with_section else 0.0, 0.22
-    block_w = left + side_w + gap + sec_w + right
+    end_w, end_gap = (1.45, 0.22) if with_end else (0.0, 0.0)
+    if with_end and cols == 2:
+        side_w -= 0.8
+    block_w = left + side_w + gap + sec_w + end_gap + end_w + right
     row_h, axes_h = 1.95, 1.45
     top, bottom = 1.2, 0.95
     fig_w, fig_h = cols * block_w + 0.1, top + rows * row_h + bottom
@@ -594,6 +687,7 @@ def main(argv):
     def axes_at(x_in, y_in, w_in, h_in):
         return fig.add_axes([x_in / fig_w, y_in / fig_h, w_in / fig_w, h_in / fig_h])
 
+    titles = []
     for k in range(n):
         row, col = divmod(k, cols)
         x0 = 0.05 + col * block_w
@@ -602,19 +696,32 @@ def main(argv):
         mv = views[k]
         stretch = draw_side(ax, tube, mv, disp[k], cmap, (side_w, axes_h), bodies, k)
         label = f" · {labels[k]}" if labels[k] else ""
-        ax.set_title(f"mode {k + 1} · f = {freq[k]:.3f} Hz{label}", loc="left", fontsize=9.5,
-                     fontweight="bold", pad=3)
-        ax.set_title(f"displacement ×{fmt_factor(mv.scale)} · vertical scale {stretch:.2f}× "
-                     f"horizontal", loc="right", fontsize=7, color="0.3", pad=3)
+        head = ax.set_title(f"mode {k + 1} · f = {freq[k]:.3f} Hz{label}", loc="left",
+                            fontsize=9.5, fontweight="bold", pad=3)
+        note = ax.set_title(f"displacement ×{fmt_factor(mv.scale)} · vertical scale "
+                            f"{stretch:.2f}× horizontal", loc="right", fontsize=7, color="0.3",
+                            pad=3)
+        titles.append((head, note, f"displ. ×{fmt_factor(mv.scale)} · vert. {stretch:.2f}×"))
         if row == rows - 1 or k + cols >= n:
             ax.set_xlabel("position along the tube axis (m)", fontsize=7.5, labelpad=1.5)
         if with_section:
             sec = axes_at(x0 + left + side_w + gap, y0 + (axes_h - sec_w) / 2 - 0.05, sec_w, sec_w)
             draw_section(sec, tube, mv, disp[k])
+        if turning[k]:
+            end = axes_at(x0 + left + side_w + gap + sec_w + end_gap,
+                          y0 + (axes_h - end_w) / 2 - 0.05, end_w, end_w)
+            draw_end(end, tube, mv, tip, k)
 
+    # Long labels (structures) in narrow panels: the scale note moves out of the title's way.
+    renderer = fig.canvas.get_renderer()
+    for head, note, short in titles:
+        if head.get_window_extent(renderer).x1 + 8 > note.get_window_extent(renderer).x0:
+            note.set_text(short)
+
+    names = f" · bodies: {', '.join(b.name for b in bodies)}" if bodies else ""
     fig.text(0.5, 1 - 0.18 / fig_h,
              f"{os.path.basename(args.h5)} · first {n} elastic mode{'s' if n > 1 else ''} · "
-             f"tube L = {tube.length:.3g} m, R = {tube.radius:.3g} m",
+             f"tube L = {tube.length:.3g} m, R = {tube.radius:.3g} m{names}",
              ha="center", va="top", fontsize=11)
     caption = (f"Drawn from the {source}. Side views (near half of the surface): tube axis "
                "horizontal, vertical = the direction in which the mode moves most; displacements "
@@ -625,6 +732,14 @@ def main(argv):
                "vertical in global coordinates.")
     if not with_section:
         caption = caption[:caption.index(" Sections")]
+    if bodies:
+        caption += (" Rigid bodies: displaced with the side view's factor (linearly, as the tube), "
+                    "filled orange; undeformed outline grey; a body taller than the panel drawn "
+                    "to true proportions is clipped.")
+    if with_end:
+        caption += (f" End-on: the tip body ({tip.name}) seen like the sections, for modes that "
+                    "turn it about the tube axis (red arc: sense of the turn), with the tube's "
+                    "radius dashed.")
     fig.text(0.5, 1 - 0.45 / fig_h, textwrap.fill(caption, width=int(17 * fig_w)),
              ha="center", va="top", fontsize=7.5, color="0.25", linespacing=1.4)
     handles = [Patch(facecolor="0.88", edgecolor="0.62", label="undeformed tube"),
@@ -635,6 +750,10 @@ def main(argv):
         handles += [Line2D([], [], color="0.55", lw=0.9, ls=(0, (3, 2)), label="reference ring"),
                     Line2D([], [], color="tab:blue", lw=1.6, marker="o", ms=2.2,
                            label="deformed ring")]
+    if bodies:
+        handles += [Patch(facecolor="none", edgecolor=BODY_REF_EDGE, label="undeformed body"),
+                    Patch(facecolor=matplotlib.colors.to_rgba(BODY_FACE, BODY_ALPHA),
+                          edgecolor=BODY_EDGE, label="displaced body")]
     fig.legend(handles=handles, loc="lower left", bbox_to_anchor=(0.05 / fig_w, 0.12 / fig_h),
                ncol=len(handles), fontsize=7, frameon=False, handlelength=2.2, columnspacing=1.4)
     cax = axes_at(fig_w - 0.3 - min(3.2, 0.3 * fig_w), 0.42, min(3.2, 0.3 * fig_w), 0.1)

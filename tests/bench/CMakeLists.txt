@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(bench_spinflate bench_shell.cpp)
-target_link_libraries(bench_spinflate PRIVATE spinflate_modal benchmark::benchmark spinflate_warnings)
+add_executable(bench_spinflate bench_shell.cpp bench_constrained.cpp)
+target_link_libraries(bench_spinflate PRIVATE spinflate_modal spinflate_app benchmark::benchmark spinflate_warnings)

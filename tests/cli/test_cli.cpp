@@ -86,6 +86,24 @@ TEST(Cli, PrintScenarioShowsOverrides) {
   EXPECT_NE(r.out.find("axial: 7"), std::string::npos) << r.out;
 }
 
+TEST(Cli, CoupledTubeRunsEndToEnd) {
+  const fs::path dir = temp_dir("coupled");
+  const auto r = run("run '" + kSource + "/scenarios/coupled_tube.yaml' -o c.h5 --set tube.mesh.axial=20", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "c.h5"));
+  EXPECT_TRUE(fs::exists(dir / "c.xmf"));
+  EXPECT_NE(r.out.find("2 rigid bodies"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rigid-body modes: 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("torsion_breathing"), std::string::npos) << r.out;
+}
+
+TEST(Cli, UnknownBodyInTubeEndsIsAnInputError) {
+  const fs::path dir = temp_dir("badbody");
+  const auto r = run("run '" + kSource + "/scenarios/coupled_tube.yaml' --set tube.ends.tip=moon", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("tube.ends.tip: no body of that name; got 'moon'"), std::string::npos) << r.err;
+}
+
 // The library path: what the run returns is what the table says (the shipped 60x6 scenario).
 TEST(RunScenario, ShippedFreeTubeScenario) {
   const fs::path dir = temp_dir("lib");
