@@ -4,6 +4,7 @@
 Sample runs:
     /usr/bin/python3 tools/plot_modes.py free_tube.h5
     /usr/bin/python3 tools/plot_modes.py free_tube.h5 -o modes.png --modes 10 --scale 0.2
+    /usr/bin/python3 tools/plot_modes.py coupled_tube.h5 -o coupled_tube_modes.png --modes 10
 
 One row per mode (two modes per row from 7 modes on), each with
   * a side view: the tube projected on the plane spanned by its axis (horizontal) and the
@@ -17,7 +18,18 @@ One row per mode (two modes per row from 7 modes on), each with
     the same vertical direction as the side view: reference ring dashed, deformed ring solid,
     thin lines from material points to their displaced positions. Rings of beam-like modes
     (bending) hardly deform; there the station of the largest translation is shown, with an
-    arrow for the translation of the ring centre.
+    arrow for the translation of the ring centre. Where the ring mainly turns about the axis
+    (torsion) the title says "ring twist" and a red arc gives the sense of the turn.
+
+Rigid-flexible structures (the /mesh attributes tube_vis_points and bodies): only the first
+tube_vis_points viewing points are the tube and go into everything above; the rigid bodies'
+surfaces (the later points and cells) are drawn in every side view, undeformed as a light grey
+outline, displaced with the side view's factor (linearly, like the tube) filled translucent
+orange. Bodies may widen the vertical range up to true proportions, no further; a taller body
+(the hub) is clipped, which the panel notes. Torsion and axial modes, which have no preferred
+direction across the axis, put the global axis most nearly perpendicular to the tube axis
+(Z first) up. For modes that turn the tip body about the tube axis, an extra panel shows that
+body end-on (seen like the sections) turning, with the tube's radius dashed for scale.
 
 The file layout is described in docs/output_format.md. Needs h5py, numpy and matplotlib.
 """
@@ -358,14 +370,14 @@ class ModeView:
         # modes the plane of the ring translations; for shell modes the radius through the
         # station's largest outward bulge (an n = 2 lobe), because their in-plane motion has no
         # preferred direction on average.
-        if not self.shell and trans_norm.max() > 0:
-            _, _, vt = np.linalg.svd(trans, full_matrices=False)
-            main = trans[int(np.argmax(trans_norm))]
-            up = vt[0]
-        elif self.twisting or self.inplane_share < 0.1:
+        if self.twisting or self.inplane_share < 0.1:
             # Torsion and axial modes have no preferred direction across the axis: the global
             # axis most nearly perpendicular to the tube axis (Z before Y before X on ties) goes up.
             up = main = np.eye(3)[min((2, 1, 0), key=lambda j: abs(axis[j]) + 1e-9 * (2 - j))]
+        elif not self.shell and trans_norm.max() > 0:
+            _, _, vt = np.linalg.svd(trans, full_matrices=False)
+            main = trans[int(np.argmax(trans_norm))]
+            up = vt[0]
         else:
             # The station's largest outward bulge goes on top (a lobe, not a dent), its angle
             # refined between the ring's points by a parabola through the three largest.
@@ -638,6 +650,27 @@ def draw_end(ax, tube, mv, body, k):
                  fontsize=7, pad=2.5, color="0.15")
 
 
+def caption_text(source, with_section, bodies, tip, with_end):
+    caption = (f"Drawn from the {source}. Side views (near half of the surface): tube axis "
+               "horizontal, vertical = the direction in which the mode moves most; displacements "
+               "and the vertical axis exaggerated as stated. Sections, seen from the far end with "
+               "the same vertical: at the station of the largest ring deformation (red marker) "
+               "or, where rings only translate (bending), of the largest translation (red arrow); "
+               "grey lines join material points to their displaced positions; 'up' is the "
+               "vertical in global coordinates.")
+    if not with_section:
+        caption = caption[:caption.index(" Sections")]
+    if bodies:
+        caption += (" Rigid bodies: displaced with the side view's factor (linearly, as the tube), "
+                    "filled orange; undeformed outline grey; a body taller than the panel drawn "
+                    "to true proportions is clipped.")
+    if with_end:
+        caption += (f" End-on: the tip body ({tip.name}) seen like the sections, for modes that "
+                    "turn it about the tube axis (red arc: sense of the turn), with the tube's "
+                    "radius dashed.")
+    return caption
+
+
 def main(argv):
     args = parse_args(argv)
     try:
@@ -680,7 +713,12 @@ def main(argv):
     block_w = left + side_w + gap + sec_w + end_gap + end_w + right
     row_h, axes_h = 1.95, 1.45
     top, bottom = 1.2, 0.95
-    fig_w, fig_h = cols * block_w + 0.1, top + rows * row_h + bottom
+    fig_w = cols * block_w + 0.1
+    caption_lines = textwrap.wrap(caption_text(source, with_section, bodies, tip, with_end),
+                                  width=int(17 * fig_w))
+    if bodies:                                          # room for the longer caption
+        top += 0.15 * max(0, len(caption_lines) - 3)
+    fig_h = top + rows * row_h + bottom
     fig = plt.figure(figsize=(fig_w, fig_h))
     cmap = colormap()
 
@@ -723,24 +761,7 @@ def main(argv):
              f"{os.path.basename(args.h5)} · first {n} elastic mode{'s' if n > 1 else ''} · "
              f"tube L = {tube.length:.3g} m, R = {tube.radius:.3g} m{names}",
              ha="center", va="top", fontsize=11)
-    caption = (f"Drawn from the {source}. Side views (near half of the surface): tube axis "
-               "horizontal, vertical = the direction in which the mode moves most; displacements "
-               "and the vertical axis exaggerated as stated. Sections, seen from the far end with "
-               "the same vertical: at the station of the largest ring deformation (red marker) "
-               "or, where rings only translate (bending), of the largest translation (red arrow); "
-               "grey lines join material points to their displaced positions; 'up' is the "
-               "vertical in global coordinates.")
-    if not with_section:
-        caption = caption[:caption.index(" Sections")]
-    if bodies:
-        caption += (" Rigid bodies: displaced with the side view's factor (linearly, as the tube), "
-                    "filled orange; undeformed outline grey; a body taller than the panel drawn "
-                    "to true proportions is clipped.")
-    if with_end:
-        caption += (f" End-on: the tip body ({tip.name}) seen like the sections, for modes that "
-                    "turn it about the tube axis (red arc: sense of the turn), with the tube's "
-                    "radius dashed.")
-    fig.text(0.5, 1 - 0.45 / fig_h, textwrap.fill(caption, width=int(17 * fig_w)),
+    fig.text(0.5, 1 - 0.45 / fig_h, "\n".join(caption_lines),
              ha="center", va="top", fontsize=7.5, color="0.25", linespacing=1.4)
     handles = [Patch(facecolor="0.88", edgecolor="0.62", label="undeformed tube"),
                Line2D([], [], color=cmap(0.55), lw=1.2, label="deformed generator lines"),
@@ -755,7 +776,7 @@ def main(argv):
                     Patch(facecolor=matplotlib.colors.to_rgba(BODY_FACE, BODY_ALPHA),
                           edgecolor=BODY_EDGE, label="displaced body")]
     fig.legend(handles=handles, loc="lower left", bbox_to_anchor=(0.05 / fig_w, 0.12 / fig_h),
-               ncol=len(handles), fontsize=7, frameon=False, handlelength=2.2, columnspacing=1.4)
+               ncol=len(handles) if cols == 2 or not bodies else -(-len(handles) // 2), fontsize=7, frameon=False, handlelength=2.2, columnspacing=1.4)
     cax = axes_at(fig_w - 0.3 - min(3.2, 0.3 * fig_w), 0.42, min(3.2, 0.3 * fig_w), 0.1)
     bar = fig.colorbar(matplotlib.cm.ScalarMappable(norm=matplotlib.colors.Normalize(0, 1),
                                                     cmap=cmap), cax=cax, orientation="horizontal")
