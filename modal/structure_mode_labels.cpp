@@ -1,4 +1,5 @@
 #include "modal/structure_mode_labels.hpp"
+#include "core/util/skew.hpp"
 
 #include <Eigen/Dense>
 #include <array>
@@ -10,12 +11,6 @@ namespace {
 enum Category { kInPlane, kOutOfPlane, kTorsion, kAxial, kShell, kCount };
 const std::array<const char*, kCount> kNames{"in_plane_bending", "out_of_plane_bending", "torsion_breathing", "axial",
                                              "shell"};
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 }  // namespace
 
 StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eigen::VectorXd& phi,

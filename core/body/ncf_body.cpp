@@ -1,4 +1,5 @@
 #include "core/body/ncf_body.hpp"
+#include "core/util/skew.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -10,12 +11,6 @@
 namespace spinflate::body {
 
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d m;
-  m << 0.0, -w(2), w(1), w(2), 0.0, -w(0), -w(1), w(0), 0.0;
-  return m;
-}
 
 // The 3-vector k (0: r_i, 1: r_j, 2: u, 3: v) of e.
 Eigen::Vector3d part(const NcfVector& e, int k) { return e.segment<3>(3 * k); }

@@ -1,4 +1,5 @@
 #include "core/shell/ancf_reduced_shell.hpp"
+#include "core/util/skew.hpp"
 
 #include <array>
 #include <cmath>
@@ -11,12 +12,6 @@
 namespace spinflate::shell {
 
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v(2), v(1), v(2), 0.0, -v(0), -v(1), v(0), 0.0;
-  return m;
-}
 
 // Pairs (i, l) of Cartesian components with i <= l; the (l, i) block is the transpose.
 constexpr std::array<std::array<int, 2>, 6> kComponentPairs{{{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}}};

@@ -1,3 +1,4 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_spinflate bench_shell.cpp bench_constrained.cpp)
 target_link_libraries(bench_spinflate PRIVATE spinflate_modal spinflate_app benchmark::benchmark spinflate_warnings)
+target_include_directories(bench_spinflate PRIVATE ${PROJECT_SOURCE_DIR}/tests)

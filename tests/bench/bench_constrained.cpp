@@ -4,25 +4,12 @@
 
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
+#include "support/structure_scenario.hpp"
 #include "tools/spinflate/build_model.hpp"
 
 namespace {
-std::string structure(int axial, int circ) {
-  return "scenario: bench\n"
-         "bodies:\n"
-         "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0],\n"
-         "     support: {type: revolute, axis: [0, 0, 1]}}\n"
-         "  - {name: sub, shape: box, mass: 5.0, edges: [0.4, 0.4, 0.4], centroid: [3.503109, 0, 0]}\n"
-         "tube:\n"
-         "  length: 3.0\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0, 0]\n"
-         "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
-         "  mesh: {axial: " + std::to_string(axial) + ", circumferential: " + std::to_string(circ) + "}\n"
-         "  ends: {root: hub, tip: sub}\n"
-         "analyses: [{type: modal}]\n";
-}
-
 void run(benchmark::State& state, int axial, int circ, int modes, double alpha_factor) {
-  const auto spec = spinflate::scenario::load_scenario_string(structure(axial, circ), "bench.yaml");
+  const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("{type: revolute, axis: [0, 0, 1]}", axial, circ), "bench.yaml");
   int n = 0, applications = 0;
   for (auto _ : state) {
     const auto sys = spinflate::app::build_system(spec);  // includes reference data and assembly

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "closed_form.hpp"
+#include "support/structure_scenario.hpp"
 #include "core/body/ncf_body.hpp"
 #include "core/constraints/constraint_set.hpp"
 #include "core/scenario/scenario_loader.hpp"
@@ -138,21 +139,6 @@ TEST(ConstrainedModes, SpinningBodyNeedsTheConstraintHessian) {
 }
 
 namespace {
-// Scenario text for a tube between two bodies; `hub_support` and the mesh are parameters.
-std::string structure_yaml(const std::string& hub_support, int axial, int circ) {
-  return "scenario: t\n"
-         "bodies:\n"
-         "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0],\n"
-         "     support: " + hub_support + "}\n"
-         "  - {name: sub, shape: box, mass: 5.0, edges: [0.4, 0.4, 0.4], centroid: [3.503109, 0, 0]}\n"
-         "tube:\n"
-         "  length: 3.0\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0, 0]\n"
-         "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
-         "  mesh: {axial: " + std::to_string(axial) + ", circumferential: " + std::to_string(circ) + "}\n"
-         "  ends: {root: hub, tip: sub}\n"
-         "analyses: [{type: modal}]\n";
-}
-
 md::ConstrainedProblem problem_of(const spinflate::model::SystemModel& sys) {
   md::ConstrainedProblem p;
   p.M = sys.mass_matrix();
@@ -165,7 +151,7 @@ md::ConstrainedProblem problem_of(const spinflate::model::SystemModel& sys) {
 // Tube cantilevered from a fixed hub, the cube at its tip, against a Timoshenko cantilever with
 // a rigid tip body (mass 5 kg, J_G = m a²/6, centroid 0.2 m beyond the tip).
 TEST(ConstrainedModes, CantileverWithTipBodyMatchesTimoshenko) {
-  const auto spec = spinflate::scenario::load_scenario_string(structure_yaml("fixed", 30, 8), "t.yaml");
+  const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("fixed", 30, 8), "t.yaml");
   const auto sys = spinflate::app::build_system(spec);
   md::ConstrainedEigenOptions opt;
   opt.modes = 4;
@@ -189,7 +175,7 @@ TEST(ConstrainedModes, CantileverWithTipBodyMatchesTimoshenko) {
 // Augmented (Krylov), null-space and dense QZ solvers agree; the modes satisfy Φ_q V = 0.
 TEST(ConstrainedModes, SolversAgreeOnTheStructure) {
   const auto spec = spinflate::scenario::load_scenario_string(
-      structure_yaml("{type: revolute, axis: [0, 0, 1]}", 4, 4), "t.yaml");
+      spinflate::testing::structure_yaml("{type: revolute, axis: [0, 0, 1]}", 4, 4), "t.yaml");
   const auto sys = spinflate::app::build_system(spec);
   const auto p = problem_of(sys);
   md::ConstrainedEigenOptions opt;
