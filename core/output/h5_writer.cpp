@@ -84,6 +84,7 @@ void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& mo
     h5::write_attribute(d, "units", std::string("1"));
     d.close();
   }
+  if (modal.label_fraction.size() > 0) write_vector(g, "label_fraction", modal.label_fraction, "1");
   write_matrix(g, "shape", modal.shape, "m (mass-normalized)");
 
   // The position part r of every node's [r, r_x, r_y]: what a viewer of the coarse mesh moves.

@@ -30,6 +30,7 @@ struct ModalData {
   Eigen::VectorXd frequency_hz;      ///< [modes] elastic natural frequencies (Hz)
   Eigen::MatrixX2d eigenvalue;       ///< [modes, 2] (re, im) of r = beta +- i omega (1/s)
   std::vector<std::string> label;    ///< [modes] e.g. "bending", "ovalization", may be empty strings
+  Eigen::VectorXd label_fraction;    ///< [modes] share of the kinetic-energy estimate behind each label; may be empty
   Eigen::MatrixXd shape;             ///< [modes, coordinates] mass-normalized mode shapes
   Eigen::MatrixXd vis_displacement;  ///< [modes, vis points * 3] displacement of vis_points (m per unit modal amplitude); may be empty
   Eigen::VectorXd rigid_frequency_hz;  ///< [rigid modes] numerically found |f| of the rigid-body modes (Hz)

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <hdf5.h>
+
 #include "core/scenario/scenario_loader.hpp"
 #include "tools/spinflate/run_scenario.hpp"
 
@@ -95,6 +97,18 @@ TEST(Cli, CoupledTubeRunsEndToEnd) {
   EXPECT_NE(r.out.find("2 rigid bodies"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rigid-body modes: 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("torsion_breathing"), std::string::npos) << r.out;
+  // Labels and their energy shares are stored; the shapes carry the 24 body coordinates.
+  const hid_t f = H5Fopen((dir / "c.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_GT(H5Lexists(f, "/modal/label_fraction", H5P_DEFAULT), 0);
+  const hid_t d = H5Dopen2(f, "/modal/shape", H5P_DEFAULT);
+  const hid_t sp = H5Dget_space(d);
+  hsize_t dims[2];
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  EXPECT_EQ(dims[1], 21u * 6u * 9u + 24u);
+  H5Sclose(sp);
+  H5Dclose(d);
+  H5Fclose(f);
 }
 
 TEST(Cli, UnknownBodyInTubeEndsIsAnInputError) {

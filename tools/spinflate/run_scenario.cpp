@@ -187,6 +187,8 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
     run_free_modal(ms, model, k, summary, log);
     mesh = mesh_data(model, k);
   }
+  summary.modal.label_fraction =
+      Eigen::Map<const Eigen::VectorXd>(summary.label_fraction.data(), static_cast<Eigen::Index>(summary.label_fraction.size()));
   print_table(summary.modal, summary.label_fraction, out);
   write_outputs(spec, options, mesh, summary);
   out << "wrote " << summary.h5_path;
