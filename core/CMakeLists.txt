@@ -9,6 +9,7 @@ add_library(spinflate_core
   assembly/block_pattern.cpp
   model/shell_model.cpp
   model/system_model.cpp
+  model/rotating_frame.cpp
   constraints/constraint_kernels.cpp
   constraints/constraint_set.cpp
 )

@@ -9,6 +9,7 @@
 #include "support/structure_scenario.hpp"
 #include "core/body/ncf_body.hpp"
 #include "core/constraints/constraint_set.hpp"
+#include "core/model/rotating_frame.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
 #include "modal/structure_mode_labels.hpp"
@@ -99,15 +100,8 @@ TEST(ConstrainedModes, SpinningBodyNeedsTheConstraintHessian) {
   set.add(cs::BodyRigidity(0, f), "rigidity");
   set.add(cs::NodeToGround(0, Eigen::Vector3d::Zero()), "pin r_i");  // r_i is the centroid
   const bd::NcfVector q0 = bd::reference_coordinates(f);
-  Eigen::Matrix3d E, P;
-  E << 0, -1, 0, 1, 0, 0, 0, 0, 0;
-  P = Eigen::Vector3d(1, 1, 0).asDiagonal();
-  Eigen::MatrixXd G(12, 12), Pm(12, 12);
-  for (int a = 0; a < 4; ++a)
-    for (int b = 0; b < 4; ++b) {
-      G.block<3, 3>(3 * a, 3 * b) = mhat(a, b) * E;
-      Pm.block<3, 3>(3 * a, 3 * b) = mhat(a, b) * P;
-    }
+  const auto rf = spinflate::model::rotating_frame_matrices(sparse(bd::ncf_mass_matrix(mhat)));
+  const Eigen::MatrixXd G(rf.G), Pm(rf.Pc);
   cs::SparseMatrix J;
   set.jacobian(q0, J);
   const Eigen::VectorXd lambda = multipliers(Eigen::MatrixXd(J), Omega * Omega * Pm * q0);
