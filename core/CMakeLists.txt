@@ -5,6 +5,7 @@ add_subdirectory(body)
 add_library(spinflate_core
   shell/quadrature.cpp
   shell/ancf_reduced_shell.cpp
+  shell/pressure_load.cpp
   mesh/tube_mesh.cpp
   assembly/block_pattern.cpp
   model/shell_model.cpp
