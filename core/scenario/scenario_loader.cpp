@@ -98,8 +98,12 @@ ElementSpec read_element(MapReader& map) {
 }
 
 ModalAnalysisSpec read_modal(MapReader& map) {
-  map.expect_keys({"type", "modes", "solver", "shift"});
+  map.expect_keys({"type", "modes", "solver", "shift", "spin"});
   ModalAnalysisSpec m;
+  if (const auto spin = map.optional("spin")) {
+    m.spin = spin->as_double();
+    if (!(m.spin >= 0.0)) spin->fail("must not be negative", "a spin speed >= 0 (rad/s) about Z");
+  }
   m.modes = read_int_at_least(map, "modes", 1, m.modes);
   if (const auto solver = map.optional("solver")) {
     const std::string s = solver->as_string();

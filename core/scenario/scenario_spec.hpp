@@ -82,6 +82,9 @@ struct ModalAnalysisSpec {
   /// the constraint null space (constrained models only).
   enum class Solver { Krylov, Dense, NullSpace };
   int modes = 10;                 ///< number of elastic modes wanted, >= 1
+  /// Spin Ω (rad/s) of the frame turning about Z: the modes are those of the relative
+  /// equilibrium at Ω, with gyroscopic and centrifugal terms (THEORY §3). 0: no spin.
+  double spin = 0.0;
   Solver solver = Solver::Krylov;
   /// Real frequency shift α (1/s) of seed Eq. (30): the solver factors P(α) = α²M̄ + αC̄ + K̄ and
   /// returns the eigenvalues nearest α first (for free vibration, K + α²M). nullopt = auto.

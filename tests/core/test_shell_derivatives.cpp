@@ -121,6 +121,6 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{"flat_thin_q3", false, 1e-3, 3}, Case{"flat_thick_q4", false, 2e-2, 4},
                       Case{"curved_thin_q4", true, 1e-3, 4}, Case{"curved_thick_q5", true, 1e-2, 5},
                       Case{"curved_thin_q3", true, 1e-3, 3}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
 }  // namespace

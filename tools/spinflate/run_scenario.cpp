@@ -6,7 +6,9 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "core/model/rotating_frame.hpp"
 #include "core/output/h5_writer.hpp"
+#include "integrators/static_equilibrium.hpp"
 #include "core/output/xdmf_writer.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
 #include "modal/free_vibration.hpp"
@@ -62,6 +64,8 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellMod
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;
   if (ms.shift) opt.shift = -(*ms.shift) * (*ms.shift);  // K + α²M = K − σM with σ = −α²
+  if (ms.spin > 0.0)
+    throw std::invalid_argument("spin needs a supported structure: a lone free tube has no relative equilibrium (add bodies and a support)");
   if (ms.solver == scenario::ModalAnalysisSpec::Solver::NullSpace)
     throw std::invalid_argument("solver null_space needs constraints; this scenario has none (use krylov or dense)");
   opt.solver = ms.solver == scenario::ModalAnalysisSpec::Solver::Dense ? modal::FreeVibrationOptions::Solver::Dense
@@ -102,8 +106,24 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
   const auto t0 = Clock::now();
   modal::ConstrainedProblem p;
   p.M = sys.mass_matrix();
-  p.K = sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());  // λ = 0: no load
-  p.Phi_q = sys.constraint_jacobian(sys.reference_coordinates());
+  if (ms.spin > 0.0) {
+    // Relative equilibrium at Ω, then the linearization about it (THEORY §3.3):
+    // M δq̈ + 2ΩG δq̇ + (K_T − Ω²Pc + Σλ∇²Φ) δq + Φ_qᵀδλ = 0.
+    integrators::StaticOptions so;
+    so.spin = ms.spin;
+    const auto eq = integrators::static_equilibrium(sys, so);
+    if (!eq.converged) throw std::runtime_error("static equilibrium at spin " + std::to_string(ms.spin) + " rad/s: " + eq.message);
+    log << "spinflate: equilibrium at " << ms.spin << " rad/s in " << eq.steps << " steps, " << eq.newton_iterations
+        << " Newton iterations (relative residual " << std::scientific << std::setprecision(1) << eq.residual << ")\n"
+        << std::defaultfloat;
+    const auto rf = model::rotating_frame_matrices(p.M);
+    p.C = 2.0 * ms.spin * rf.G;
+    p.K = sys.tangent_stiffness(eq.q, eq.lambda) - ms.spin * ms.spin * rf.Pc;
+    p.Phi_q = sys.constraint_jacobian(eq.q);
+  } else {
+    p.K = sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());  // λ = 0: no load
+    p.Phi_q = sys.constraint_jacobian(sys.reference_coordinates());
+  }
   log << "spinflate: assembled M, K and Phi_q (" << sys.n_coordinates() << " coordinates, "
       << sys.constraints().n_equations() << " constraints) in " << std::fixed << std::setprecision(3)
       << seconds_since(t0) << " s\n";
