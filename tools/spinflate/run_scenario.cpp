@@ -36,6 +36,13 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// One progress line per eigensolve; the shift and the solve count only mean something for Krylov.
+void log_solve(std::ostream& log, const std::string& what, double seconds, bool krylov, double alpha, int solves) {
+  log << "spinflate: " << what << " in " << std::fixed << std::setprecision(3) << seconds << " s";
+  if (krylov) log << " (shift alpha " << std::scientific << std::setprecision(3) << alpha << " 1/s, " << solves << " solves)";
+  log << "\n" << std::defaultfloat;
+}
+
 void print_table(const output::ModalData& d, const std::vector<double>& fraction, std::ostream& out) {
   out << "rigid-body modes: " << d.rigid_frequency_hz.size();
   if (d.rigid_frequency_hz.size() > 0)
@@ -72,10 +79,8 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellMod
                                                                         : modal::FreeVibrationOptions::Solver::Krylov;
   const auto t1 = Clock::now();
   const auto r = modal::free_vibration(K, M, opt);
-  log << "spinflate: " << r.solver << " eigensolve in " << seconds_since(t1) << " s";
-  if (r.solver == "krylov") log << " (shift alpha " << std::scientific << std::setprecision(3) << std::sqrt(-r.shift)
-                                << " 1/s, " << r.operator_applications << " solves)";
-  log << "\n" << std::defaultfloat;
+  log_solve(log, r.solver + " eigensolve", seconds_since(t1), r.solver == "krylov", std::sqrt(-r.shift),
+            r.operator_applications);
 
   output::ModalData& d = s.modal;
   d.solver = r.solver;
@@ -137,11 +142,8 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
                                            : modal::ConstrainedEigenOptions::Solver::Krylov;
   const auto t1 = Clock::now();
   const auto r = modal::constrained_eigen(p, opt);
-  log << "spinflate: " << r.solver << " constrained eigensolve in " << seconds_since(t1) << " s";
-  if (r.solver == "krylov")
-    log << " (shift alpha " << std::scientific << std::setprecision(3) << r.alpha << " 1/s, "
-        << r.operator_applications << " solves)";
-  log << "\n" << std::defaultfloat;
+  log_solve(log, r.solver + " constrained eigensolve", seconds_since(t1), r.solver == "krylov", r.alpha,
+            r.operator_applications);
 
   output::ModalData& d = s.modal;
   d.solver = r.solver;
