@@ -192,27 +192,23 @@ class KluLu {
     klu_defaults(&common_);
     const int n = static_cast<int>(A_.rows());
     symbolic_ = klu_analyze(n, A_.outerIndexPtr(), A_.innerIndexPtr(), &common_);
-    if (!symbolic_) throw std::runtime_error("constrained_eigen: klu_analyze failed (status " + status() + ")");
+    if (!symbolic_) fail("constrained_eigen: klu_analyze failed (status " + status() + ")");
     numeric_ = klu_factor(A_.outerIndexPtr(), A_.innerIndexPtr(), A_.valuePtr(), symbolic_, &common_);
     if (!numeric_ || common_.status != KLU_OK)
-      throw std::runtime_error("constrained_eigen: klu_factor of P(alpha) failed (status " + status() +
+      fail("constrained_eigen: klu_factor of P(alpha) failed (status " + status() +
                                (common_.status == KLU_SINGULAR
                                     ? ": singular; Phi_q rank deficient, a coordinate without mass, stiffness and "
                                       "constraint, or alpha is a root)"
                                     : ")"));
-    if (!klu_rcond(symbolic_, numeric_, &common_))
-      throw std::runtime_error("constrained_eigen: klu_rcond failed (status " + status() + ")");
+    if (!klu_rcond(symbolic_, numeric_, &common_)) fail("constrained_eigen: klu_rcond failed (status " + status() + ")");
     if (!(common_.rcond > 1e3 * std::numeric_limits<double>::epsilon()))
-      throw std::runtime_error("constrained_eigen: P(alpha) is numerically singular (KLU rcond " +
+      fail("constrained_eigen: P(alpha) is numerically singular (KLU rcond " +
                                std::to_string(common_.rcond) +
                                "); Phi_q rank deficient, or alpha too close to a root");
   }
   KluLu(const KluLu&) = delete;
   KluLu& operator=(const KluLu&) = delete;
-  ~KluLu() {
-    if (numeric_) klu_free_numeric(&numeric_, &common_);
-    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
-  }
+  ~KluLu() { release(); }
   /// b ← A⁻¹ b.
   void solve_in_place(Eigen::VectorXd& b) const {
     if (!klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, b.data(), &common_))
@@ -221,6 +217,15 @@ class KluLu {
 
  private:
   std::string status() const { return std::to_string(common_.status); }
+  void release() {
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+  }
+  // A throwing constructor runs no destructor: free KLU's memory first.
+  [[noreturn]] void fail(const std::string& message) {
+    release();
+    throw std::runtime_error(message);
+  }
   SparseMatrix A_;
   mutable klu_common common_{};
   klu_symbolic* symbolic_ = nullptr;
@@ -351,6 +356,18 @@ Eigen::VectorXcd qep_null_vector(const Eigen::MatrixXd& M, const Eigen::MatrixXd
 
 bool usable(const Eigen::VectorXcd& v) { return v.allFinite() && v.norm() > 0.0; }
 
+// Real QZ of the pencil (A, B). Eigen's default of 400 sweeps per root is not always enough for
+// the companion pencils here, whose singular B puts many roots at infinity (seen with -O2 builds);
+// allow 40 sweeps per row before giving up.
+Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> real_qz(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz;
+  qz.setMaxIterations(std::max<Eigen::Index>(400, 40 * A.rows()));
+  qz.compute(A, B, true);
+  if (qz.info() != Eigen::Success)
+    throw std::runtime_error("constrained_eigen: dense QZ did not converge (pencil of size " + std::to_string(A.rows()) + ")");
+  return qz;
+}
+
 // Roots of the first-companion pencil of M z̈ + C ż + K z = 0 (all dense, M definite), balanced
 // by r z = w ṽ: A = [[0, wI], [−K/w, −C]], B = diag(I, M).
 std::vector<Root> dense_quadratic(const Eigen::MatrixXd& M, const Eigen::MatrixXd& C, const Eigen::MatrixXd& K,
@@ -362,8 +379,7 @@ std::vector<Root> dense_quadratic(const Eigen::MatrixXd& M, const Eigen::MatrixX
   A.bottomRightCorner(k, k) = -C;
   B.topLeftCorner(k, k).setIdentity();
   B.bottomRightCorner(k, k) = M;
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz(A, B, true);
-  if (qz.info() != Eigen::Success) throw std::runtime_error("constrained_eigen: dense QZ failed");
+  const Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz = real_qz(A, B);
   const Eigen::VectorXcd alphas = qz.alphas();
   const Eigen::VectorXd betas = qz.betas();
   const Eigen::MatrixXcd X = qz.eigenvectors();
@@ -436,8 +452,7 @@ void solve_dense_qz(const ConstrainedProblem& p, const ConstrainedEigenOptions& 
   }
   B.block(0, 0, n, n).setIdentity();
   B.block(n, n, n, n) = Eigen::MatrixXd(p.M);
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz(A, B, true);
-  if (qz.info() != Eigen::Success) throw std::runtime_error("constrained_eigen: dense QZ failed");
+  const Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz = real_qz(A, B);
   const Eigen::VectorXcd alphas = qz.alphas();
   const Eigen::VectorXd betas = qz.betas();
   const Eigen::MatrixXcd X = qz.eigenvectors();
