@@ -545,6 +545,17 @@ def draw_side(ax, tube, mv, u, cmap, size_in, bodies=(), k=0):
     return ((xhi - xlo + 2 * pad) / width_in) / (2 * zmax / height_in)
 
 
+
+def square_panel(ax, lim):
+    """A square, unticked panel spanning [-lim, lim] in both directions (sections, end-on views)."""
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for spine in ax.spines.values():
+        spine.set_color("0.7")
+
 def draw_section(ax, tube, mv, u):
     ring = tube.rings[mv.station]
     c = tube.ring_centre[mv.station]
@@ -568,14 +579,7 @@ def draw_section(ax, tube, mv, u):
     r = tube.radius
     if mv.twisting:
         turn_arrow(ax, 1.3 * r, mv.twist * k)
-    lim = 1.62 * r
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    for spine in ax.spines.values():
-        spine.set_color("0.7")
+    square_panel(ax, 1.62 * r)
     what = "ring twist" if mv.twisting else \
         "ring deformation" if mv.section_is_deformation else "ring translation"
     ax.set_title(f"section at x = {tube.ring_s[mv.station]:.2f} m\n{what} ×{fmt_factor(k)}",
@@ -638,14 +642,7 @@ def draw_end(ax, tube, mv, body, k):
                         zorder=3))
     reach = max(np.hypot(a, b).max(), np.hypot(da, db).max())
     turn_arrow(ax, 1.1 * reach, body.rotation(k)[1] @ axis)
-    lim = 1.25 * reach
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    for spine in ax.spines.values():
-        spine.set_color("0.7")
+    square_panel(ax, 1.25 * reach)
     ax.set_title(f"{body.name} end-on, turning\nmotion across axis ×{fmt_factor(kb)}",
                  fontsize=7, pad=2.5, color="0.15")
 

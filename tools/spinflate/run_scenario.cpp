@@ -43,7 +43,7 @@ void log_solve(std::ostream& log, const std::string& what, double seconds, bool 
   log << "\n" << std::defaultfloat;
 }
 
-void print_table(const output::ModalData& d, const std::vector<double>& fraction, std::ostream& out) {
+void print_table(const output::ModalData& d, std::ostream& out) {
   out << "rigid-body modes: " << d.rigid_frequency_hz.size();
   if (d.rigid_frequency_hz.size() > 0)
     out << " (|f| <= " << std::scientific << std::setprecision(1) << d.rigid_frequency_hz.cwiseAbs().maxCoeff()
@@ -52,7 +52,7 @@ void print_table(const output::ModalData& d, const std::vector<double>& fraction
   for (Eigen::Index i = 0; i < d.frequency_hz.size(); ++i) {
     char line[160];
     std::snprintf(line, sizeof line, "%5d  %12.5f  %13.3e  %-20s  %5.2f\n", static_cast<int>(i + 1), d.frequency_hz(i),
-                  d.eigenvalue(i, 0), d.label[static_cast<size_t>(i)].c_str(), fraction[static_cast<size_t>(i)]);
+                  d.eigenvalue(i, 0), d.label[static_cast<size_t>(i)].c_str(), d.label_fraction(i));
     out << line;
   }
 }
@@ -97,10 +97,11 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellMod
   d.rigid_frequency_hz = r.rigid_frequency_hz();
   d.rigid_shape = r.rigid_shapes.transpose();
   d.vis_displacement.resize(n, 3 * vis_point_count(model, k));
+  d.label_fraction.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto label = modal::label_tube_mode(model.mesh(), r.shapes.col(i));
     d.label.push_back(label.label);
-    s.label_fraction.push_back(label.fraction);
+    d.label_fraction(i) = label.fraction;
     d.vis_displacement.row(i) = vis_field(model, k, r.shapes.col(i)).transpose();
   }
 }
@@ -155,11 +156,12 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
   d.rigid_frequency_hz = r.zero_r.cwiseAbs() / (2.0 * std::acos(-1.0));
   d.rigid_shape = r.zero_shapes.real().transpose();
   d.vis_displacement.resize(n, 3 * vis_point_count(sys, k));
+  d.label_fraction.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::VectorXd phi = r.shapes.col(i).real();
     const auto label = modal::label_structure_mode(sys, phi);
     d.label.push_back(label.label);
-    s.label_fraction.push_back(label.fraction);
+    d.label_fraction(i) = label.fraction;
     d.vis_displacement.row(i) = vis_field(sys, k, phi).transpose();
   }
 }
@@ -209,9 +211,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
     run_free_modal(ms, model, k, summary, log);
     mesh = mesh_data(model, k);
   }
-  summary.modal.label_fraction =
-      Eigen::Map<const Eigen::VectorXd>(summary.label_fraction.data(), static_cast<Eigen::Index>(summary.label_fraction.size()));
-  print_table(summary.modal, summary.label_fraction, out);
+  print_table(summary.modal, out);
   write_outputs(spec, options, mesh, summary);
   out << "wrote " << summary.h5_path;
   if (!summary.xmf_path.empty()) out << " and " << summary.xmf_path;

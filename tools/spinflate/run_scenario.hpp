@@ -19,7 +19,6 @@ struct RunOptions {
 struct RunSummary {
   std::string h5_path, xmf_path;
   output::ModalData modal;
-  std::vector<double> label_fraction;  ///< per elastic mode: share behind its label
 };
 
 /// Runs every analysis of `spec`; the results table goes to `out`, progress to `log`.
