@@ -11,6 +11,7 @@
 #include "core/body/ncf_body.hpp"
 #include "core/constraints/constraint_set.hpp"
 #include "core/model/shell_model.hpp"
+#include "core/shell/pressure_load.hpp"
 
 namespace spinflate::model {
 
@@ -26,13 +27,34 @@ struct BodyModel {
   std::vector<std::array<int, 4>> faces;
 };
 
+/// The operating point of the spinning, inflated structure: the frame turns about Z at Ω and the
+/// tube is inflated to P (seed §3; THEORY §3.1–3.3).
+struct LoadState {
+  double spin = 0.0;      ///< Ω (rad/s)
+  double pressure = 0.0;  ///< P (Pa), gauge pressure inside the tube
+};
+
+/// Which stiffness the linearization uses (DESIGN §5). Correct: K_T = F_q − Q_q − Ω²Pc + Σλ∇²Φ
+/// (THEORY §3.3). Seed: the seed's Eq. (28) as written, without the constraint-Hessian term.
+enum class Linearization { Correct, Seed };
+
+/// A pressurized flat face of a body: the part of the face inside a tube end ring, which closes
+/// the gas volume (THEORY §2.4, §3.3).
+struct CapModel {
+  std::string name;  ///< e.g. "tube.ends.root on hub"
+  int body = 0;      ///< index into bodies()
+  shell::PressureCap cap;
+};
+
 class SystemModel {
  public:
-  SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints);
+  SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints,
+              std::vector<CapModel> caps = {});
 
   const ShellModel& tube() const { return tube_; }
   const std::vector<BodyModel>& bodies() const { return bodies_; }
   const constraints::ConstraintSet& constraints() const { return constraints_; }
+  const std::vector<CapModel>& caps() const { return caps_; }
   int n_coordinates() const { return n_; }
   int n_tube_coordinates() const { return tube_.n_coordinates(); }
   const Eigen::VectorXd& reference_coordinates() const { return q0_; }
@@ -40,9 +62,17 @@ class SystemModel {
 
   /// M = blockdiag(M_tube, M̂_b ⊗ I3, …).
   SparseMatrix mass_matrix() const;
-  /// K_T = ∂F/∂q of the tube (bodies carry no elastic force) + Σ λ_k ∇²Φ_k (THEORY §3.3).
-  /// `lambda` may be empty (all multipliers zero, as in the unloaded reference state).
-  SparseMatrix tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda) const;
+  /// Elastic force F(q) (n; zero on body coordinates).
+  Eigen::VectorXd elastic_force(const Eigen::VectorXd& q) const;
+  /// Follower pressure load Q(q) (n) for gauge pressure P: tube wall (pressure_load.hpp, P1) plus
+  /// the caps (P6).
+  Eigen::VectorXd pressure_load(const Eigen::VectorXd& q, double pressure) const;
+  /// Gas volume enclosed by the tube wall and the caps (m³; meaningful when both ends are capped).
+  double enclosed_volume(const Eigen::VectorXd& q) const;
+  /// K_T = F_q − P Q̂_q (+ Σ λ_k ∇²Φ_k when constraint_hessian), THEORY §3.3; the centrifugal
+  /// −Ω²Pc is added by the caller (rotating_frame.hpp). `lambda` may be empty (all zero).
+  SparseMatrix tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure = 0.0,
+                                 bool constraint_hessian = true) const;
   /// Φ_q(q) (m × n).
   SparseMatrix constraint_jacobian(const Eigen::VectorXd& q) const;
 
@@ -50,6 +80,9 @@ class SystemModel {
   ShellModel tube_;
   std::vector<BodyModel> bodies_;
   constraints::ConstraintSet constraints_;
+  std::vector<CapModel> caps_;
+  std::vector<shell::PressureReference> pressure_refs_;  ///< one per distinct element size
+  std::vector<int> pressure_ref_of_;                     ///< element → index into pressure_refs_
   int n_ = 0;
   Eigen::VectorXd q0_;
 };
