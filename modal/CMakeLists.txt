@@ -1,3 +1,4 @@
+add_subdirectory(tracking)
 add_subdirectory(constrained)
 
 # spinflate_modal: eigen analysis (free vibration now; constrained/gyroscopic QEP in later issues).

@@ -1,0 +1,1 @@
+spinflate_test(test_tracking SOURCES test_tracking.cpp LIBS spinflate_tracking)
