@@ -1,0 +1,73 @@
+# Python plotting tools: tools/plot_campbell.py on a synthetic sweep file.
+# Registered only where Debian's Python has h5py and matplotlib (checked at configure time).
+
+set(SPINFLATE_PLOT_PYTHON /usr/bin/python3)
+if(NOT EXISTS ${SPINFLATE_PLOT_PYTHON})
+  message(STATUS "plot tool tests: ${SPINFLATE_PLOT_PYTHON} not found, skipped")
+  return()
+endif()
+execute_process(COMMAND ${SPINFLATE_PLOT_PYTHON} -c "import h5py, matplotlib, numpy"
+                RESULT_VARIABLE plot_python_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT plot_python_rc EQUAL 0)
+  message(STATUS "plot tool tests: ${SPINFLATE_PLOT_PYTHON} lacks h5py/matplotlib, skipped")
+  return()
+endif()
+
+set(plot_campbell ${PROJECT_SOURCE_DIR}/tools/plot_campbell.py)
+set(sweep_fixture ${CMAKE_CURRENT_SOURCE_DIR}/make_sweep_fixture.py)
+set(plot_dir ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell)
+set(plot_err_dir ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell_errors)
+
+# Fixture -> Campbell + shape PNGs (with seed claims, excitation lines, a comparison overlay);
+# both PNGs must exist and be larger than 10 kB.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell_fixture.cmake @ONLY CONTENT [=[
+file(REMOVE_RECURSE "@plot_dir@")
+file(MAKE_DIRECTORY "@plot_dir@")
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@sweep_fixture@" "@plot_dir@/sweep.h5"
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "make_sweep_fixture.py failed (${rc})")
+endif()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_campbell@" "@plot_dir@/sweep.h5"
+                        -o "@plot_dir@/sweep_campbell.png" --seed-claims --excitation 1 2
+                        --shapes-at 0.5 --compare "@plot_dir@/sweep.h5" --dpi 100
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "plot_campbell.py failed (${rc})")
+endif()
+foreach(png sweep_campbell.png sweep_campbell_shapes.png)
+  if(NOT EXISTS "@plot_dir@/${png}")
+    message(FATAL_ERROR "${png} was not written")
+  endif()
+  file(SIZE "@plot_dir@/${png}" size)
+  if(size LESS 10240)
+    message(FATAL_ERROR "${png} is only ${size} bytes")
+  endif()
+  message(STATUS "${png}: ${size} bytes")
+endforeach()
+]=])
+add_test(NAME plot_campbell_fixture
+         COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell_fixture.cmake)
+set_tests_properties(plot_campbell_fixture PROPERTIES LABELS unit TIMEOUT 120)
+
+# A missing file, and an HDF5 file without /sweep, are reported with exit code 2.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell_missing_file.cmake @ONLY CONTENT [=[
+file(MAKE_DIRECTORY "@plot_err_dir@")
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_campbell@" "@plot_err_dir@/no_such_file.h5"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "missing file: exit code ${rc}, expected 2 (${err})")
+endif()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" -c
+                        "import h5py; h5py.File('@plot_err_dir@/no_sweep.h5', 'w').create_group('mesh')"
+                RESULT_VARIABLE rc)
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_campbell@" "@plot_err_dir@/no_sweep.h5"
+                RESULT_VARIABLE rc ERROR_VARIABLE err2)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "file without /sweep: exit code ${rc}, expected 2 (${err2})")
+endif()
+message(STATUS "exit code 2 as expected: ${err}${err2}")
+]=])
+add_test(NAME plot_campbell_missing_file
+         COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell_missing_file.cmake)
+set_tests_properties(plot_campbell_missing_file PROPERTIES LABELS unit TIMEOUT 60)
