@@ -1,3 +1,4 @@
+add_subdirectory(linalg)
 # Rigid bodies in natural coordinates (a library of its own: no dependency on the shell).
 add_subdirectory(body)
 

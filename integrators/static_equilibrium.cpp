@@ -1,16 +1,16 @@
 #include "integrators/static_equilibrium.hpp"
 
-#include <Eigen/SparseLU>
 #include <cmath>
 #include <sstream>
 
+#include "core/linalg/klu_lu.hpp"
 #include "core/model/rotating_frame.hpp"
 
 namespace spinflate::integrators {
 
 namespace {
 
-using Sparse = Eigen::SparseMatrix<double>;
+using Sparse = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 // t = E q: every 3-vector turned by 90° about Z (the infinitesimal rigid rotation about Z).
 Eigen::VectorXd rotation_about_z(const Eigen::VectorXd& q) {
@@ -19,67 +19,86 @@ Eigen::VectorXd rotation_about_z(const Eigen::VectorXd& q) {
   return t;
 }
 
+// A point on the continuation path: Ω² and P.
+struct Load {
+  double w2 = 0.0, pressure = 0.0;
+};
+
 struct Newton {
   const model::SystemModel& sys;
-  const Sparse& M;
   const Sparse& Pc;
   double s;           // constraint scaling
   double force_scale; // for the relative residual
   bool gauge;
   Eigen::VectorXd g;  // gauge row (M t0), when used
+  mutable linalg::KluLu lu;
+  mutable double rcond = 0.0;
 
-  // Residual [R; sΦ] (and the gauge row's residual, zero by construction of Δq).
-  Eigen::VectorXd residual(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double w2) const {
+  // Residual [R; sΦ] with R = F − Q − Ω²Pc q + Φ_qᵀλ.
+  Eigen::VectorXd residual(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const Load& l) const {
     const int n = sys.n_coordinates(), m = sys.constraints().n_equations();
-    Eigen::VectorXd F = Eigen::VectorXd::Zero(n), Ft;
-    assemble_elastic_force(sys.tube(), q.head(sys.n_tube_coordinates()), Ft);
-    F.head(Ft.size()) = Ft;
     Eigen::VectorXd r(n + m);
-    r.head(n) = F - w2 * (Pc * q) + sys.constraint_jacobian(q).transpose() * lambda;
+    r.head(n) = sys.elastic_force(q) - l.w2 * (Pc * q) + sys.constraint_jacobian(q).transpose() * lambda;
+    if (l.pressure != 0.0) r.head(n) -= sys.pressure_load(q, l.pressure);
     r.tail(m) = s * sys.constraints().residual(q);
     return r;
   }
 
-  // One step of Newton iterations at Ω² = w2 from (q, λ). Returns false with `why` on failure.
-  bool solve(Eigen::VectorXd& q, Eigen::VectorXd& lambda, double w2, const StaticOptions& opt, int& iterations,
-             double& rel, std::string& why) const {
+  // KKT matrix [K_T − Ω²Pc, sΦ_qᵀ (, g); sΦ_q, 0; (gᵀ)]. Its pattern is the same at every call
+  // for a given model and load type, so KLU reuses the symbolic analysis.
+  Sparse kkt(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const Load& l) const {
+    const int n = sys.n_coordinates(), m = sys.constraints().n_equations(), extra = gauge ? 1 : 0;
+    const Sparse K = sys.tangent_stiffness(q, lambda, l.pressure);
+    const Sparse J = sys.constraint_jacobian(q);
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(static_cast<size_t>(K.nonZeros() + Pc.nonZeros() + 2 * J.nonZeros() + 2 * n));
+    for (int c = 0; c < K.outerSize(); ++c)
+      for (Sparse::InnerIterator e(K, c); e; ++e) t.emplace_back(e.row(), e.col(), e.value());
+    for (int c = 0; c < Pc.outerSize(); ++c)
+      for (Sparse::InnerIterator e(Pc, c); e; ++e) t.emplace_back(e.row(), e.col(), -l.w2 * e.value());
+    for (int c = 0; c < J.outerSize(); ++c)
+      for (Sparse::InnerIterator e(J, c); e; ++e) {
+        t.emplace_back(n + e.row(), e.col(), s * e.value());
+        t.emplace_back(e.col(), n + e.row(), s * e.value());
+      }
+    if (gauge)
+      for (int i = 0; i < n; ++i)
+        if (g(i) != 0.0) {
+          t.emplace_back(n + m, i, g(i));
+          t.emplace_back(i, n + m, g(i));
+        }
+    Sparse A(n + m + extra, n + m + extra);
+    A.setFromTriplets(t.begin(), t.end());
+    A.makeCompressed();
+    return A;
+  }
+
+  // Newton iterations at one load from (q, λ). Returns false with `why` (and `singular`) on failure.
+  bool solve(Eigen::VectorXd& q, Eigen::VectorXd& lambda, const Load& l, const StaticOptions& opt, int& iterations,
+             double& rel, std::string& why, bool& singular) const {
     const int n = sys.n_coordinates(), m = sys.constraints().n_equations(), extra = gauge ? 1 : 0;
     for (int it = 0; it < opt.max_iterations; ++it) {
-      const Eigen::VectorXd r = residual(q, lambda, w2);
+      const Eigen::VectorXd r = residual(q, lambda, l);
       rel = r.norm() / force_scale;
-      if (rel < opt.tolerance) return true;
-      ++iterations;
-      const Sparse K = sys.tangent_stiffness(q, lambda);
-      const Sparse J = sys.constraint_jacobian(q);
-      std::vector<Eigen::Triplet<double>> t;
-      t.reserve(static_cast<size_t>(K.nonZeros() + Pc.nonZeros() + 2 * J.nonZeros() + 2 * n));
-      for (int c = 0; c < K.outerSize(); ++c)
-        for (Sparse::InnerIterator e(K, c); e; ++e) t.emplace_back(e.row(), e.col(), e.value());
-      for (int c = 0; c < Pc.outerSize(); ++c)
-        for (Sparse::InnerIterator e(Pc, c); e; ++e) t.emplace_back(e.row(), e.col(), -w2 * e.value());
-      for (int c = 0; c < J.outerSize(); ++c)
-        for (Sparse::InnerIterator e(J, c); e; ++e) {
-          t.emplace_back(n + e.row(), e.col(), s * e.value());
-          t.emplace_back(e.col(), n + e.row(), s * e.value());
-        }
-      if (gauge)
-        for (int i = 0; i < n; ++i)
-          if (g(i) != 0.0) {
-            t.emplace_back(n + m, i, g(i));
-            t.emplace_back(i, n + m, g(i));
-          }
-      Sparse A(n + m + extra, n + m + extra);
-      A.setFromTriplets(t.begin(), t.end());
-      Eigen::SparseLU<Sparse> lu;
-      lu.compute(A);
-      if (lu.info() != Eigen::Success) {
-        why = "the tangent of the equilibrium equations is singular (a limit or bifurcation point): " + lu.lastErrorMessage();
+      if (!std::isfinite(rel)) {
+        why = "the residual is not finite";
         return false;
       }
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m + extra);
-      rhs.head(n + m) = -r;
-      const Eigen::VectorXd dx = lu.solve(rhs);
+      if (rel < opt.tolerance) return true;
+      ++iterations;
+      std::string lu_why;
+      if (!lu.factor(kkt(q, lambda, l), lu_why)) {
+        rcond = lu.rcond();
+        singular = true;
+        why = "the tangent of the equilibrium equations is singular (a limit or bifurcation point): " + lu_why;
+        return false;
+      }
+      rcond = lu.rcond();
+      Eigen::VectorXd dx = Eigen::VectorXd::Zero(n + m + extra);
+      dx.head(n + m) = -r;
+      lu.solve_in_place(dx);
       if (!dx.allFinite()) {
+        singular = true;
         why = "the Newton step is not finite (singular tangent)";
         return false;
       }
@@ -96,49 +115,73 @@ struct Newton {
 }  // namespace
 
 StaticResult static_equilibrium(const model::SystemModel& sys, const StaticOptions& opt) {
+  if (!(opt.pressure >= 0.0) || !(opt.spin >= 0.0) || !std::isfinite(opt.pressure) || !std::isfinite(opt.spin))
+    throw std::invalid_argument("static_equilibrium: spin and pressure must be finite and >= 0");
+  const int m = sys.constraints().n_equations();
   StaticResult res;
-  res.q = sys.reference_coordinates();
-  res.lambda = Eigen::VectorXd::Zero(sys.constraints().n_equations());
+  const bool warm = opt.start_q.size() > 0;
+  if (warm && (opt.start_q.size() != sys.n_coordinates() || opt.start_lambda.size() != m))
+    throw std::invalid_argument("static_equilibrium: the start state has the wrong size");
+  res.q = warm ? opt.start_q : sys.reference_coordinates();
+  res.lambda = warm ? opt.start_lambda : Eigen::VectorXd(Eigen::VectorXd::Zero(m));
+  const Load from{warm ? opt.start_spin * opt.start_spin : 0.0, warm ? opt.start_pressure : 0.0};
+  const Load to{opt.spin * opt.spin, opt.pressure};
+  res.reached_spin = std::sqrt(from.w2);
+  res.reached_pressure = from.pressure;
+
   const Sparse M = sys.mass_matrix();
   const Sparse Pc = model::rotating_frame_matrices(M).Pc;
-  const Sparse K0 = sys.tangent_stiffness(res.q, Eigen::VectorXd());
+  const Eigen::VectorXd& q0 = sys.reference_coordinates();
+  const Sparse K0 = sys.tangent_stiffness(q0, Eigen::VectorXd());
   const double kd = K0.diagonal().cwiseAbs().mean();
-  // Force scale: the centrifugal load at the target speed, or the stiffness times a length.
-  const double w2_target = opt.spin * opt.spin;
-  const double force_scale = std::max((Pc * res.q).norm() * std::max(w2_target, 1e-12), 1e-12 * kd);
-  const Eigen::VectorXd t0 = rotation_about_z(res.q);
-  const bool free_rotation = (sys.constraint_jacobian(res.q) * t0).norm() < 1e-9 * t0.norm() * std::sqrt(kd);
-  Newton newton{sys, M, Pc, kd, force_scale, free_rotation, free_rotation ? Eigen::VectorXd(M * t0) : Eigen::VectorXd()};
-  if (free_rotation) newton.g /= newton.g.norm() / std::sqrt(kd);  // row of the size of the others
+  // Force scale: the centrifugal and pressure loads at the target, or the stiffness times a length.
+  const double load_norm = (Pc * q0).norm() * std::max(to.w2, from.w2) +
+                           sys.pressure_load(q0, std::max(to.pressure, from.pressure)).norm();
+  const double force_scale = std::max(load_norm, 1e-12 * kd);
+  const Eigen::VectorXd t0 = rotation_about_z(q0);
+  const bool free_rotation = (sys.constraint_jacobian(q0) * t0).norm() < 1e-9 * t0.norm() * std::sqrt(kd);
+  Newton newton{sys, Pc, kd, force_scale, free_rotation, free_rotation ? Eigen::VectorXd(M * t0) : Eigen::VectorXd(),
+                {}, 0.0};
+  if (free_rotation) newton.g /= newton.g.norm() / std::sqrt(kd);  // a row of the size of the others
   res.gauge = free_rotation;
 
-  double done = 0.0;  // Ω² reached
-  double step = w2_target / std::max(opt.initial_steps, 1);
+  auto at = [&](double t) { return Load{from.w2 + t * (to.w2 - from.w2), from.pressure + t * (to.pressure - from.pressure)}; };
+  const bool moves = to.w2 != from.w2 || to.pressure != from.pressure;
+  double done = 0.0;  // path parameter reached, in [0, 1]
+  double step = 1.0 / std::max(warm ? 1 : opt.initial_steps, 1);
   int halvings = 0;
   std::string why;
-  while (done < w2_target || res.steps == 0) {
-    const double next = w2_target > 0.0 ? std::min(w2_target, done + step) : 0.0;
+  while (done < 1.0 || res.steps == 0) {
+    const double next = moves ? std::min(1.0, done + step) : 1.0;
+    const Load l = at(next);
     Eigen::VectorXd q = res.q, lambda = res.lambda;
     double rel = 0.0;
-    if (newton.solve(q, lambda, next, opt, res.newton_iterations, rel, why)) {
+    bool singular = false;
+    if (newton.solve(q, lambda, l, opt, res.newton_iterations, rel, why, singular)) {
       res.q = q;
       res.lambda = lambda;
       res.residual = rel;
+      res.rcond = newton.rcond;
       done = next;
-      res.reached_spin = std::sqrt(done);
+      res.reached_spin = std::sqrt(l.w2);
+      res.reached_pressure = l.pressure;
       ++res.steps;
-      if (w2_target == 0.0) break;
+      if (!moves) break;
       step *= 1.5;  // it went well: larger steps
     } else {
-      if (++halvings > opt.max_halvings || w2_target == 0.0) {
-        std::ostringstream m;
-        m << why << "; stopped at Omega = " << res.reached_spin << " rad/s of " << opt.spin;
-        res.message = m.str();
+      res.singular = singular;
+      res.rcond = newton.rcond;
+      if (++halvings > opt.max_halvings || !moves) {
+        std::ostringstream msg;
+        msg << why << "; stopped at Omega = " << res.reached_spin << " rad/s, P = " << res.reached_pressure
+            << " Pa (target " << opt.spin << " rad/s, " << opt.pressure << " Pa)";
+        res.message = msg.str();
         return res;
       }
       step *= 0.5;
     }
   }
+  res.singular = false;
   res.converged = true;
   return res;
 }

@@ -1,5 +1,6 @@
 add_subdirectory(tracking)
 add_subdirectory(constrained)
+add_subdirectory(sweep)
 
 # spinflate_modal: eigen analysis (free vibration now; constrained/gyroscopic QEP in later issues).
 add_library(spinflate_modal

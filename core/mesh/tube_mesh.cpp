@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/shell/quadrature.hpp"
+#include "core/shell/shape_functions.hpp"
+
 namespace spinflate::mesh {
 
 ShellMesh mesh_tube(const TubeGeometry& g) {
@@ -54,6 +57,31 @@ ShellMesh mesh_tube(const TubeGeometry& g) {
     }
   }
   return m;
+}
+
+}  // namespace spinflate::mesh
+
+namespace spinflate::mesh {
+
+double end_ring_area(const ShellMesh& mesh, int ring) {
+  if (ring != 0 && ring != mesh.axial) throw std::invalid_argument("end_ring_area: ring must be 0 or axial");
+  const Eigen::Vector3d centre = mesh.origin + (ring == 0 ? 0.0 : mesh.length) * mesh.axis;
+  const double xi = ring == 0 ? 0.0 : 1.0;
+  const GaussRule01 rule = gauss_legendre_01(4);  // integrand of degree ≤ 5 in η
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  const int row = ring == 0 ? 0 : mesh.axial - 1;
+  for (int j = 0; j < mesh.circumferential; ++j) {
+    const size_t e = static_cast<size_t>(row * mesh.circumferential + j);
+    Eigen::Matrix<double, 3, 12> em;
+    for (int k = 0; k < 4; ++k)
+      for (int v = 0; v < 3; ++v) em.col(3 * k + v) = mesh.node_coords[static_cast<size_t>(mesh.elements[e][k])].segment<3>(3 * v);
+    for (int g = 0; g < rule.n; ++g) {
+      const shell::ShapeSet s = shell::shape_functions(xi, rule.x[static_cast<size_t>(g)], mesh.element_a[e], mesh.element_b[e]);
+      const Eigen::Vector3d r = em * s.col(shell::kS) - centre, r_eta = em * s.col(shell::kSeta);
+      area += 0.5 * rule.w[static_cast<size_t>(g)] * r.cross(r_eta);
+    }
+  }
+  return std::abs(area.dot(mesh.axis));
 }
 
 }  // namespace spinflate::mesh

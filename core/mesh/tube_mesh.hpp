@@ -48,3 +48,12 @@ struct ShellMesh {
 ShellMesh mesh_tube(const TubeGeometry& geometry);
 
 }  // namespace spinflate::mesh
+
+namespace spinflate::mesh {
+
+/// Area (m²) enclosed by end ring `ring` (0 or mesh.axial) of a tube mesh as the elements draw it
+/// (cubic Hermite arcs through the nodes): |½ ∮ (r − c) × r_η dη · axis|, Gauss-exact. This is the
+/// flat cap that closes the wall exactly in the reference state (pressure_load.hpp, P3–P7).
+double end_ring_area(const ShellMesh& mesh, int ring);
+
+}  // namespace spinflate::mesh

@@ -13,8 +13,9 @@ void append(const SparseMatrix& A, int offset, std::vector<Eigen::Triplet<double
 }
 }  // namespace
 
-SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints)
-    : tube_(std::move(tube)), bodies_(std::move(bodies)), constraints_(std::move(constraints)) {
+SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints,
+                         std::vector<CapModel> caps)
+    : tube_(std::move(tube)), bodies_(std::move(bodies)), constraints_(std::move(constraints)), caps_(std::move(caps)) {
   n_ = tube_.n_coordinates() + body::kNcfCoords * static_cast<int>(bodies_.size());
   if (constraints_.n_coordinates() != n_)
     throw std::invalid_argument("SystemModel: the constraint set was built for another coordinate count");
@@ -25,6 +26,58 @@ SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constra
     if (bodies_[b].offset != expected) throw std::invalid_argument("SystemModel: body offsets out of order");
     q0_.segment<body::kNcfCoords>(expected) = body::reference_coordinates(bodies_[b].frame);
   }
+  for (const auto& c : caps_)
+    if (c.body < 0 || c.body >= static_cast<int>(bodies_.size()))
+      throw std::invalid_argument("SystemModel: cap '" + c.name + "' refers to a body that does not exist");
+  // Pressure tables depend only on the element size: one per distinct (a, b).
+  const auto& mesh = tube_.mesh();
+  for (int e = 0; e < tube_.n_elements(); ++e) {
+    const double a = mesh.element_a[static_cast<size_t>(e)], b = mesh.element_b[static_cast<size_t>(e)];
+    int found = -1;
+    for (size_t k = 0; k < pressure_refs_.size(); ++k)
+      if (pressure_refs_[k].a == a && pressure_refs_[k].b == b) found = static_cast<int>(k);
+    if (found < 0) {
+      pressure_refs_.push_back(shell::make_pressure_reference(a, b));
+      found = static_cast<int>(pressure_refs_.size()) - 1;
+    }
+    pressure_ref_of_.push_back(found);
+  }
+}
+
+Eigen::VectorXd SystemModel::elastic_force(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd F = Eigen::VectorXd::Zero(n_), Ft;
+  assemble_elastic_force(tube_, q.head(tube_.n_coordinates()), Ft);
+  F.head(Ft.size()) = Ft;
+  return F;
+}
+
+Eigen::VectorXd SystemModel::pressure_load(const Eigen::VectorXd& q, double pressure) const {
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(n_);
+  if (pressure == 0.0) return Q;
+  shell::ElementVector qe;
+  for (int e = 0; e < tube_.n_elements(); ++e) {
+    shell::pressure_load(pressure_refs_[static_cast<size_t>(pressure_ref_of_[static_cast<size_t>(e)])],
+                         tube_.gather(e, q), pressure, qe);
+    const int* vec = tube_.pattern().element_vectors(e);
+    for (int j = 0; j < shell::kVectorsPerElement; ++j) Q.segment<3>(3 * vec[j]) += qe.segment<3>(3 * j);
+  }
+  body::NcfVector qc;
+  for (const auto& c : caps_) {
+    const int o = bodies_[static_cast<size_t>(c.body)].offset;
+    shell::cap_pressure_load(c.cap, q.segment<body::kNcfCoords>(o), pressure, qc);
+    Q.segment<body::kNcfCoords>(o) += qc;
+  }
+  return Q;
+}
+
+double SystemModel::enclosed_volume(const Eigen::VectorXd& q) const {
+  double v = 0.0;
+  for (int e = 0; e < tube_.n_elements(); ++e)
+    v += shell::enclosed_volume(pressure_refs_[static_cast<size_t>(pressure_ref_of_[static_cast<size_t>(e)])],
+                                tube_.gather(e, q));
+  for (const auto& c : caps_)
+    v += shell::cap_enclosed_volume(c.cap, q.segment<body::kNcfCoords>(bodies_[static_cast<size_t>(c.body)].offset));
+  return v;
 }
 
 double SystemModel::total_mass() const {
@@ -49,13 +102,35 @@ SparseMatrix SystemModel::mass_matrix() const {
   return M;
 }
 
-SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda) const {
+SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
+                                            bool constraint_hessian) const {
   SparseMatrix Kt = make_matrix(tube_);
   Eigen::VectorXd F;
   assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), F, Kt);
+  if (pressure != 0.0) {
+    // K_p = −∂Q/∂q of the wall (P2) has the element connectivity: added into the same pattern.
+    shell::ElementVector qe;
+    shell::ElementMatrix ke;
+    for (int e = 0; e < tube_.n_elements(); ++e) {
+      shell::pressure_load_stiffness(pressure_refs_[static_cast<size_t>(pressure_ref_of_[static_cast<size_t>(e)])],
+                                     tube_.gather(e, q), pressure, qe, ke);
+      tube_.pattern().scatter(e, ke.data(), Kt);
+    }
+  }
   std::vector<Eigen::Triplet<double>> t;
   append(Kt, 0, t);
-  if (lambda.size() > 0) {
+  if (pressure != 0.0) {
+    body::NcfVector qc;
+    body::NcfMatrix kc;
+    for (const auto& c : caps_) {
+      const int o = bodies_[static_cast<size_t>(c.body)].offset;
+      shell::cap_pressure_load_stiffness(c.cap, q.segment<body::kNcfCoords>(o), pressure, qc, kc);
+      for (int j = 0; j < body::kNcfCoords; ++j)
+        for (int i = 0; i < body::kNcfCoords; ++i)
+          if (kc(i, j) != 0.0) t.emplace_back(o + i, o + j, kc(i, j));
+    }
+  }
+  if (constraint_hessian && lambda.size() > 0) {
     if (lambda.size() != constraints_.n_equations())
       throw std::invalid_argument("tangent_stiffness: lambda has the wrong size");
     constraints_.hessian_weighted(lambda, t);

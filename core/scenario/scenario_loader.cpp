@@ -64,7 +64,7 @@ TubeMeshSpec read_tube_mesh(MapReader& map) {
 }
 
 TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
-  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh", "ends"});
+  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh", "ends", "caps"});
   TubeSpec tube;
   tube.length = read_positive(map, "length", "m");
   tube.radius = read_positive(map, "radius", "m");
@@ -85,6 +85,7 @@ TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
   MapReader mesh = map.required("mesh").as_map();
   tube.mesh = read_tube_mesh(mesh);
   if (const auto ends = map.optional("ends")) tube.ends = read_tube_ends(*ends, bodies);
+  if (const auto caps = map.optional("caps")) tube.caps = caps->as_bool();
   map.finish();
   return tube;
 }
@@ -97,39 +98,116 @@ ElementSpec read_element(MapReader& map) {
   return e;
 }
 
+const char* const kSpinRange = "a spin speed >= 0 (rad/s) about Z";
+const char* const kPressureRange = "a gauge pressure >= 0 (Pa)";
+
+double read_non_negative(const ValueReader& v, const char* allowed) {
+  const double x = v.as_double();
+  if (!std::isfinite(x) || !(x >= 0.0)) v.fail("must be finite and not negative", allowed);
+  return x;
+}
+
+ModalAnalysisSpec::Solver read_solver(const ValueReader& solver) {
+  const std::string s = solver.as_string();
+  if (s == "krylov") return ModalAnalysisSpec::Solver::Krylov;
+  if (s == "dense") return ModalAnalysisSpec::Solver::Dense;
+  if (s == "null_space") return ModalAnalysisSpec::Solver::NullSpace;
+  solver.fail("unknown solver", "krylov, dense, null_space");
+}
+
+std::optional<double> read_shift(const ValueReader& shift) {
+  const std::string allowed = "auto or a positive number: the real frequency shift alpha (1/s)";
+  if (shift.is_null()) shift.fail("has no value", allowed);
+  std::optional<double> alpha;
+  if (!shift.is_plain_scalar("auto")) {
+    alpha = shift.parse_number();
+    if (!alpha) shift.fail("expected 'auto' or a number", allowed);
+    if (!std::isfinite(*alpha) || !(*alpha > 0.0)) shift.fail("must be a finite positive number", allowed);
+  }
+  shift.as_string();  // records where the value came from
+  return alpha;
+}
+
+LinearizationSpec read_linearization(const ValueReader& v) {
+  const std::string s = v.as_string();
+  if (s == "correct") return LinearizationSpec::Correct;
+  if (s == "seed") return LinearizationSpec::Seed;
+  v.fail("unknown linearization", "correct (with the constraint-Hessian term), seed (the seed's Eq. 28 as written)");
+}
+
 ModalAnalysisSpec read_modal(MapReader& map) {
-  map.expect_keys({"type", "modes", "solver", "shift", "spin"});
+  map.expect_keys({"type", "modes", "solver", "shift", "spin", "pressure", "linearization"});
   ModalAnalysisSpec m;
-  if (const auto spin = map.optional("spin")) {
-    m.spin = spin->as_double();
-    if (!(m.spin >= 0.0)) spin->fail("must not be negative", "a spin speed >= 0 (rad/s) about Z");
-  }
+  if (const auto spin = map.optional("spin")) m.spin = read_non_negative(*spin, kSpinRange);
+  if (const auto p = map.optional("pressure")) m.pressure = read_non_negative(*p, kPressureRange);
+  if (const auto l = map.optional("linearization")) m.linearization = read_linearization(*l);
   m.modes = read_int_at_least(map, "modes", 1, m.modes);
-  if (const auto solver = map.optional("solver")) {
-    const std::string s = solver->as_string();
-    if (s == "krylov") {
-      m.solver = ModalAnalysisSpec::Solver::Krylov;
-    } else if (s == "dense") {
-      m.solver = ModalAnalysisSpec::Solver::Dense;
-    } else if (s == "null_space") {
-      m.solver = ModalAnalysisSpec::Solver::NullSpace;
-    } else {
-      solver->fail("unknown solver", "krylov, dense, null_space");
-    }
-  }
-  if (const auto shift = map.optional("shift")) {
-    const std::string allowed = "auto or a positive number: the real frequency shift alpha (1/s)";
-    if (shift->is_null()) shift->fail("has no value", allowed);
-    if (!shift->is_plain_scalar("auto")) {
-      const std::optional<double> sigma = shift->parse_number();
-      if (!sigma) shift->fail("expected 'auto' or a number", allowed);
-      if (!std::isfinite(*sigma) || !(*sigma > 0.0)) shift->fail("must be a finite positive number", allowed);
-      m.shift = *sigma;
-    }
-    shift->as_string();  // records where the value came from
-  }
+  if (const auto solver = map.optional("solver")) m.solver = read_solver(*solver);
+  if (const auto shift = map.optional("shift")) m.shift = read_shift(*shift);
   map.finish();
   return m;
+}
+
+// A number or a non-empty list of numbers, each >= 0.
+std::vector<double> read_value_list(const ValueReader& v, const char* allowed) {
+  if (!v.is_sequence()) return {read_non_negative(v, allowed)};
+  std::vector<double> out;
+  for (const ValueReader& item : v.as_sequence()) out.push_back(read_non_negative(item, allowed));
+  if (out.empty()) v.fail("the list is empty", allowed);
+  return out;
+}
+
+SweepAnalysisSpec read_sweep(MapReader& map) {
+  map.expect_keys({"type", "parameter", "from", "to", "points", "values", "spin", "pressure", "modes", "track",
+                   "linearization", "solver", "shift", "critical_tolerance", "threads"});
+  SweepAnalysisSpec w;
+  const ValueReader parameter = map.required("parameter");
+  const std::string p = parameter.as_string();
+  if (p == "spin") {
+    w.parameter = SweepAnalysisSpec::Parameter::Spin;
+  } else if (p == "pressure") {
+    w.parameter = SweepAnalysisSpec::Parameter::Pressure;
+  } else {
+    parameter.fail("unknown sweep parameter", "spin (rad/s), pressure (Pa)");
+  }
+  const bool spin = w.parameter == SweepAnalysisSpec::Parameter::Spin;
+  const char* swept_range = spin ? kSpinRange : kPressureRange;
+  if (const auto values = map.optional("values")) {
+    if (map.optional("from") || map.optional("to") || map.optional("points"))
+      values->fail("given together with from/to/points", "either values: [...] or from, to and points");
+    w.values = read_value_list(*values, swept_range);
+  } else {
+    const double from = read_non_negative(map.required("from"), swept_range);
+    const ValueReader to_v = map.required("to");
+    const double to = read_non_negative(to_v, swept_range);
+    const int points = read_int_at_least(map, "points", 2, std::nullopt);
+    if (!(to > from)) to_v.fail("must be larger than from (" + number_text(from) + ")", "to > from");
+    for (int k = 0; k < points; ++k) w.values.push_back(from + (to - from) * k / (points - 1));
+  }
+  for (size_t k = 1; k < w.values.size(); ++k)
+    if (!(w.values[k] > w.values[k - 1]))
+      map.required("values").fail("not strictly increasing", "swept values in increasing order");
+  // The other parameter: one fixed value, or a list of them (one line each: a grid).
+  const char* fixed_key = spin ? "pressure" : "spin";
+  if (map.optional(spin ? "spin" : "pressure"))
+    map.required(spin ? "spin" : "pressure")
+        .fail("is the swept parameter", std::string("from/to/points or values; give the fixed ") + fixed_key);
+  if (const auto fixed = map.optional(fixed_key)) w.lines = read_value_list(*fixed, spin ? kPressureRange : kSpinRange);
+  w.modes = read_int_at_least(map, "modes", 1, w.modes);
+  w.track = read_int_at_least(map, "track", 0, w.track);
+  if (w.track != 0 && w.track < w.modes)
+    map.required("track").fail("smaller than modes (" + std::to_string(w.modes) + ")", "0 (= 2 x modes) or >= modes");
+  if (const auto l = map.optional("linearization")) w.linearization = read_linearization(*l);
+  if (const auto solver = map.optional("solver")) w.solver = read_solver(*solver);
+  if (const auto shift = map.optional("shift")) w.shift = read_shift(*shift);
+  if (const auto tol = map.optional("critical_tolerance")) {
+    w.critical_tolerance = tol->as_double();
+    if (!(w.critical_tolerance > 0.0 && w.critical_tolerance <= 0.1))
+      tol->fail("out of range", "a relative tolerance in (0, 0.1]");
+  }
+  w.threads = read_int_at_least(map, "threads", 0, w.threads);
+  map.finish();
+  return w;
 }
 
 // Analyses are tagged maps: `type` picks the struct member and the set of allowed keys.
@@ -140,8 +218,10 @@ AnalysisSpec read_analysis(const ValueReader& item) {
   a.type = type.as_string();
   if (a.type == "modal") {
     a.modal = read_modal(map);
+  } else if (a.type == "sweep") {
+    a.sweep = read_sweep(map);
   } else {
-    type.fail("unknown analysis type", "modal");
+    type.fail("unknown analysis type", "modal, sweep");
   }
   return a;
 }

@@ -45,6 +45,10 @@ struct TubeSpec {
   MaterialSpec material;
   TubeMeshSpec mesh;
   TubeEndsSpec ends;
+  /// Inflation pressure also acts on the end bodies' faces inside the end rings (the caps that
+  /// close the gas volume, THEORY §3.3). Only ends joined to a body have a cap. false: wall only
+  /// (an open tube: the wall pressure then compresses the tube like a follower end load).
+  bool caps = true;
 };
 
 /// How a rigid body is held: free, fixed in place, or turning about a fixed axis.
@@ -76,6 +80,10 @@ struct ElementSpec {
   int quadrature = 3;  ///< Gauss points per direction, in [3, 8] (2 is rank-deficient: hourglass modes)
 };
 
+/// Stiffness of the linearization (DESIGN §5): correct = K_T with Σλ∇²Φ (THEORY §3.3); seed =
+/// the seed's Eq. (28) as written, without the constraint-Hessian term (to compare with its figures).
+enum class LinearizationSpec { Correct, Seed };
+
 /// `type: modal` — natural frequencies and mode shapes about the reference state.
 struct ModalAnalysisSpec {
   /// krylov: shift-invert Krylov; dense: dense (QZ for constrained models); null_space: dense on
@@ -85,17 +93,36 @@ struct ModalAnalysisSpec {
   /// Spin Ω (rad/s) of the frame turning about Z: the modes are those of the relative
   /// equilibrium at Ω, with gyroscopic and centrifugal terms (THEORY §3). 0: no spin.
   double spin = 0.0;
+  /// Inflation pressure P (Pa, gauge): follower load on the tube wall and the caps.
+  double pressure = 0.0;
+  LinearizationSpec linearization = LinearizationSpec::Correct;
   Solver solver = Solver::Krylov;
   /// Real frequency shift α (1/s) of seed Eq. (30): the solver factors P(α) = α²M̄ + αC̄ + K̄ and
   /// returns the eigenvalues nearest α first (for free vibration, K + α²M). nullopt = auto.
   std::optional<double> shift;
 };
 
-/// One entry of `analyses:`. `type` names which member is meaningful; later analysis kinds
-/// (static, transient, sweep) add their own member beside `modal`.
+/// `type: sweep` — a Campbell diagram: operating points over spin or pressure, modes tracked,
+/// crossings / veerings and critical points located (modal/sweep/sweep.hpp).
+struct SweepAnalysisSpec {
+  enum class Parameter { Spin, Pressure };
+  Parameter parameter = Parameter::Spin;
+  std::vector<double> values;         ///< swept values, strictly increasing (rad/s or Pa)
+  std::vector<double> lines{0.0};     ///< fixed values of the other parameter, one line each
+  int modes = 10;                     ///< tracked modes, >= 1
+  int track = 0;                      ///< roots computed per point, >= modes (0: 2 × modes)
+  LinearizationSpec linearization = LinearizationSpec::Correct;
+  ModalAnalysisSpec::Solver solver = ModalAnalysisSpec::Solver::Krylov;
+  std::optional<double> shift;        ///< α (1/s); nullopt = auto
+  double critical_tolerance = 1e-3;   ///< relative, in (0, 0.1]
+  int threads = 0;                    ///< lines in parallel, 0 = all cores
+};
+
+/// One entry of `analyses:`. `type` names which member is meaningful.
 struct AnalysisSpec {
-  std::string type;  ///< "modal"
+  std::string type;  ///< "modal" or "sweep"
   ModalAnalysisSpec modal;
+  SweepAnalysisSpec sweep;
 };
 
 /// Where and how results are written.

@@ -131,7 +131,25 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
   };
   join(spec.tube.ends.root, 0, "root");
   join(spec.tube.ends.tip, mesh.axial, "tip");
-  return model::SystemModel(std::move(tube), std::move(bodies), std::move(cs));
+
+  // Caps: the part of each end body's face inside the ring closes the gas volume; its outward
+  // normal (out of the gas) is −axis at the root and +axis at the tip (THEORY §2.4, §3.3).
+  std::vector<model::CapModel> caps;
+  auto cap = [&](const std::string& body_name, int ring, const std::string& end) {
+    if (body_name.empty() || !spec.tube.caps) return;
+    size_t k = 0;
+    while (bodies[k].name != body_name) ++k;  // join() has checked the name
+    const Eigen::Vector3d centre = mesh.origin + (ring == 0 ? 0.0 : mesh.length) * mesh.axis;
+    const Eigen::Vector3d normal = ring == 0 ? Eigen::Vector3d(-mesh.axis) : Eigen::Vector3d(mesh.axis);
+    model::CapModel c;
+    c.name = "tube.ends." + end + " cap on " + body_name;
+    c.body = static_cast<int>(k);
+    c.cap = shell::make_pressure_cap(bodies[k].frame, mesh::end_ring_area(mesh, ring), centre, normal);
+    caps.push_back(c);
+  };
+  cap(spec.tube.ends.root, 0, "root");
+  cap(spec.tube.ends.tip, mesh.axial, "tip");
+  return model::SystemModel(std::move(tube), std::move(bodies), std::move(cs), std::move(caps));
 }
 
 }  // namespace spinflate::app

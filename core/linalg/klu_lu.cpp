@@ -1,0 +1,88 @@
+#include "core/linalg/klu_lu.hpp"
+
+#include <klu.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace spinflate::linalg {
+
+struct KluLu::State {
+  klu_common common{};
+  klu_symbolic* symbolic = nullptr;
+  klu_numeric* numeric = nullptr;
+};
+
+KluLu::KluLu() : s_(new State) { klu_defaults(&s_->common); }
+
+KluLu::~KluLu() {
+  release();
+  delete s_;
+}
+
+void KluLu::release_numeric() {
+  if (s_->numeric) klu_free_numeric(&s_->numeric, &s_->common);
+  s_->numeric = nullptr;
+  rcond_ = 0.0;
+}
+
+void KluLu::release() {
+  release_numeric();
+  if (s_->symbolic) klu_free_symbolic(&s_->symbolic, &s_->common);
+  s_->symbolic = nullptr;
+}
+
+bool KluLu::same_pattern(const SparseMatrix& A) const {
+  if (!s_->symbolic || A.rows() != n_ || A.nonZeros() != static_cast<Eigen::Index>(inner_.size())) return false;
+  return std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
+         std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
+}
+
+bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
+  if (A.rows() != A.cols()) throw std::invalid_argument("KluLu::factor: the matrix is not square");
+  if (!A.isCompressed()) throw std::invalid_argument("KluLu::factor: the matrix must be compressed");
+  release_numeric();
+  klu_common& c = s_->common;
+  if (!same_pattern(A)) {
+    release();
+    n_ = static_cast<int>(A.rows());
+    outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
+    inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+    s_->symbolic = klu_analyze(n_, outer_.data(), inner_.data(), &c);
+    ++analyses_;
+    if (!s_->symbolic) {
+      why = "klu_analyze failed (status " + std::to_string(c.status) + ")";
+      return false;
+    }
+  }
+  s_->numeric = klu_factor(outer_.data(), inner_.data(), const_cast<double*>(A.valuePtr()), s_->symbolic, &c);
+  if (!s_->numeric || c.status != KLU_OK) {
+    why = c.status == KLU_SINGULAR ? "the matrix is singular (KLU found a zero pivot)"
+                                   : "klu_factor failed (status " + std::to_string(c.status) + ")";
+    release_numeric();
+    return false;
+  }
+  if (!klu_rcond(s_->symbolic, s_->numeric, &c)) {
+    why = "klu_rcond failed (status " + std::to_string(c.status) + ")";
+    release_numeric();
+    return false;
+  }
+  const double rc = c.rcond;
+  if (!(rc > min_rcond)) {
+    why = "the matrix is numerically singular (KLU rcond " + std::to_string(rc) + ")";
+    release_numeric();
+    rcond_ = rc;
+    return false;
+  }
+  rcond_ = rc;
+  return true;
+}
+
+void KluLu::solve_in_place(Eigen::VectorXd& b) const {
+  if (!s_->numeric) throw std::runtime_error("KluLu::solve_in_place: no factorization");
+  if (b.size() != n_) throw std::invalid_argument("KluLu::solve_in_place: wrong right-hand side size");
+  if (!klu_solve(s_->symbolic, s_->numeric, n_, 1, b.data(), &s_->common))
+    throw std::runtime_error("KluLu::solve_in_place: klu_solve failed (status " + std::to_string(s_->common.status) + ")");
+}
+
+}  // namespace spinflate::linalg

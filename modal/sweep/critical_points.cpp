@@ -1,0 +1,59 @@
+#include "modal/sweep/critical_points.hpp"
+
+#include <cmath>
+
+namespace spinflate::modal {
+
+namespace {
+
+double signed_frequency(const ModeState& s) { return s.whirl < 0.0 ? -s.frequency_hz : s.frequency_hz; }
+
+// Is the change `kind` present between a and b? (The sign test the bisection keeps bracketed.)
+bool shows(CriticalPoint::Kind kind, const ModeState& a, const ModeState& b, double tol) {
+  switch (kind) {
+    case CriticalPoint::Kind::Divergence:
+      return (a.frequency_hz > 0.0) != (b.frequency_hz > 0.0);
+    case CriticalPoint::Kind::Flutter:
+      return (a.real_part > tol) != (b.real_part > tol);
+    case CriticalPoint::Kind::ZeroFrequency:
+      return (signed_frequency(a) > 0.0) != (signed_frequency(b) > 0.0);
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<CriticalPoint::Kind> critical_change(const ModeState& a, const ModeState& b, double tol) {
+  if (a.frequency_hz > 0.0 && b.frequency_hz < 0.0) return CriticalPoint::Kind::Divergence;
+  if (a.frequency_hz > 0.0 && b.frequency_hz > 0.0) {
+    if (a.real_part <= tol && b.real_part > tol) return CriticalPoint::Kind::Flutter;
+    if (a.whirl != 0.0 && b.whirl != 0.0 && (a.whirl > 0.0) != (b.whirl > 0.0)) return CriticalPoint::Kind::ZeroFrequency;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> locate_critical(CriticalPoint::Kind kind, double pa, const ModeState& sa, double pb,
+                                      const ModeState& sb, const ModeProbe& probe, double tol_flutter,
+                                      double tolerance, double& bracket) {
+  ModeState left = sa, right = sb;
+  (void)right;
+  for (int it = 0; it < 60; ++it) {
+    bracket = pb - pa;
+    const double scale = std::max(std::abs(pa), std::abs(pb));
+    if (bracket <= tolerance * scale) return 0.5 * (pa + pb);
+    const double pm = 0.5 * (pa + pb);
+    const std::optional<ModeState> sm = probe(pm);
+    if (!sm) return std::nullopt;
+    if (shows(kind, left, *sm, tol_flutter)) {
+      pb = pm;
+      right = *sm;
+    } else {
+      pa = pm;
+      left = *sm;
+    }
+  }
+  bracket = pb - pa;
+  return 0.5 * (pa + pb);
+}
+
+}  // namespace spinflate::modal

@@ -1,0 +1,54 @@
+#include "modal/sweep/operating_point.hpp"
+
+#include <stdexcept>
+
+#include "core/model/rotating_frame.hpp"
+
+namespace spinflate::modal {
+
+ConstrainedProblem linearize(const model::SystemModel& sys, const Eigen::VectorXd& q, const Eigen::VectorXd& lambda,
+                             const model::LoadState& load, model::Linearization linearization) {
+  ConstrainedProblem p;
+  p.M = sys.mass_matrix();
+  const auto rf = model::rotating_frame_matrices(p.M);
+  // THEORY §3.3: K = F_q − Q_q − Ω²Pc + Σλ∇²Φ; the seed's Eq. (28) drops the last term.
+  const bool hessian = linearization == model::Linearization::Correct;
+  p.K = sys.tangent_stiffness(q, lambda, load.pressure, hessian);
+  if (load.spin != 0.0) {
+    p.K -= (load.spin * load.spin) * rf.Pc;
+    p.C = (2.0 * load.spin) * rf.G;
+  }
+  p.Phi_q = sys.constraint_jacobian(q);
+  return p;
+}
+
+OperatingPoint analyse_operating_point(const model::SystemModel& sys, const model::LoadState& load,
+                                       const OperatingPointOptions& options, const OperatingPoint* warm) {
+  OperatingPoint out;
+  out.load = load;
+  integrators::StaticOptions so = options.statics;
+  so.spin = load.spin;
+  so.pressure = load.pressure;
+  if (warm && warm->equilibrium.converged) {
+    so.start_q = warm->equilibrium.q;
+    so.start_lambda = warm->equilibrium.lambda;
+    so.start_spin = warm->load.spin;
+    so.start_pressure = warm->load.pressure;
+  }
+  out.equilibrium = integrators::static_equilibrium(sys, so);
+  if (!out.equilibrium.converged) {
+    out.message = "no equilibrium: " + out.equilibrium.message;
+    return out;
+  }
+  out.problem = linearize(sys, out.equilibrium.q, out.equilibrium.lambda, load, options.linearization);
+  try {
+    out.eigen = constrained_eigen(out.problem, options.eigen);
+  } catch (const std::runtime_error& e) {
+    out.message = std::string("eigensolve failed: ") + e.what();
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace spinflate::modal

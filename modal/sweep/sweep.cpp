@@ -1,0 +1,306 @@
+#include "modal/sweep/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "core/model/rotating_frame.hpp"
+#include "modal/structure_mode_labels.hpp"
+#include "modal/sweep/critical_points.hpp"
+#include "modal/tracking/mac.hpp"
+#include "modal/tracking/mode_tracker.hpp"
+#include "modal/tracking/parity.hpp"
+
+namespace spinflate::modal {
+
+const char* to_string(CriticalPoint::Kind kind) {
+  switch (kind) {
+    case CriticalPoint::Kind::Divergence: return "divergence";
+    case CriticalPoint::Kind::Flutter: return "flutter";
+    case CriticalPoint::Kind::ZeroFrequency: return "zero_frequency";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kTwoPi = 6.283185307179586;
+constexpr double kWhirlSignificant = 0.05;  // |w| below this: no whirl sense (planar or real modes)
+
+// MAC that does not tell r from its conjugate: the solver reports the root with Im r ≥ 0, so a
+// branch whose frequency passes through zero continues as the conjugate of the reported vector.
+Eigen::MatrixXd similarity(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, const SparseMatrix& M) {
+  return mac_matrix(a, b, &M).cwiseMax(mac_matrix(a, b.conjugate(), &M));
+}
+
+// The roots at one computed parameter value.
+struct Computed {
+  double p = 0.0;
+  OperatingPoint op;     // its problem is dropped once used (memory); equilibrium kept for warm starts
+  Eigen::VectorXd f_hz;  // candidates' frequencies
+};
+
+class LineRunner {
+ public:
+  LineRunner(const model::SystemModel& sys, const SweepOptions& opt, const SparseMatrix& M, const SparseMatrix& G,
+             double fixed, int line_index, std::function<void(const std::string&)> progress)
+      : sys_(sys), opt_(opt), M_(M), G_(G), fixed_(fixed), index_(line_index), progress_(std::move(progress)) {
+    track_ = opt.track > 0 ? opt.track : 2 * opt.modes;
+    point_opt_ = opt.point;
+    point_opt_.eigen.modes = track_;
+    line_.fixed = fixed;
+  }
+
+  SweepLine run(std::vector<CriticalPoint>& critical) {
+    for (size_t k = 0; k < opt_.values.size(); ++k) {
+      if (k == 0 ? !first_point(opt_.values[0]) : !step_to(opt_.values[k], 0)) break;
+      if (k + 1 == opt_.values.size()) line_.complete = true;
+    }
+    if (!line_.parameter.empty())
+      line_.events = classify_curve_events(line_.parameter, line_.frequency_hz, parity_, step_mac_);
+    critical.insert(critical.end(), critical_.begin(), critical_.end());
+    return std::move(line_);
+  }
+
+ private:
+  model::LoadState load_at(double p) const {
+    return opt_.parameter == SweepParameter::Spin ? model::LoadState{p, fixed_} : model::LoadState{fixed_, p};
+  }
+
+  Computed compute(double p, const OperatingPoint* warm) const {
+    Computed c;
+    c.p = p;
+    c.op = analyse_operating_point(sys_, load_at(p), point_opt_, warm);
+    c.op.problem = ConstrainedProblem();
+    if (c.op.ok) c.f_hz = c.op.eigen.frequency_hz();
+    return c;
+  }
+
+  ModeState state_of(const Computed& c, int candidate) const {
+    ModeState s;
+    const Eigen::VectorXcd phi = c.op.eigen.shapes.col(candidate);
+    s.frequency_hz = c.f_hz(candidate);
+    s.real_part = c.op.eigen.r(candidate).real();
+    const std::complex<double> g = phi.dot(G_ * phi), m = phi.dot(M_ * phi);  // φᴴGφ, φᴴMφ
+    const double w = g.imag() / std::max(m.real(), 1e-300);
+    s.whirl = std::abs(w) > kWhirlSignificant ? w : 0.0;
+    s.label = label_structure_mode(sys_, phi.real()).label;
+    return s;
+  }
+
+  bool first_point(double p) {
+    Computed c = compute(p, nullptr);
+    if (!c.op.ok) {
+      line_.message = "first point " + std::to_string(p) + ": " + c.op.message;
+      return false;
+    }
+    const int nm = std::min<int>(opt_.modes, static_cast<int>(c.f_hz.size()));
+    std::vector<int> assign(static_cast<size_t>(nm));
+    for (int j = 0; j < nm; ++j) assign[static_cast<size_t>(j)] = j;
+    flutter_tol_ = 1e-5 * kTwoPi * std::max(c.f_hz.cwiseAbs().maxCoeff(), 1e-3) + 1e-9;
+    accept(std::move(c), assign, Eigen::VectorXd::Ones(nm), Eigen::MatrixXd::Identity(nm, nm), 0.0);
+    return true;
+  }
+
+  // Advances from the last accepted point to p, halving the step where the point fails or the
+  // tracking is ambiguous.
+  bool step_to(double p, int depth) {
+    Computed c = compute(p, &last_.op);
+    TrackStep ts;
+    Eigen::MatrixXd sim;
+    bool good = c.op.ok;
+    if (good) {
+      sim = similarity(tracked_shapes_, c.op.eigen.shapes, M_);
+      ts = track_step(sim, last_f_, c.f_hz);
+      for (int a : ts.assignment) good = good && a >= 0;
+      if (!good) ts.reason = "fewer roots than tracks";
+    }
+    if ((!good || ts.ambiguous) && depth < opt_.max_refinements) {
+      const double mid = 0.5 * (last_.p + p);
+      return step_to(mid, depth + 1) && step_to(p, depth + 1);
+    }
+    if (!good) {
+      line_.message = "stopped before " + parameter_text(p) + ": " + (c.op.ok ? ts.reason : c.op.message);
+      return false;
+    }
+    const int nm = static_cast<int>(ts.assignment.size());
+    Eigen::MatrixXd step_mac(nm, nm);
+    for (int i = 0; i < nm; ++i)
+      for (int j = 0; j < nm; ++j) step_mac(i, j) = sim(i, ts.assignment[static_cast<size_t>(j)]);
+    accept(std::move(c), ts.assignment, ts.mac, step_mac, ts.ambiguous ? 1.0 : 0.0);
+    return true;
+  }
+
+  std::string parameter_text(double p) const {
+    char b[64];
+    std::snprintf(b, sizeof b, opt_.parameter == SweepParameter::Spin ? "Omega = %.6g rad/s" : "P = %.6g Pa", p);
+    return b;
+  }
+
+  void accept(Computed c, const std::vector<int>& assign, const Eigen::VectorXd& mac, const Eigen::MatrixXd& step_mac,
+              double ambiguous) {
+    const int nm = static_cast<int>(assign.size());
+    const int nodes = sys_.tube().mesh().n_nodes;
+    std::vector<ModeState> states(static_cast<size_t>(nm));
+    Eigen::MatrixXcd shapes(sys_.n_coordinates(), nm);
+    Eigen::VectorXd f(nm);
+    Eigen::VectorXi parity(nm);
+    Eigen::MatrixXf disp(nm, 3 * nodes);
+    std::vector<std::string> labels;
+    for (int j = 0; j < nm; ++j) {
+      const int a = assign[static_cast<size_t>(j)];
+      states[static_cast<size_t>(j)] = state_of(c, a);
+      shapes.col(j) = c.op.eigen.shapes.col(a);
+      f(j) = c.f_hz(a);
+      parity(j) = z_parity(shapes.col(j));
+      labels.push_back(states[static_cast<size_t>(j)].label);
+      for (int n = 0; n < nodes; ++n)
+        disp.block<1, 3>(j, 3 * n) = shapes.col(j).segment<3>(9 * n).real().transpose().cast<float>();
+    }
+    const int pt = static_cast<int>(line_.parameter.size());
+    line_.parameter.push_back(c.p);
+    line_.frequency_hz.conservativeResize(pt + 1, nm);
+    line_.real_part.conservativeResize(pt + 1, nm);
+    line_.mac.conservativeResize(pt + 1, nm);
+    line_.frequency_hz.row(pt) = f.transpose();
+    for (int j = 0; j < nm; ++j) line_.real_part(pt, j) = states[static_cast<size_t>(j)].real_part;
+    line_.mac.row(pt) = mac.transpose();
+    line_.labels.push_back(labels);
+    line_.newton_iterations.push_back(c.op.equilibrium.newton_iterations);
+    line_.residual.push_back(c.op.equilibrium.residual);
+    if (opt_.keep_shapes) line_.node_displacement.push_back(disp);
+    parity_.push_back(parity);
+    if (pt > 0) step_mac_.push_back(step_mac);
+
+    if (pt > 0) find_critical(c, shapes, states);
+
+    if (progress_) {
+      char b[256];
+      std::snprintf(b, sizeof b, "line %d point %d: %s: %d Newton iterations, f1 = %.5g Hz%s", index_ + 1, pt + 1,
+                    parameter_text(c.p).c_str(), c.op.equilibrium.newton_iterations, nm > 0 ? f(0) : 0.0,
+                    ambiguous > 0 ? " (tracking ambiguous at the finest step)" : "");
+      progress_(b);
+    }
+    last_ = std::move(c);
+    tracked_shapes_ = shapes;
+    last_f_ = f;
+    last_states_ = std::move(states);
+  }
+
+  // A change of stability of a tracked mode between the last point and the new one: locate it.
+  void find_critical(const Computed& c, const Eigen::MatrixXcd& shapes, const std::vector<ModeState>& states) {
+    for (size_t j = 0; j < states.size(); ++j) {
+      const auto kind = critical_change(last_states_[j], states[j], flutter_tol_);
+      if (!kind) continue;
+      // Probe: the point at p warm-started from the nearest computed point at or below p; the
+      // mode is the candidate most similar to that point's shape of track j.
+      std::vector<std::pair<Computed, Eigen::VectorXcd>> known;
+      known.emplace_back(Computed{last_.p, last_.op, last_.f_hz}, tracked_shapes_.col(static_cast<Eigen::Index>(j)));
+      auto probe = [&](double p) -> std::optional<ModeState> {
+        size_t best = 0;
+        for (size_t i = 0; i < known.size(); ++i)
+          if (known[i].first.p <= p && known[i].first.p > known[best].first.p) best = i;
+        Computed m = compute(p, &known[best].first.op);
+        if (!m.op.ok) return std::nullopt;
+        const Eigen::MatrixXd s = similarity(known[best].second, m.op.eigen.shapes, M_);
+        Eigen::Index idx = 0;
+        s.row(0).maxCoeff(&idx);
+        const ModeState st = state_of(m, static_cast<int>(idx));
+        known.emplace_back(std::move(m), known.back().second);
+        known.back().second = known.back().first.op.eigen.shapes.col(idx);
+        return st;
+      };
+      double bracket = c.p - last_.p;
+      const auto where = locate_critical(*kind, last_.p, last_states_[j], c.p, states[j], probe, flutter_tol_,
+                                         opt_.critical_tolerance, bracket);
+      CriticalPoint cp;
+      cp.kind = *kind;
+      cp.line = index_;
+      cp.mode = static_cast<int>(j);
+      cp.label = last_states_[j].label;
+      cp.parameter = where ? *where : 0.5 * (last_.p + c.p);
+      const model::LoadState l = load_at(cp.parameter);
+      cp.spin = l.spin;
+      cp.pressure = l.pressure;
+      cp.bracket = bracket;
+      char b[320];
+      const char* what = *kind == CriticalPoint::Kind::Divergence ? "a pair of roots becomes real (static instability)"
+                         : *kind == CriticalPoint::Kind::Flutter  ? "Re r > 0 with Im r != 0 (flutter)"
+                                                                  : "the frequency passes through 0 and the roots stay "
+                                                                    "imaginary (gyroscopically stable)";
+      std::snprintf(b, sizeof b, "%s of tracked mode %d (%s) at %s (bracket %.2g): %s%s", to_string(*kind),
+                    cp.mode + 1, cp.label.c_str(), parameter_text(cp.parameter).c_str(), bracket, what,
+                    where ? "" : "; not located to the tolerance (a probe failed)");
+      cp.description = b;
+      (void)shapes;
+      critical_.push_back(cp);
+    }
+  }
+
+  const model::SystemModel& sys_;
+  const SweepOptions& opt_;
+  const SparseMatrix& M_;
+  const SparseMatrix& G_;
+  double fixed_;
+  int index_;
+  std::function<void(const std::string&)> progress_;
+  int track_ = 0;
+  OperatingPointOptions point_opt_;
+  double flutter_tol_ = 0.0;
+  SweepLine line_;
+  std::vector<CriticalPoint> critical_;
+  Computed last_;
+  Eigen::MatrixXcd tracked_shapes_;
+  Eigen::VectorXd last_f_;
+  std::vector<ModeState> last_states_;
+  std::vector<Eigen::VectorXi> parity_;
+  std::vector<Eigen::MatrixXd> step_mac_;
+};
+
+}  // namespace
+
+SweepResult run_sweep(const model::SystemModel& sys, const SweepOptions& opt) {
+  if (opt.values.empty()) throw std::invalid_argument("run_sweep: no parameter values");
+  for (size_t k = 1; k < opt.values.size(); ++k)
+    if (!(opt.values[k] > opt.values[k - 1])) throw std::invalid_argument("run_sweep: values must increase strictly");
+  if (opt.lines.empty()) throw std::invalid_argument("run_sweep: no lines");
+  if (opt.modes < 1) throw std::invalid_argument("run_sweep: modes must be >= 1");
+  const auto t0 = Clock::now();
+  SweepResult res;
+  res.parameter = opt.parameter;
+  res.linearization = opt.point.linearization;
+  const SparseMatrix M = sys.mass_matrix();
+  const SparseMatrix G = model::rotating_frame_matrices(M).G;
+  const int n_lines = static_cast<int>(opt.lines.size());
+  res.lines.resize(static_cast<size_t>(n_lines));
+  std::vector<std::vector<CriticalPoint>> critical(static_cast<size_t>(n_lines));
+  std::mutex log_mutex;
+  auto progress = [&](const std::string& s) {
+    if (!opt.progress) return;
+    std::lock_guard<std::mutex> lock(log_mutex);
+    opt.progress(s);
+  };
+  std::atomic<int> next{0};
+  auto worker = [&]() {
+    for (int l = next++; l < n_lines; l = next++) {
+      LineRunner runner(sys, opt, M, G, opt.lines[static_cast<size_t>(l)], l, progress);
+      res.lines[static_cast<size_t>(l)] = runner.run(critical[static_cast<size_t>(l)]);
+    }
+  };
+  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::min(n_lines, opt.threads > 0 ? opt.threads : hw);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& c : critical) res.critical.insert(res.critical.end(), c.begin(), c.end());
+  res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace spinflate::modal
