@@ -1,3 +1,7 @@
 # Closed-form and published-result checks of the spinning, inflated structure (THEORY §2–§3, §6).
 # Unit tests (fast, every build):
 spinflate_test(test_spin_rigid_body SOURCES test_spinning_rigid_body.cpp LIBS spinflate_modal)
+spinflate_test(test_spin_references SOURCES test_spin_references.cpp LIBS Eigen3::Eigen)
+spinflate_test(test_spin_tube SOURCES test_spin_tube.cpp LIBS spinflate_sweep spinflate_app)
+# Sweeps with located critical points (several seconds each):
+spinflate_test(test_spin_critical SOURCES test_spin_critical.cpp LIBS spinflate_sweep spinflate_app LABELS "validation")
