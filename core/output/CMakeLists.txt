@@ -3,6 +3,7 @@ add_library(spinflate_output
   h5_file.cpp
   atomic_file.cpp
   h5_writer.cpp
+  sweep_writer.cpp
   xdmf_writer.cpp
 )
 target_include_directories(spinflate_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)

@@ -133,10 +133,15 @@ Dataset write_ints(const Object& parent, const std::string& name, const std::vec
   return Dataset(write_numeric(parent, name, dims, H5T_STD_I32LE, H5T_NATIVE_INT, data));
 }
 
-Dataset write_strings(const Object& parent, const std::string& name, const std::vector<std::string>& values) {
+Dataset write_strings(const Object& parent, const std::string& name, const std::vector<std::string>& values,
+                      const std::vector<hsize_t>& dims) {
   const std::string where = child_where(parent, name);
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  if (!dims.empty() && count != values.size())
+    throw std::invalid_argument("write_strings: dims do not match the number of strings for '" + where + "'");
   const Handle type = vlen_string_type(where);
-  const Handle space = simple_space({static_cast<hsize_t>(values.size())}, where);
+  const Handle space = simple_space(dims.empty() ? std::vector<hsize_t>{static_cast<hsize_t>(values.size())} : dims, where);
   Handle dataset(check_id(H5Dcreate2(parent.id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
                                      H5P_DEFAULT),
                           "H5Dcreate2", where),

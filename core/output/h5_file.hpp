@@ -90,7 +90,8 @@ class Dataset : public Object {
  private:
   friend Dataset write_doubles(const Object&, const std::string&, const std::vector<hsize_t>&, const double*);
   friend Dataset write_ints(const Object&, const std::string&, const std::vector<hsize_t>&, const int*);
-  friend Dataset write_strings(const Object&, const std::string&, const std::vector<std::string>&);
+  friend Dataset write_strings(const Object&, const std::string&, const std::vector<std::string>&,
+                               const std::vector<hsize_t>&);
   using Object::Object;
 };
 
@@ -100,8 +101,10 @@ Dataset write_doubles(const Object& parent, const std::string& name, const std::
                       const double* data);
 /// The same for 32-bit integers.
 Dataset write_ints(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims, const int* data);
-/// A one-dimensional dataset of variable-length UTF-8 strings.
-Dataset write_strings(const Object& parent, const std::string& name, const std::vector<std::string>& values);
+/// A dataset of variable-length UTF-8 strings: one-dimensional, or of shape `dims` (row-major,
+/// product(dims) == values.size()).
+Dataset write_strings(const Object& parent, const std::string& name, const std::vector<std::string>& values,
+                      const std::vector<hsize_t>& dims = {});
 
 /// A scalar variable-length UTF-8 string attribute on `object`.
 void write_attribute(const Object& object, const std::string& name, const std::string& value);

@@ -1,7 +1,9 @@
 #include "core/output/h5_writer.hpp"
 
 #include "core/output/atomic_file.hpp"
+#include "core/output/h5_arrays.hpp"
 #include "core/output/h5_file.hpp"
+#include "core/output/sweep_writer.hpp"
 
 #include <Eigen/Core>
 #include <stdexcept>
@@ -9,37 +11,13 @@
 namespace spinflate::output {
 namespace {
 
-// HDF5 stores C order; Eigen's default is column-major. Copying into a row-major matrix of the
-// same shape gives the HDF5 element order, including for non-square matrices.
-template <typename Derived>
-Eigen::Matrix<typename Derived::Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major(
-    const Eigen::MatrixBase<Derived>& m) {
-  return m;
-}
+using h5::dims2;
+using h5::row_major;
+using h5::write_index_matrix;
+using h5::write_matrix;
+using h5::write_vector;
 
-std::vector<hsize_t> dims2(Eigen::Index rows, Eigen::Index cols) {
-  return {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
-}
-
-void write_matrix(const h5::Object& group, const std::string& name, const Eigen::MatrixXd& m, const std::string& units) {
-  const auto rm = row_major(m);
-  h5::Dataset d = h5::write_doubles(group, name, dims2(m.rows(), m.cols()), rm.data());
-  h5::write_attribute(d, "units", units);
-  d.close();
-}
-
-void write_index_matrix(const h5::Object& group, const std::string& name, const Eigen::MatrixX4i& m) {
-  const auto rm = row_major(m);
-  h5::Dataset d = h5::write_ints(group, name, dims2(m.rows(), m.cols()), rm.data());
-  h5::write_attribute(d, "units", std::string("1"));
-  d.close();
-}
-
-void write_vector(const h5::Object& group, const std::string& name, const Eigen::VectorXd& v, const std::string& units) {
-  h5::Dataset d = h5::write_doubles(group, name, {static_cast<hsize_t>(v.size())}, v.data());
-  h5::write_attribute(d, "units", units);
-  d.close();
-}
+}  // namespace
 
 void write_mesh(const h5::File& file, const MeshData& mesh) {
   h5::Group g = h5::Group::create(file, "mesh");
@@ -54,12 +32,15 @@ void write_mesh(const h5::File& file, const MeshData& mesh) {
   }
   write_matrix(g, "nodes", mesh.nodes, "m");
   write_index_matrix(g, "quads", mesh.quads);
+  if (mesh.circumferential > 0) h5::write_attribute(g, "circumferential", mesh.circumferential);
   if (mesh.vis_points.rows() > 0) {
     write_matrix(g, "vis_points", mesh.vis_points, "m");
     write_index_matrix(g, "vis_quads", mesh.vis_quads);
   }
   g.close();
 }
+
+namespace {
 
 // [modes, points, 3] from a [modes, 3 * points] matrix whose columns are point-major: in C
 // order the two shapes have the same element sequence, so only the declared dims differ.
@@ -148,17 +129,24 @@ void check_consistent(const MeshData& mesh, const ModalData& modal) {
   }
 }
 
-void write_modal_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData& modal) {
-  check_consistent(mesh, modal);
+void write_results_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData* modal,
+                      const SweepData* sweep) {
+  if (modal) check_consistent(mesh, *modal);
+  if (sweep) check_consistent(mesh, *sweep);
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
     h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
     h5::write_attribute(file, "version", run.version);
     h5::write_attribute(file, "command", run.command);
     write_mesh(file, mesh);
-    write_modal(file, mesh, modal);
+    if (modal) write_modal(file, mesh, *modal);
+    if (sweep) write_sweep(file, *sweep);
     file.close();
   });
+}
+
+void write_modal_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData& modal) {
+  write_results_h5(path, run, mesh, &modal, nullptr);
 }
 
 }  // namespace spinflate::output

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/output/results.hpp"
+#include "core/output/h5_file.hpp"
 
 #include <string>
 
@@ -17,6 +18,16 @@ namespace spinflate::output {
 /// Throws std::invalid_argument for inconsistent sizes (before touching the disk) and
 /// std::runtime_error naming the HDF5 function and path for any I/O failure.
 void write_modal_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData& modal);
+
+/// Root attributes, /mesh, and /modal and /sweep where given (nullptr: not written); atomic.
+void write_results_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData* modal,
+                      const SweepData* sweep);
+
+namespace h5 {
+class File;
+}
+/// Writes /mesh (nodes, quads, viewing surface) into an open file.
+void write_mesh(const h5::File& file, const MeshData& mesh);
 
 /// Checks that the sizes of `mesh` and `modal` agree with each other (see write_modal_h5).
 /// Throws std::invalid_argument naming the first mismatch.

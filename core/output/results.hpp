@@ -22,6 +22,7 @@ struct MeshData {
   /// Rigid bodies, for reports: name and the first vis point of each body's surface.
   std::vector<std::string> body_names;
   std::vector<int> body_vis_offsets;
+  int circumferential = 0;  ///< tube elements around (node i·circumferential + j); 0: unknown
 };
 
 /// A modal analysis result. Elastic modes are numbered 1..n in ascending frequency;
@@ -36,6 +37,34 @@ struct ModalData {
   Eigen::VectorXd rigid_frequency_hz;  ///< [rigid modes] numerically found |f| of the rigid-body modes (Hz)
   Eigen::MatrixXd rigid_shape;         ///< [rigid modes, coordinates]
   std::string solver;                  ///< "krylov" or "dense"
+};
+
+/// A sweep (Campbell diagram), all lines concatenated point by point (docs/output_format.md).
+struct SweepData {
+  std::string parameter;      ///< "spin_rad_s" or "pressure_pa": the swept one
+  std::string linearization;  ///< "correct" or "seed"
+  int lines = 0, modes = 0;
+  Eigen::VectorXd spin_rad_s, pressure_pa;  ///< [points]
+  Eigen::VectorXi line;                     ///< [points] line index
+  Eigen::MatrixXd frequency_hz, real_part, mac;  ///< [points, modes], tracked
+  std::vector<std::string> label;           ///< [modes] at the first point of line 0
+  std::vector<std::string> point_label;     ///< [points · modes], row-major
+  Eigen::VectorXi newton_iterations;        ///< [points]
+  Eigen::VectorXd residual;                 ///< [points]
+  Eigen::MatrixXd node_displacement;        ///< [points · modes, 3 · nodes] (may be empty)
+  std::vector<std::string> line_message;    ///< [lines] why a line stopped early ("" if complete)
+  struct Event {
+    std::string kind;
+    int mode_a = 0, mode_b = 0, line = 0;
+    double parameter = 0.0, frequency_hz = 0.0, gap_hz = 0.0;
+  };
+  std::vector<Event> events;
+  struct Critical {
+    std::string kind, label, description;
+    int mode = 0, line = 0;
+    double parameter = 0.0, spin_rad_s = 0.0, pressure_pa = 0.0, bracket = 0.0;
+  };
+  std::vector<Critical> critical;
 };
 
 /// Provenance stored as root attributes.

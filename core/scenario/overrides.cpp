@@ -57,13 +57,30 @@ std::map<std::string, std::string> apply_overrides(YAML::Node& root, const std::
     parent.reset(root);
     std::string walked;
     for (std::size_t i = 0; i + 1 < o.keys.size(); ++i) {
+      if (parent.IsSequence()) {
+        // A number picks an item of a list (analyses.0.linearization); the path is then written
+        // the way the loader names it, analyses[0].linearization.
+        const std::string& key = o.keys[i];
+        const bool digits = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || std::stoul(key) >= parent.size())
+          throw ScenarioError(o.location(), o.path,
+                              "'" + walked + "' is a list of " + std::to_string(parent.size()) + " items; '" + key +
+                                  "' is not an index into it",
+                              std::nullopt, "0 to " + std::to_string(parent.size() - 1));
+        YAML::Node item = parent[std::stoul(key)];
+        walked += "[" + key + "]";
+        if (!item.IsMap())
+          throw ScenarioError(o.location(), o.path, "'" + walked + "' is not a map, so no key can be set in it");
+        parent.reset(item);
+        continue;
+      }
       const std::string next_path = walked.empty() ? o.keys[i] : walked + "." + o.keys[i];
       YAML::Node next = child_of(parent, o.keys[i]);
       if (!next.IsDefined()) {
         throw ScenarioError(o.location(), o.path, "'" + next_path + "' does not exist",
                             std::nullopt, "--set may add a key only to a map that exists");
       }
-      if (!next.IsMap()) {
+      if (!next.IsMap() && !(next.IsSequence() && i + 2 < o.keys.size())) {
         throw ScenarioError(o.location(), o.path, "'" + next_path + "' is not a map, so no key can be set in it");
       }
       parent.reset(next);
@@ -73,13 +90,14 @@ std::map<std::string, std::string> apply_overrides(YAML::Node& root, const std::
       throw ScenarioError(o.location(), o.path, "the scenario is not a map, so no key can be set in it");
     }
     parent[o.keys.back()] = value;
+    const std::string path = walked.empty() ? o.keys.back() : walked + "." + o.keys.back();
     // Values below a replaced node now come from this override, not from earlier ones.
     for (auto it = locations.begin(); it != locations.end();) {
-      const bool below = it->first.size() > o.path.size() && it->first.compare(0, o.path.size(), o.path) == 0 &&
-                         it->first[o.path.size()] == '.';
+      const bool below = it->first.size() > path.size() && it->first.compare(0, path.size(), path) == 0 &&
+                         (it->first[path.size()] == '.' || it->first[path.size()] == '[');
       it = below ? locations.erase(it) : std::next(it);
     }
-    locations[o.path] = o.location();
+    locations[path] = o.location();
   }
   return locations;
 }

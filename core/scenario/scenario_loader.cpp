@@ -196,7 +196,7 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
   w.modes = read_int_at_least(map, "modes", 1, w.modes);
   w.track = read_int_at_least(map, "track", 0, w.track);
   if (w.track != 0 && w.track < w.modes)
-    map.required("track").fail("smaller than modes (" + std::to_string(w.modes) + ")", "0 (= 2 x modes) or >= modes");
+    map.required("track").fail("smaller than modes (" + std::to_string(w.modes) + ")", "0 (= modes + max(4, modes/2)) or >= modes");
   if (const auto l = map.optional("linearization")) w.linearization = read_linearization(*l);
   if (const auto solver = map.optional("solver")) w.solver = read_solver(*solver);
   if (const auto shift = map.optional("shift")) w.shift = read_shift(*shift);

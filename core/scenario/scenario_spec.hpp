@@ -110,7 +110,7 @@ struct SweepAnalysisSpec {
   std::vector<double> values;         ///< swept values, strictly increasing (rad/s or Pa)
   std::vector<double> lines{0.0};     ///< fixed values of the other parameter, one line each
   int modes = 10;                     ///< tracked modes, >= 1
-  int track = 0;                      ///< roots computed per point, >= modes (0: 2 × modes)
+  int track = 0;                      ///< roots computed per point, >= modes (0: modes + max(4, modes / 2): spare roots absorb modes entering and leaving the window)
   LinearizationSpec linearization = LinearizationSpec::Correct;
   ModalAnalysisSpec::Solver solver = ModalAnalysisSpec::Solver::Krylov;
   std::optional<double> shift;        ///< α (1/s); nullopt = auto

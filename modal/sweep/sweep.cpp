@@ -50,7 +50,7 @@ class LineRunner {
   LineRunner(const model::SystemModel& sys, const SweepOptions& opt, const SparseMatrix& M, const SparseMatrix& G,
              double fixed, int line_index, std::function<void(const std::string&)> progress)
       : sys_(sys), opt_(opt), M_(M), G_(G), fixed_(fixed), index_(line_index), progress_(std::move(progress)) {
-    track_ = opt.track > 0 ? opt.track : 2 * opt.modes;
+    track_ = opt.track > 0 ? opt.track : opt.modes + std::max(4, opt.modes / 2);
     point_opt_ = opt.point;
     point_opt_.eigen.modes = track_;
     line_.fixed = fixed;
@@ -103,7 +103,7 @@ class LineRunner {
     std::vector<int> assign(static_cast<size_t>(nm));
     for (int j = 0; j < nm; ++j) assign[static_cast<size_t>(j)] = j;
     flutter_tol_ = 1e-5 * kTwoPi * std::max(c.f_hz.cwiseAbs().maxCoeff(), 1e-3) + 1e-9;
-    accept(std::move(c), assign, Eigen::VectorXd::Ones(nm), Eigen::MatrixXd::Identity(nm, nm), 0.0);
+    accept(std::move(c), assign, Eigen::VectorXd::Ones(nm), Eigen::MatrixXd::Identity(nm, nm), std::string());
     return true;
   }
 
@@ -120,7 +120,10 @@ class LineRunner {
       for (int a : ts.assignment) good = good && a >= 0;
       if (!good) ts.reason = "fewer roots than tracks";
     }
-    if ((!good || ts.ambiguous) && depth < opt_.max_refinements) {
+    // Refine where a shape did not carry over (MAC below mac_ambiguous). Near-ties between similar
+    // shapes that the frequency decides are only reported: halving does not separate coupled modes.
+    const bool unclear = good && ts.mac.minCoeff() < opt_.mac_ambiguous;
+    if ((!good || unclear) && depth < opt_.max_refinements) {
       const double mid = 0.5 * (last_.p + p);
       return step_to(mid, depth + 1) && step_to(p, depth + 1);
     }
@@ -132,7 +135,7 @@ class LineRunner {
     Eigen::MatrixXd step_mac(nm, nm);
     for (int i = 0; i < nm; ++i)
       for (int j = 0; j < nm; ++j) step_mac(i, j) = sim(i, ts.assignment[static_cast<size_t>(j)]);
-    accept(std::move(c), ts.assignment, ts.mac, step_mac, ts.ambiguous ? 1.0 : 0.0);
+    accept(std::move(c), ts.assignment, ts.mac, step_mac, ts.ambiguous ? ts.reason : std::string());
     return true;
   }
 
@@ -143,7 +146,7 @@ class LineRunner {
   }
 
   void accept(Computed c, const std::vector<int>& assign, const Eigen::VectorXd& mac, const Eigen::MatrixXd& step_mac,
-              double ambiguous) {
+              const std::string& ambiguous) {
     const int nm = static_cast<int>(assign.size());
     const int nodes = sys_.tube().mesh().n_nodes;
     std::vector<ModeState> states(static_cast<size_t>(nm));
@@ -181,10 +184,9 @@ class LineRunner {
 
     if (progress_) {
       char b[256];
-      std::snprintf(b, sizeof b, "line %d point %d: %s: %d Newton iterations, f1 = %.5g Hz%s", index_ + 1, pt + 1,
-                    parameter_text(c.p).c_str(), c.op.equilibrium.newton_iterations, nm > 0 ? f(0) : 0.0,
-                    ambiguous > 0 ? " (tracking ambiguous at the finest step)" : "");
-      progress_(b);
+      std::snprintf(b, sizeof b, "line %d point %d: %s: %d Newton iterations, f1 = %.5g Hz", index_ + 1, pt + 1,
+                    parameter_text(c.p).c_str(), c.op.equilibrium.newton_iterations, nm > 0 ? f(0) : 0.0);
+      progress_(std::string(b) + (ambiguous.empty() ? "" : " (tracking ambiguous at the finest step: " + ambiguous + ")"));
     }
     last_ = std::move(c);
     tracked_shapes_ = shapes;

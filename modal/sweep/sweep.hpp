@@ -26,7 +26,7 @@ struct SweepOptions {
   std::vector<double> values;        ///< the swept parameter, strictly increasing (rad/s or Pa)
   std::vector<double> lines{0.0};    ///< fixed values of the other parameter, one line each
   int modes = 10;                    ///< tracked modes reported
-  int track = 0;                     ///< roots computed per point (0: 2 × modes)
+  int track = 0;                     ///< roots computed per point (0: modes + max(4, modes / 2): spare roots absorb modes entering and leaving the window)
   OperatingPointOptions point;       ///< linearization, statics, eigen (eigen.modes is set to track)
   double critical_tolerance = 1e-3;  ///< relative bracket width of a located critical point
   double mac_ambiguous = 0.8;        ///< a tracked MAC below this refines the step

@@ -8,13 +8,14 @@
 
 #include "core/model/rotating_frame.hpp"
 #include "core/output/h5_writer.hpp"
-#include "integrators/static_equilibrium.hpp"
 #include "core/output/xdmf_writer.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
 #include "modal/free_vibration.hpp"
 #include "modal/structure_mode_labels.hpp"
 #include "modal/tube_mode_labels.hpp"
+#include "modal/sweep/operating_point.hpp"
 #include "tools/spinflate/build_model.hpp"
+#include "tools/spinflate/run_sweep.hpp"
 #include "tools/spinflate/vis_surface.hpp"
 
 namespace spinflate::app {
@@ -106,46 +107,33 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellMod
   }
 }
 
-// Rigid–flexible system: the augmented (q, λ) pencil with the seed's frequency shift (Eq. 27–34).
+// Rigid–flexible system: relative equilibrium at (Ω, P), then the augmented (q, λ) pencil of the
+// linearization about it with the seed's frequency shift (Eq. 26–34, THEORY §3.2–3.4).
 void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemModel& sys, int k, RunSummary& s,
                       std::ostream& log) {
   const auto t0 = Clock::now();
-  modal::ConstrainedProblem p;
-  p.M = sys.mass_matrix();
-  if (ms.spin > 0.0) {
-    // Relative equilibrium at Ω, then the linearization about it (THEORY §3.3):
-    // M δq̈ + 2ΩG δq̇ + (K_T − Ω²Pc + Σλ∇²Φ) δq + Φ_qᵀδλ = 0.
-    integrators::StaticOptions so;
-    so.spin = ms.spin;
-    const auto eq = integrators::static_equilibrium(sys, so);
-    if (!eq.converged) throw std::runtime_error("static equilibrium at spin " + std::to_string(ms.spin) + " rad/s: " + eq.message);
-    log << "spinflate: equilibrium at " << ms.spin << " rad/s in " << eq.steps << " steps, " << eq.newton_iterations
-        << " Newton iterations (relative residual " << std::scientific << std::setprecision(1) << eq.residual << ")\n"
-        << std::defaultfloat;
-    const auto rf = model::rotating_frame_matrices(p.M);
-    p.C = 2.0 * ms.spin * rf.G;
-    p.K = sys.tangent_stiffness(eq.q, eq.lambda) - ms.spin * ms.spin * rf.Pc;
-    p.Phi_q = sys.constraint_jacobian(eq.q);
-  } else {
-    p.K = sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());  // λ = 0: no load
-    p.Phi_q = sys.constraint_jacobian(sys.reference_coordinates());
-  }
-  log << "spinflate: assembled M, K and Phi_q (" << sys.n_coordinates() << " coordinates, "
-      << sys.constraints().n_equations() << " constraints) in " << std::fixed << std::setprecision(3)
-      << seconds_since(t0) << " s\n";
-
-  modal::ConstrainedEigenOptions opt;
-  opt.modes = ms.modes;
-  opt.shift_alpha = ms.shift;
-  using S = scenario::ModalAnalysisSpec::Solver;
-  opt.solver = ms.solver == S::Dense       ? modal::ConstrainedEigenOptions::Solver::DenseQZ
-               : ms.solver == S::NullSpace ? modal::ConstrainedEigenOptions::Solver::NullSpaceDense
-                                           : modal::ConstrainedEigenOptions::Solver::Krylov;
-  const auto t1 = Clock::now();
-  const auto r = modal::constrained_eigen(p, opt);
-  log_solve(log, r.solver + " constrained eigensolve", seconds_since(t1), r.solver == "krylov", r.alpha,
-            r.operator_applications);
-
+  modal::OperatingPointOptions po;
+  po.linearization = linearization_of(ms.linearization);
+  po.eigen.modes = ms.modes;
+  po.eigen.shift_alpha = ms.shift;
+  po.eigen.solver = solver_of(ms.solver);
+  const modal::OperatingPoint op = modal::analyse_operating_point(sys, {ms.spin, ms.pressure}, po);
+  const auto& eq = op.equilibrium;
+  if (!eq.converged)
+    throw std::runtime_error("static equilibrium at spin " + std::to_string(ms.spin) + " rad/s, pressure " +
+                             std::to_string(ms.pressure) + " Pa: " + eq.message);
+  if (ms.spin > 0.0 || ms.pressure > 0.0)
+    log << "spinflate: equilibrium at " << ms.spin << " rad/s, " << ms.pressure << " Pa in " << eq.steps << " steps, "
+        << eq.newton_iterations << " Newton iterations (relative residual " << std::scientific << std::setprecision(1)
+        << eq.residual << ")\n" << std::defaultfloat;
+  if (!op.ok) throw std::runtime_error(op.message);
+  log << "spinflate: equilibrium, linearization (" << sys.n_coordinates() << " coordinates, "
+      << sys.constraints().n_equations() << " constraints) and eigensolve in " << std::fixed << std::setprecision(3)
+      << seconds_since(t0) << " s\n" << std::defaultfloat;
+  const auto& r = op.eigen;
+  if (r.solver == "krylov")
+    log << "spinflate: krylov shift alpha " << std::scientific << std::setprecision(3) << r.alpha << " 1/s, "
+        << r.operator_applications << " solves\n" << std::defaultfloat;
   output::ModalData& d = s.modal;
   d.solver = r.solver;
   d.frequency_hz = r.frequency_hz();
@@ -173,8 +161,8 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
   info.scenario_yaml = spec.effective_yaml;
   info.version = SPINFLATE_VERSION;
   info.command = options.command;
-  output::write_modal_h5(s.h5_path, info, mesh, s.modal);
-  if (!spec.output.xdmf) return;
+  output::write_results_h5(s.h5_path, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
+  if (!spec.output.xdmf || !s.has_modal) return;  // the XDMF describes mode shapes
   s.xmf_path = replace_extension(s.h5_path, ".xmf");
   try {
     output::write_modal_xdmf(s.xmf_path, base_name(s.h5_path), mesh, s.modal);
@@ -184,34 +172,58 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
   }
 }
 
+// At most one analysis of each type per scenario (one /modal and one /sweep group per file).
+void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
+  int modal = 0, sweep = 0;
+  for (const auto& a : spec.analyses) (a.type == "modal" ? modal : sweep)++;
+  if (modal > 1 || sweep > 1)
+    throw std::invalid_argument(spec.source_path + ": analyses: at most one `type: modal` and one `type: sweep` per scenario");
+  if (sweep > 0 && !system)
+    throw std::invalid_argument(spec.source_path + ": a sweep needs a supported structure (bodies and tube.ends); a lone "
+                                "tube has no equilibrium under spin or pressure");
+}
+
 }  // namespace
 
 RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options, std::ostream& out,
                         std::ostream& log) {
   const auto t0 = Clock::now();
-  if (spec.analyses.size() != 1 || spec.analyses[0].type != "modal")
-    throw std::runtime_error("only a single `type: modal` analysis is implemented so far");
-  const auto& ms = spec.analyses[0].modal;
   const int k = spec.output.vis_subdivision;
   RunSummary summary;
   output::MeshData mesh;
-  if (needs_system(spec)) {
+  const bool system = needs_system(spec);
+  check_analyses(spec, system);
+  if (system) {
     const model::SystemModel sys = build_system(spec);
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements + " << sys.bodies().size() << " rigid bodies, " << sys.n_coordinates() << " coordinates, "
-        << sys.constraints().n_equations() << " constraints, quadrature " << spec.element.quadrature << "x"
-        << spec.element.quadrature << ", mass " << std::setprecision(6) << sys.total_mass() << " kg\n";
-    run_system_modal(ms, sys, k, summary, log);
+        << sys.constraints().n_equations() << " constraints, " << sys.caps().size() << " pressure caps, quadrature "
+        << spec.element.quadrature << "x" << spec.element.quadrature << ", mass " << std::setprecision(6)
+        << sys.total_mass() << " kg\n";
+    for (const auto& a : spec.analyses) {
+      if (a.type == "modal") {
+        run_system_modal(a.modal, sys, k, summary, log);
+        summary.has_modal = true;
+        print_table(summary.modal, out);
+      } else {
+        summary.sweep = run_sweep_analysis(a.sweep, sys, out, log);
+      }
+    }
     mesh = mesh_data(sys, k);
   } else {
     const model::ShellModel model = build_tube(spec);
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements, " << model.n_coordinates() << " coordinates, quadrature " << spec.element.quadrature << "x"
         << spec.element.quadrature << ", mass " << std::setprecision(6) << model.total_mass() << " kg\n";
+    const auto& ms = spec.analyses[0].modal;
+    if (ms.pressure > 0.0)
+      throw std::invalid_argument("pressure needs a supported structure: a lone free tube has no equilibrium under pressure "
+                                  "(add bodies and tube.ends)");
     run_free_modal(ms, model, k, summary, log);
+    summary.has_modal = true;
+    print_table(summary.modal, out);
     mesh = mesh_data(model, k);
   }
-  print_table(summary.modal, out);
   write_outputs(spec, options, mesh, summary);
   out << "wrote " << summary.h5_path;
   if (!summary.xmf_path.empty()) out << " and " << summary.xmf_path;

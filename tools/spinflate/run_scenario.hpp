@@ -3,6 +3,7 @@
 // run_scenario directly.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -18,7 +19,9 @@ struct RunOptions {
 
 struct RunSummary {
   std::string h5_path, xmf_path;
+  bool has_modal = false;
   output::ModalData modal;
+  std::optional<output::SweepData> sweep;
 };
 
 /// Runs every analysis of `spec`; the results table goes to `out`, progress to `log`.
