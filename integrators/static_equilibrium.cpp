@@ -31,7 +31,7 @@ struct Newton {
   double force_scale; // for the relative residual
   bool gauge;
   Eigen::VectorXd g;  // gauge row (M t0), when used
-  mutable linalg::KluLu lu;
+  linalg::KluLu& lu;
   mutable double rcond = 0.0;
 
   // Residual [R; sΦ] with R = F − Q − Ω²Pc q + Φ_qᵀλ.
@@ -104,6 +104,11 @@ struct Newton {
       }
       q += dx.head(n);
       lambda += s * dx.segment(n, m);
+      // At the floating-point floor the residual no longer drops: accept a round-off update.
+      if (dx.head(n).norm() <= 1e-13 * q.norm() && rel < 1e-6) {
+        rel = residual(q, lambda, l).norm() / force_scale;
+        return true;
+      }
     }
     std::ostringstream w;
     w << "Newton did not converge in " << opt.max_iterations << " iterations (relative residual " << rel << ")";
@@ -114,7 +119,38 @@ struct Newton {
 
 }  // namespace
 
+struct StaticSolver::Data {
+  Sparse M, Pc;
+  double kd = 0.0;          // mean |diag K| at the reference: the constraint scaling
+  double floor_force = 0.0; // force of a 1 nm deflection
+  bool free_rotation = false;
+  Eigen::VectorXd gauge_row;
+  mutable linalg::KluLu lu;
+};
+
+StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Data) {
+  d_->M = sys.mass_matrix();
+  d_->Pc = model::rotating_frame_matrices(d_->M).Pc;
+  const Eigen::VectorXd& q0 = sys.reference_coordinates();
+  const Sparse K0 = sys.tangent_stiffness(q0, Eigen::VectorXd());
+  d_->kd = K0.diagonal().cwiseAbs().mean();
+  d_->floor_force = 1e-9 * d_->kd * std::sqrt(static_cast<double>(sys.n_coordinates()));
+  const Eigen::VectorXd t0 = rotation_about_z(q0);
+  d_->free_rotation = (sys.constraint_jacobian(q0) * t0).norm() < 1e-9 * t0.norm() * std::sqrt(d_->kd);
+  if (d_->free_rotation) {
+    d_->gauge_row = d_->M * t0;
+    d_->gauge_row /= d_->gauge_row.norm() / std::sqrt(d_->kd);  // a row of the size of the others
+  }
+}
+
+StaticSolver::~StaticSolver() { delete d_; }
+
 StaticResult static_equilibrium(const model::SystemModel& sys, const StaticOptions& opt) {
+  return StaticSolver(sys).solve(opt);
+}
+
+StaticResult StaticSolver::solve(const StaticOptions& opt) const {
+  const model::SystemModel& sys = sys_;
   if (!(opt.pressure >= 0.0) || !(opt.spin >= 0.0) || !std::isfinite(opt.pressure) || !std::isfinite(opt.spin))
     throw std::invalid_argument("static_equilibrium: spin and pressure must be finite and >= 0");
   const int m = sys.constraints().n_equations();
@@ -129,21 +165,14 @@ StaticResult static_equilibrium(const model::SystemModel& sys, const StaticOptio
   res.reached_spin = std::sqrt(from.w2);
   res.reached_pressure = from.pressure;
 
-  const Sparse M = sys.mass_matrix();
-  const Sparse Pc = model::rotating_frame_matrices(M).Pc;
   const Eigen::VectorXd& q0 = sys.reference_coordinates();
-  const Sparse K0 = sys.tangent_stiffness(q0, Eigen::VectorXd());
-  const double kd = K0.diagonal().cwiseAbs().mean();
-  // Force scale: the centrifugal and pressure loads at the target, or the stiffness times a length.
-  const double load_norm = (Pc * q0).norm() * std::max(to.w2, from.w2) +
+  // Force scale: the centrifugal and pressure loads at the target, floored at the force of a
+  // 1 nm deflection (so that an unloaded state is not judged against round-off alone).
+  const double load_norm = (d_->Pc * q0).norm() * std::max(to.w2, from.w2) +
                            sys.pressure_load(q0, std::max(to.pressure, from.pressure)).norm();
-  const double force_scale = std::max(load_norm, 1e-12 * kd);
-  const Eigen::VectorXd t0 = rotation_about_z(q0);
-  const bool free_rotation = (sys.constraint_jacobian(q0) * t0).norm() < 1e-9 * t0.norm() * std::sqrt(kd);
-  Newton newton{sys, Pc, kd, force_scale, free_rotation, free_rotation ? Eigen::VectorXd(M * t0) : Eigen::VectorXd(),
-                {}, 0.0};
-  if (free_rotation) newton.g /= newton.g.norm() / std::sqrt(kd);  // a row of the size of the others
-  res.gauge = free_rotation;
+  const double force_scale = std::max(load_norm, d_->floor_force);
+  Newton newton{sys, d_->Pc, d_->kd, force_scale, d_->free_rotation, d_->gauge_row, d_->lu, 0.0};
+  res.gauge = d_->free_rotation;
 
   auto at = [&](double t) { return Load{from.w2 + t * (to.w2 - from.w2), from.pressure + t * (to.pressure - from.pressure)}; };
   const bool moves = to.w2 != from.w2 || to.pressure != from.pressure;

@@ -26,7 +26,11 @@ struct StaticOptions {
   int initial_steps = 4;         ///< continuation steps in Ω² to start with
   int max_halvings = 10;         ///< step halvings before giving up
   int max_iterations = 25;       ///< Newton iterations per step
-  double tolerance = 1e-10;      ///< on ‖[R; sΦ]‖ relative to the force scale
+  /// On ‖[R; sΦ]‖ relative to the force scale (the loads at the target, floored at a 1 nm
+  /// deflection's force). An iteration whose update is at round-off (‖Δq‖ ≤ 1e-13 ‖q‖) with a
+  /// relative residual below 1e-6 also ends the iterations as converged: the residual then sits
+  /// at its floating-point floor.
+  double tolerance = 1e-9;
 };
 
 struct StaticResult {
@@ -43,6 +47,24 @@ struct StaticResult {
   std::string message;           ///< why it stopped, when not converged
 };
 
+/// Holds what does not change between solves of one model: M, Pc, the scalings, the gauge row and
+/// the KLU factorization whose symbolic analysis is reused. Not thread-safe: one per thread.
+class StaticSolver {
+ public:
+  explicit StaticSolver(const model::SystemModel& system);
+  ~StaticSolver();
+  StaticSolver(const StaticSolver&) = delete;
+  StaticSolver& operator=(const StaticSolver&) = delete;
+  StaticResult solve(const StaticOptions& options) const;
+  const model::SystemModel& system() const { return sys_; }
+
+ private:
+  struct Data;
+  const model::SystemModel& sys_;
+  Data* d_;
+};
+
+/// One solve with a fresh StaticSolver.
 StaticResult static_equilibrium(const model::SystemModel& system, const StaticOptions& options);
 
 }  // namespace spinflate::integrators

@@ -14,7 +14,7 @@ bool shows(CriticalPoint::Kind kind, const ModeState& a, const ModeState& b, dou
     case CriticalPoint::Kind::Divergence:
       return (a.frequency_hz > 0.0) != (b.frequency_hz > 0.0);
     case CriticalPoint::Kind::Flutter:
-      return (a.real_part > tol) != (b.real_part > tol);
+      return (std::abs(a.real_part) > tol) != (std::abs(b.real_part) > tol);
     case CriticalPoint::Kind::ZeroFrequency:
       return (signed_frequency(a) > 0.0) != (signed_frequency(b) > 0.0);
   }
@@ -26,7 +26,9 @@ bool shows(CriticalPoint::Kind kind, const ModeState& a, const ModeState& b, dou
 std::optional<CriticalPoint::Kind> critical_change(const ModeState& a, const ModeState& b, double tol) {
   if (a.frequency_hz > 0.0 && b.frequency_hz < 0.0) return CriticalPoint::Kind::Divergence;
   if (a.frequency_hz > 0.0 && b.frequency_hz > 0.0) {
-    if (a.real_part <= tol && b.real_part > tol) return CriticalPoint::Kind::Flutter;
+    // |Re r|: a conservative gyroscopic system has its roots in quadruples ±β ± iω, and the
+    // tracked representative may be either one of a flutter pair.
+    if (std::abs(a.real_part) <= tol && std::abs(b.real_part) > tol) return CriticalPoint::Kind::Flutter;
     if (a.whirl != 0.0 && b.whirl != 0.0 && (a.whirl > 0.0) != (b.whirl > 0.0)) return CriticalPoint::Kind::ZeroFrequency;
   }
   return std::nullopt;

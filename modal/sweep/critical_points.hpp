@@ -8,7 +8,8 @@
 //           becomes the conjugate of the continuing branch.
 // Between consecutive points a < b:
 //   divergence      f_j(a) > 0 and f_j(b) < 0 (a pair of roots met at 0 and became real),
-//   flutter         β_j(a) ≤ tol < β_j(b) with f_j(b) > 0 (Re r > 0 and Im r ≠ 0),
+//   flutter         |β_j(a)| ≤ tol < |β_j(b)| with f_j > 0 (Re r ≠ 0 and Im r ≠ 0; the roots of a
+//                   conservative gyroscopic system come as ±β ± iω, so either sign means growth),
 //   zero_frequency  f_j > 0 at both and the signed frequency g_j = f_j·sign(w_j) changes sign
 //                   (a frequency passes through zero and the roots stay on the imaginary axis:
 //                   gyroscopically stable, e.g. a critical speed seen in the rotating frame).

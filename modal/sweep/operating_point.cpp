@@ -1,5 +1,6 @@
 #include "modal/sweep/operating_point.hpp"
 
+#include <chrono>
 #include <stdexcept>
 
 #include "core/model/rotating_frame.hpp"
@@ -24,6 +25,12 @@ ConstrainedProblem linearize(const model::SystemModel& sys, const Eigen::VectorX
 
 OperatingPoint analyse_operating_point(const model::SystemModel& sys, const model::LoadState& load,
                                        const OperatingPointOptions& options, const OperatingPoint* warm) {
+  return analyse_operating_point(integrators::StaticSolver(sys), load, options, warm);
+}
+
+OperatingPoint analyse_operating_point(const integrators::StaticSolver& solver, const model::LoadState& load,
+                                       const OperatingPointOptions& options, const OperatingPoint* warm) {
+  const model::SystemModel& sys = solver.system();
   OperatingPoint out;
   out.load = load;
   integrators::StaticOptions so = options.statics;
@@ -35,7 +42,11 @@ OperatingPoint analyse_operating_point(const model::SystemModel& sys, const mode
     so.start_spin = warm->load.spin;
     so.start_pressure = warm->load.pressure;
   }
-  out.equilibrium = integrators::static_equilibrium(sys, so);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  out.equilibrium = solver.solve(so);
+  const auto t1 = Clock::now();
+  out.statics_seconds = std::chrono::duration<double>(t1 - t0).count();
   if (!out.equilibrium.converged) {
     out.message = "no equilibrium: " + out.equilibrium.message;
     return out;
@@ -47,6 +58,7 @@ OperatingPoint analyse_operating_point(const model::SystemModel& sys, const mode
     out.message = std::string("eigensolve failed: ") + e.what();
     return out;
   }
+  out.eigen_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
   out.ok = true;
   return out;
 }

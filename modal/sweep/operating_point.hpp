@@ -4,6 +4,8 @@
 //   K = F_q − Q_q − Ω²Pc + Σλ∇²Φ  (Linearization::Correct)  or without Σλ∇²Φ (Linearization::Seed).
 #pragma once
 
+#include <string>
+
 #include "core/model/system_model.hpp"
 #include "integrators/static_equilibrium.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
@@ -22,6 +24,7 @@ struct OperatingPoint {
   ConstrainedProblem problem;  ///< the linearization (empty when the equilibrium failed)
   ConstrainedEigenResult eigen;
   bool ok = false;             ///< equilibrium converged and the eigensolve succeeded
+  double statics_seconds = 0.0, eigen_seconds = 0.0;  ///< wall time of the two stages
   std::string message;         ///< why not, when !ok
 };
 
@@ -33,6 +36,9 @@ ConstrainedProblem linearize(const model::SystemModel& system, const Eigen::Vect
 /// Never throws for a physical failure (no equilibrium, singular P(α)): returns ok = false with the
 /// reason; throws std::invalid_argument for inconsistent options.
 OperatingPoint analyse_operating_point(const model::SystemModel& system, const model::LoadState& load,
+                                       const OperatingPointOptions& options, const OperatingPoint* warm = nullptr);
+/// The same with a solver kept between points (its setup and KLU analysis are reused).
+OperatingPoint analyse_operating_point(const integrators::StaticSolver& solver, const model::LoadState& load,
                                        const OperatingPointOptions& options, const OperatingPoint* warm = nullptr);
 
 }  // namespace spinflate::modal

@@ -49,10 +49,14 @@ class LineRunner {
  public:
   LineRunner(const model::SystemModel& sys, const SweepOptions& opt, const SparseMatrix& M, const SparseMatrix& G,
              double fixed, int line_index, std::function<void(const std::string&)> progress)
-      : sys_(sys), opt_(opt), M_(M), G_(G), fixed_(fixed), index_(line_index), progress_(std::move(progress)) {
+      : sys_(sys), statics_(sys), opt_(opt), M_(M), G_(G), fixed_(fixed), index_(line_index),
+        progress_(std::move(progress)) {
     track_ = opt.track > 0 ? opt.track : opt.modes + std::max(4, opt.modes / 2);
     point_opt_ = opt.point;
     point_opt_.eigen.modes = track_;
+    // An equilibrium exists only for a supported structure, which keeps at most the free rotation
+    // about Z as a zero mode: reserving room for six (the default) only costs Arnoldi vectors.
+    point_opt_.eigen.max_zero_modes = std::min(point_opt_.eigen.max_zero_modes, 2);
     line_.fixed = fixed;
   }
 
@@ -61,8 +65,11 @@ class LineRunner {
       if (k == 0 ? !first_point(opt_.values[0]) : !step_to(opt_.values[k], 0)) break;
       if (k + 1 == opt_.values.size()) line_.complete = true;
     }
-    if (!line_.parameter.empty())
-      line_.events = classify_curve_events(line_.parameter, line_.frequency_hz, parity_, step_mac_);
+    if (!line_.parameter.empty()) {
+      // Real roots come as ±β with one value −|β|/2π: their "order" is noise, not an event.
+      for (const auto& e : classify_curve_events(line_.parameter, line_.frequency_hz, parity_, step_mac_))
+        if (e.frequency_hz >= 0.0) line_.events.push_back(e);
+    }
     critical.insert(critical.end(), critical_.begin(), critical_.end());
     return std::move(line_);
   }
@@ -75,7 +82,7 @@ class LineRunner {
   Computed compute(double p, const OperatingPoint* warm) const {
     Computed c;
     c.p = p;
-    c.op = analyse_operating_point(sys_, load_at(p), point_opt_, warm);
+    c.op = analyse_operating_point(statics_, load_at(p), point_opt_, warm);
     c.op.problem = ConstrainedProblem();
     if (c.op.ok) c.f_hz = c.op.eigen.frequency_hz();
     return c;
@@ -103,6 +110,26 @@ class LineRunner {
     std::vector<int> assign(static_cast<size_t>(nm));
     for (int j = 0; j < nm; ++j) assign[static_cast<size_t>(j)] = j;
     flutter_tol_ = 1e-5 * kTwoPi * std::max(c.f_hz.cwiseAbs().maxCoeff(), 1e-3) + 1e-9;
+    // Unstable from the start: nothing to locate, but say so (a real root is never a 0 Hz mode).
+    for (int j = 0; j < nm; ++j) {
+      const bool real = c.f_hz(j) < 0.0, grows = std::abs(c.op.eigen.r(j).real()) > flutter_tol_;
+      if (!real && !grows) continue;
+      CriticalPoint cp;
+      cp.kind = real ? CriticalPoint::Kind::Divergence : CriticalPoint::Kind::Flutter;
+      cp.line = index_;
+      cp.mode = j;
+      cp.label = label_structure_mode(sys_, c.op.eigen.shapes.col(j).real()).label;
+      cp.parameter = p;
+      const model::LoadState l = load_at(p);
+      cp.spin = l.spin;
+      cp.pressure = l.pressure;
+      char b[256];
+      std::snprintf(b, sizeof b, "%s of tracked mode %d (%s) already at the first point, %s (Re r = %.3g 1/s): the "
+                    "line starts unstable; nothing to locate", to_string(cp.kind), j + 1, cp.label.c_str(),
+                    parameter_text(p).c_str(), c.op.eigen.r(j).real());
+      cp.description = b;
+      critical_.push_back(cp);
+    }
     accept(std::move(c), assign, Eigen::VectorXd::Ones(nm), Eigen::MatrixXd::Identity(nm, nm), std::string());
     return true;
   }
@@ -184,8 +211,10 @@ class LineRunner {
 
     if (progress_) {
       char b[256];
-      std::snprintf(b, sizeof b, "line %d point %d: %s: %d Newton iterations, f1 = %.5g Hz", index_ + 1, pt + 1,
-                    parameter_text(c.p).c_str(), c.op.equilibrium.newton_iterations, nm > 0 ? f(0) : 0.0);
+      std::snprintf(b, sizeof b, "line %d point %d: %s: f1 = %.5g Hz; equilibrium %d Newton iterations %.2f s, eigen %d "
+                    "solves %.2f s", index_ + 1, pt + 1, parameter_text(c.p).c_str(), nm > 0 ? f(0) : 0.0,
+                    c.op.equilibrium.newton_iterations, c.op.statics_seconds, c.op.eigen.operator_applications,
+                    c.op.eigen_seconds);
       progress_(std::string(b) + (ambiguous.empty() ? "" : " (tracking ambiguous at the finest step: " + ambiguous + ")"));
     }
     last_ = std::move(c);
@@ -245,6 +274,7 @@ class LineRunner {
   }
 
   const model::SystemModel& sys_;
+  integrators::StaticSolver statics_;
   const SweepOptions& opt_;
   const SparseMatrix& M_;
   const SparseMatrix& G_;

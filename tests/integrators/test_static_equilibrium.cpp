@@ -33,7 +33,7 @@ TEST(StaticEquilibrium, SpinningRadialTubeStretchesAsARod) {
               r.steps, r.newton_iterations);
   EXPECT_NEAR(ux / u, 1.0, 5e-3);
   EXPECT_NEAR(r.q(cube.offset + 1), 0.0, 1e-9);  // symmetric: no lateral motion
-  EXPECT_LT(r.residual, 1e-10);
+  EXPECT_LT(r.residual, spinflate::integrators::StaticOptions().tolerance);
 }
 
 // With the hub free about Z the equilibrium is defined up to a rotation: the gauge row keeps
