@@ -171,9 +171,13 @@ def parse_args(argv):
     p.add_argument("--shapes-out", help="PNG of the shapes (default: <output>_shapes.png)")
     p.add_argument("--shape-modes", type=int, default=6,
                    help="tracked modes in the shape figure (default 6)")
+    p.add_argument("--fmax", type=float, metavar="HZ",
+                   help="upper end of the frequency axis (zoom on the lowest modes; curves above are clipped)")
     p.add_argument("--dpi", type=int, default=150)
     p.add_argument("--title", help="title of the Campbell figure")
     args = p.parse_args(argv)
+    if args.fmax is not None and not (args.fmax > 0):
+        p.error("--fmax must be > 0")
     if args.dpi < 10:
         p.error("--dpi must be at least 10")
     if args.shape_modes < 1:
@@ -570,6 +574,10 @@ def draw_campbell(sweep, compare, args, out):
         yspan = ymax - ymin
         ylo = ymin - 0.06 * yspan if negative else 0.0
         yhi = ymax + 0.1 * yspan
+        if args.fmax is not None:
+            yhi = args.fmax
+            if negative:
+                ylo = max(ylo, -0.25 * args.fmax)
         ax.set_xlim(xlo - xpad, xhi + 0.06 * (xhi - xlo) + xpad)
         ax.set_ylim(ylo, yhi)
         if negative:

@@ -29,6 +29,14 @@ NodeToBody::NodeToBody(int node_r_offset, int body_offset, const Eigen::Vector3d
   g.setZero();
 }
 
+NodeGradientToBody::NodeGradientToBody(int node_gradient_offset, int body_offset, const Eigen::Vector3d& alpha) {
+  fill_range(coords, 0, node_gradient_offset, 3);
+  fill_range(coords, 3, body_offset, 12);
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  G << I, alpha(0) * I, -alpha(0) * I, -alpha(1) * I, -alpha(2) * I;
+  g.setZero();
+}
+
 NodeToGround::NodeToGround(int node_r_offset, const Eigen::Vector3d& r0) {
   fill_range(coords, 0, node_r_offset, 3);
   G.setIdentity();

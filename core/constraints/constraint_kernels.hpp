@@ -39,6 +39,13 @@ struct NodeToBody : AffineKernel<3, 15> {
   NodeToBody(int node_r_offset, int body_offset, const Eigen::Vector3d& c);
 };
 
+/// A shell node's gradient joined to a body direction (a rigid end ring: the ring tangent r_y
+/// turns with the body): Φ = g_node − D(α) e_body, with the direction d = α1 (r_j − r_i) + α2 u + α3 v,
+/// D(α) = [−α1 I, α1 I, α2 I, α3 I]; local x = [g_node (3), e_body (12)].
+struct NodeGradientToBody : AffineKernel<3, 15> {
+  NodeGradientToBody(int node_gradient_offset, int body_offset, const Eigen::Vector3d& alpha);
+};
+
 /// A shell node's position held fixed: Φ = r_node − r0 (3 equations).
 struct NodeToGround : AffineKernel<3, 3> {
   NodeToGround(int node_r_offset, const Eigen::Vector3d& r0);

@@ -130,7 +130,7 @@ std::vector<BodySpec> read_bodies(const ValueReader& list) {
 
 TubeEndsSpec read_tube_ends(const ValueReader& value, const std::vector<BodySpec>& bodies) {
   MapReader map = value.as_map();
-  map.expect_keys({"root", "tip"});
+  map.expect_keys({"root", "tip", "ring"});
   std::string names = "free";
   for (const auto& b : bodies) names += ", " + b.name;
   TubeEndsSpec ends;
@@ -143,6 +143,17 @@ TubeEndsSpec read_tube_ends(const ValueReader& value, const std::vector<BodySpec
     for (const auto& b : bodies) known = known || b.name == name;
     if (!known) v->fail("no body of that name", names);
     (std::string(key) == "root" ? ends.root : ends.tip) = name;
+  }
+  if (const auto ring = map.optional("ring")) {
+    const std::string r = ring->as_string();
+    if (r == "pinned") {
+      ends.ring = TubeEndsSpec::Ring::Pinned;
+    } else if (r == "rigid") {
+      ends.ring = TubeEndsSpec::Ring::Rigid;
+    } else {
+      ring->fail("unknown end-ring attachment",
+                 "pinned (ring node positions joined to the body), rigid (positions and ring tangents)");
+    }
   }
   map.finish();
   return ends;

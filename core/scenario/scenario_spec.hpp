@@ -33,6 +33,11 @@ struct TubeMeshSpec {
 struct TubeEndsSpec {
   std::string root;  ///< body at the ring of the tube origin
   std::string tip;   ///< body at the ring at origin + length·axis
+  /// pinned: ring node positions only (DESIGN §5, the seed's model); rigid: also each ring node's
+  /// circumferential gradient r_y turns with the body, so the end ring keeps its shape and the
+  /// wall and the caps close the gas volume exactly (conservative pressure, THEORY §3.3).
+  enum class Ring { Pinned, Rigid };
+  Ring ring = Ring::Pinned;
 };
 
 /// A straight thin-walled circular tube.

@@ -36,16 +36,26 @@ std::optional<CriticalPoint::Kind> critical_change(const ModeState& a, const Mod
 
 std::optional<double> locate_critical(CriticalPoint::Kind kind, double pa, const ModeState& sa, double pb,
                                       const ModeState& sb, const ModeProbe& probe, double tol_flutter,
-                                      double tolerance, double& bracket) {
+                                      double tolerance, double& bracket, bool& rejected) {
+  rejected = false;
   ModeState left = sa, right = sb;
-  (void)right;
+  const double f0 = std::max(std::abs(sa.frequency_hz), std::abs(sb.frequency_hz));
+  double f_min = std::min(std::abs(sa.frequency_hz), std::abs(sb.frequency_hz));  // lowest seen on the way in
+  auto accept = [&](double p) -> std::optional<double> {
+    if (kind == CriticalPoint::Kind::ZeroFrequency && f_min > 0.02 * f0) {
+      rejected = true;
+      return std::nullopt;
+    }
+    return p;
+  };
   for (int it = 0; it < 60; ++it) {
     bracket = pb - pa;
     const double scale = std::max(std::abs(pa), std::abs(pb));
-    if (bracket <= tolerance * scale) return 0.5 * (pa + pb);
+    if (bracket <= tolerance * scale) return accept(0.5 * (pa + pb));
     const double pm = 0.5 * (pa + pb);
     const std::optional<ModeState> sm = probe(pm);
     if (!sm) return std::nullopt;
+    f_min = std::min(f_min, std::abs(sm->frequency_hz));
     if (shows(kind, left, *sm, tol_flutter)) {
       pb = pm;
       right = *sm;
@@ -55,7 +65,7 @@ std::optional<double> locate_critical(CriticalPoint::Kind kind, double pa, const
     }
   }
   bracket = pb - pa;
-  return 0.5 * (pa + pb);
+  return accept(0.5 * (pa + pb));
 }
 
 }  // namespace spinflate::modal

@@ -44,8 +44,13 @@ std::optional<CriticalPoint::Kind> critical_change(const ModeState& a, const Mod
 /// Bisects [pa, pb] (with states sa, sb showing `kind`) to relative width `tolerance`. Returns
 /// the located parameter (midpoint of the final bracket) and its width, or nullopt if a probe
 /// fails (then the bracket found so far is returned by `bracket`).
+/// For ZeroFrequency the located point is also checked: the lowest frequency met on the way must
+/// have dropped below 2 % of those at the initial bracket (a V through zero; near zero the root
+/// may leave the solver's window as a "zero mode", so the last probes need not show it);
+/// otherwise the whirl sense changed without a zero passage and nullopt is returned with
+/// `rejected` set.
 std::optional<double> locate_critical(CriticalPoint::Kind kind, double pa, const ModeState& sa, double pb,
                                       const ModeState& sb, const ModeProbe& probe, double flutter_tolerance,
-                                      double tolerance, double& bracket);
+                                      double tolerance, double& bracket, bool& rejected);
 
 }  // namespace spinflate::modal

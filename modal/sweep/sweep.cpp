@@ -247,8 +247,10 @@ class LineRunner {
         return st;
       };
       double bracket = c.p - last_.p;
+      bool rejected = false;
       const auto where = locate_critical(*kind, last_.p, last_states_[j], c.p, states[j], probe, flutter_tol_,
-                                         opt_.critical_tolerance, bracket);
+                                         opt_.critical_tolerance, bracket, rejected);
+      if (rejected) continue;  // the whirl sense changed, but the frequency did not pass through zero
       CriticalPoint cp;
       cp.kind = *kind;
       cp.line = index_;

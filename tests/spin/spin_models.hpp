@@ -21,6 +21,7 @@ struct TubeCase {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   int axial = 30, circumferential = 6;
   bool caps = true;
+  bool rigid_ring = false;  ///< tube.ends.ring: rigid (ring tangents tied to the bodies) instead of pinned
   std::string root_support = "fixed";  ///< root body (a 0.2 m box behind the root ring)
   bool tip_body = false;
   std::string tip_support = "free";
@@ -60,7 +61,7 @@ struct TubeCase {
     s << "  origin: [0, 0, 0]\n  axis: " << vec(a) << "\n";
     s << "  material: {youngs_modulus: " << E << ", poisson_ratio: " << nu << ", density: " << rho << "}\n";
     s << "  mesh: {axial: " << axial << ", circumferential: " << circumferential << "}\n";
-    s << "  ends: {root: root" << (tip_body ? ", tip: tip" : "") << "}\n";
+    s << "  ends: {root: root" << (tip_body ? ", tip: tip" : "") << (rigid_ring ? ", ring: rigid" : "") << "}\n";
     s << "  caps: " << (caps ? "true" : "false") << "\n";
     s << "analyses: [{type: modal}]\n";
     return s.str();

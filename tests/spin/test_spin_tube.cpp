@@ -160,11 +160,12 @@ struct PressureSymmetry {
   double work = 0.0;   ///< max |Q·t − P dV(t)| / |Q·t| over random t = N z
 };
 
-PressureSymmetry pressure_symmetry(bool caps, bool keep_ring_gradients_fixed) {
+PressureSymmetry pressure_symmetry(bool caps, bool keep_ring_gradients_fixed, bool rigid_ring = false) {
   cf::TubeCase tc;
   tc.axial = 6;
   tc.tip_body = true;
   tc.caps = caps;
+  tc.rigid_ring = rigid_ring;
   const SystemModel sys = tc.build();
   const double P = 2000.0;
   spinflate::integrators::StaticOptions so;
@@ -224,14 +225,17 @@ TEST(SpinTube, ClosedVolumePressureLoadIsTheVolumeGradientWhereTheSurfaceIsClose
   EXPECT_LT(full_closed.skew, 0.2 * full_open.skew);
 }
 
-// The statement on the whole constraint null space. It fails (library/model defect,
-// reported): with the end-ring gradients free, Q·t ≠ P dV(t) (≈ 5 % on random tangents) and
-// ‖skew‖/‖K_p‖ ≈ 2.4e-4 at 2 kPa. Enable once the end rings close the volume (e.g. the ring
-// nodes' circumferential gradients tied to the body, or the cap drawn from the current ring).
-TEST(SpinTube, DISABLED_ClosedVolumePressureStiffnessIsSymmetricOnTheFullNullSpace) {
-  const PressureSymmetry full = pressure_symmetry(true, false);
+// The statement on the whole constraint null space. With pinned rings (the seed's model,
+// DESIGN §5) it does not hold: the end-ring gradients are free, Q·t ≠ P dV(t) (≈ 5 % on random
+// tangents) and ‖skew‖/‖K_p‖ ≈ 2.4e-4 at 2 kPa. With `tube.ends.ring: rigid` the ring tangents
+// turn with the bodies, the end rings keep their shape, wall and caps enclose the gas exactly,
+// and the pressure is conservative: Q = P ∇V and NᵀK_pN symmetric on the whole null space.
+TEST(SpinTube, ClosedVolumePressureStiffnessIsSymmetricWithRigidEndRings) {
+  const PressureSymmetry full = pressure_symmetry(true, false, true);
   EXPECT_LT(full.skew, 1e-8);
   EXPECT_LT(full.work, 1e-6);
+  const PressureSymmetry pinned = pressure_symmetry(true, false, false);
+  EXPECT_GT(pinned.skew, 1e-5);  // the leak the rigid rings remove
 }
 
 // ---------------------------------------------------------------------------------------------

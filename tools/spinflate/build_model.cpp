@@ -1,5 +1,6 @@
 #include "tools/spinflate/build_model.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
@@ -127,6 +128,15 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
       const Eigen::Vector3d p = mesh.node_coords[static_cast<size_t>(node)].head<3>();
       cs.add(constraints::NodeToBody(9 * node, bodies[k].offset, body::body_point_coefficients(bodies[k].frame, p)),
              "tube.ends." + end + " node " + std::to_string(node) + " to " + body_name);
+      if (spec.tube.ends.ring == scenario::TubeEndsSpec::Ring::Rigid) {
+        // r_y = α1 (r_j − r_i) + α2 u + α3 v with α fixed in the reference placement.
+        const auto& f = bodies[k].frame;
+        Eigen::Matrix3d X;
+        X << f.rj - f.ri, f.u, f.v;
+        const Eigen::Vector3d alpha = X.fullPivLu().solve(mesh.node_coords[static_cast<size_t>(node)].segment<3>(6));
+        cs.add(constraints::NodeGradientToBody(9 * node + 6, bodies[k].offset, alpha),
+               "tube.ends." + end + " node " + std::to_string(node) + " ring tangent to " + body_name);
+      }
     }
   };
   join(spec.tube.ends.root, 0, "root");
