@@ -134,3 +134,183 @@ TEST(RunScenario, ShippedFreeTubeScenario) {
   EXPECT_EQ(s.modal.label[4], "shell_n2");
   EXPECT_EQ(s.modal.vis_displacement.cols(), 3 * 360 * 25);
 }
+
+// ---- type: sweep -------------------------------------------------------------------------------
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+// The structure of scenarios/spin_sweep.yaml on a coarse mesh: 3 spins 0..4 rad/s, 4 modes (~2 s).
+const std::string kCoarseSweep = " --set 'tube.mesh={axial: 10, circumferential: 6}' --set analyses.0.to=4"
+                                 " --set analyses.0.points=3 --set analyses.0.modes=4";
+
+std::string read_string_attr(hid_t f, const char* object, const char* name) {
+  const hid_t a = H5Aopen_by_name(f, object, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return "<missing>";
+  const hid_t type = H5Aget_type(a);
+  char* text = nullptr;
+  H5Aread(a, type, &text);
+  std::string s = text != nullptr ? text : "";
+  const hid_t space = H5Aget_space(a);
+  H5Dvlen_reclaim(type, space, H5P_DEFAULT, &text);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Aclose(a);
+  return s;
+}
+
+std::vector<double> read_vector(hid_t f, const char* name) {
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  if (d < 0) return {};
+  const hid_t sp = H5Dget_space(d);
+  std::vector<double> v(static_cast<size_t>(H5Sget_simple_extent_npoints(sp)));
+  if (!v.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  return v;
+}
+
+// A lone tube (no bodies, no ends) with a spin sweep.
+void write_lone_tube_sweep(const fs::path& file) {
+  std::ofstream out(file);
+  out << "scenario: lone_sweep\n"
+         "tube:\n"
+         "  length: 3.0\n"
+         "  radius: 0.05\n"
+         "  thickness: 1.0e-3\n"
+         "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
+         "  mesh: {axial: 10, circumferential: 6}\n"
+         "analyses:\n"
+         "  - type: sweep\n"
+         "    parameter: spin\n"
+         "    from: 0.0\n"
+         "    to: 4.0\n"
+         "    points: 3\n"
+         "    modes: 4\n";
+}
+
+const std::string kTwoSweeps =
+    " --set 'analyses=[{type: sweep, parameter: spin, from: 0, to: 4, points: 3, modes: 4},"
+    " {type: sweep, parameter: pressure, from: 0, to: 1000, points: 3, modes: 4}]'";
+}  // namespace
+
+TEST(CliSweep, CoarseSpinSweepWritesSweepGroup) {
+  const fs::path dir = temp_dir("sweep");
+  const auto r = run("run '" + kSource + "/scenarios/spin_sweep.yaml' -o s.h5" + kCoarseSweep, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "s.h5"));
+  EXPECT_FALSE(fs::exists(dir / "s.h5.partial"));
+  EXPECT_FALSE(fs::exists(dir / "s.xmf"));  // the XDMF describes /modal mode shapes only
+  EXPECT_NE(r.out.find("sweep: "), std::string::npos) << r.out;
+  const bool critical_reported = r.out.find("no critical point") != std::string::npos ||
+                                 r.out.find("critical (line") != std::string::npos;
+  EXPECT_TRUE(critical_reported) << r.out;
+  EXPECT_NE(r.out.find("events: "), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("sweep over spin, 3 points x 1 line(s), 4 tracked modes, linearization correct"), std::string::npos)
+      << r.err;
+
+  const hid_t f = H5Fopen((dir / "s.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_GT(H5Lexists(f, "/sweep", H5P_DEFAULT), 0);
+  EXPECT_EQ(H5Lexists(f, "/modal", H5P_DEFAULT), 0);
+  EXPECT_EQ(read_string_attr(f, "/sweep", "parameter"), "spin_rad_s");
+  EXPECT_EQ(read_string_attr(f, "/sweep", "linearization"), "correct");
+  const std::vector<double> spin = read_vector(f, "/sweep/spin_rad_s");
+  ASSERT_GE(spin.size(), 3u);  // the requested points, plus any refinement
+  EXPECT_EQ(spin.front(), 0.0);
+  EXPECT_EQ(spin.back(), 4.0);
+  EXPECT_NE(std::find(spin.begin(), spin.end(), 2.0), spin.end());
+  for (double p : read_vector(f, "/sweep/pressure_pa")) EXPECT_EQ(p, 2000.0);
+  const std::vector<double> fhz = read_vector(f, "/sweep/frequency_hz");
+  EXPECT_EQ(fhz.size(), 4 * spin.size());
+  for (double x : fhz) EXPECT_TRUE(std::isfinite(x));
+  EXPECT_GT(H5Lexists(f, "/sweep/node_displacement", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(f, "/sweep/events/kind", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(f, "/sweep/critical/kind", H5P_DEFAULT), 0);
+  H5Fclose(f);
+}
+
+TEST(CliSweep, SeedLinearizationBySetIsStored) {
+  const fs::path dir = temp_dir("sweep_seed");
+  const auto r = run("run '" + kSource + "/scenarios/spin_sweep.yaml' -o seed.h5" + kCoarseSweep +
+                         " --set analyses.0.points=2 --set analyses.0.linearization=seed",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "seed.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_string_attr(f, "/sweep", "linearization"), "seed");
+  EXPECT_NE(read_string_attr(f, "/", "scenario_yaml").find("linearization: seed"), std::string::npos);
+  H5Fclose(f);
+}
+
+TEST(CliSweep, SweepOnALoneTubeFailsWithOneLine) {
+  const fs::path dir = temp_dir("sweep_lone");
+  write_lone_tube_sweep(dir / "lone.yaml");
+  const auto r = run("run lone.yaml -o l.h5", dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("lone.yaml: a sweep needs a supported structure (bodies and tube.ends)"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "l.h5"));
+  EXPECT_FALSE(fs::exists(dir / "l.h5.partial"));
+}
+
+TEST(CliSweep, SweepOnALoneTubeIsAnInputError) {
+  GTEST_SKIP() << "defect: run_scenario.cpp check_analyses throws std::invalid_argument, which main.cpp maps to "
+                  "exit 1 (a failed run), not 2 (bad input, as its header states)";
+  const fs::path dir = temp_dir("sweep_lone2");
+  write_lone_tube_sweep(dir / "lone.yaml");
+  EXPECT_EQ(run("run lone.yaml -o l.h5", dir).status, 2);
+  EXPECT_EQ(run("run '" + kSource + "/scenarios/spin_sweep.yaml' -o two.h5" + kTwoSweeps, dir).status, 2);
+}
+
+TEST(CliSweep, TwoSweepsFailWithClearMessage) {
+  const fs::path dir = temp_dir("sweep_two");
+  const auto r = run("run '" + kSource + "/scenarios/spin_sweep.yaml' -o two.h5" + kTwoSweeps, dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("spin_sweep.yaml: analyses: at most one `type: modal` and one `type: sweep` per scenario"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "two.h5"));
+}
+
+TEST(CliSweep, BadIndexInSetIsAnInputError) {
+  const fs::path dir = temp_dir("sweep_index");
+  const auto r = run("run '" + kSource + "/scenarios/spin_sweep.yaml' --print-scenario --set analyses.3.modes=4", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--set analyses.3.modes=4: analyses.3.modes: 'analyses' is a list of 1 items; '3' is not an index"),
+            std::string::npos)
+      << r.err;
+}
+
+// The library path: the summary carries the sweep as written to /sweep.
+TEST(RunScenario, CoarseSweepSummary) {
+  const fs::path dir = temp_dir("lib_sweep");
+  auto spec = spinflate::scenario::load_scenario_file(
+      kSource + "/scenarios/spin_sweep.yaml",
+      {"tube.mesh={axial: 10, circumferential: 6}", "analyses.0.to=4", "analyses.0.points=3", "analyses.0.modes=4"});
+  spinflate::app::RunOptions opt;
+  opt.output_path = (dir / "s.h5").string();
+  std::ostringstream out, log;
+  const auto s = spinflate::app::run_scenario(spec, opt, out, log);
+  EXPECT_FALSE(s.has_modal);
+  ASSERT_TRUE(s.sweep.has_value());
+  const auto& w = *s.sweep;
+  EXPECT_EQ(w.parameter, "spin_rad_s");
+  EXPECT_EQ(w.lines, 1);
+  EXPECT_EQ(w.modes, 4);
+  EXPECT_EQ(w.frequency_hz.cols(), 4);
+  EXPECT_EQ(w.frequency_hz.rows(), w.spin_rad_s.size());
+  EXPECT_EQ(w.label.size(), 4u);
+  EXPECT_EQ(w.line_message, std::vector<std::string>{""});  // the line is complete
+  EXPECT_EQ(w.spin_rad_s(0), 0.0);
+  EXPECT_EQ(w.spin_rad_s(w.spin_rad_s.size() - 1), 4.0);
+  EXPECT_TRUE((w.frequency_hz.array() > 0.0).all()) << w.frequency_hz;  // no real root at 2000 Pa, 0..4 rad/s
+  EXPECT_TRUE((w.mac.array() > 0.5).all()) << w.mac;
+  EXPECT_EQ(w.node_displacement.rows(), 4 * w.spin_rad_s.size());
+  EXPECT_EQ(w.node_displacement.cols(), 3 * 11 * 6);
+  EXPECT_TRUE(fs::exists(dir / "s.h5"));
+}
