@@ -5,3 +5,4 @@ spinflate_test(test_spin_references SOURCES test_spin_references.cpp LIBS Eigen3
 spinflate_test(test_spin_tube SOURCES test_spin_tube.cpp LIBS spinflate_sweep spinflate_app)
 # Sweeps with located critical points (several seconds each):
 spinflate_test(test_spin_critical SOURCES test_spin_critical.cpp LIBS spinflate_sweep spinflate_app LABELS "validation")
+spinflate_test(test_spin_extremes SOURCES test_extremes.cpp LIBS spinflate_sweep spinflate_app LABELS "validation")
