@@ -9,7 +9,7 @@
 #
 # Run:   spinflate run scenarios/spin_sweep.yaml
 #        spinflate run scenarios/spin_sweep.yaml --set analyses.0.linearization=seed -o spin_sweep_seed.h5
-#   (--set addresses map keys only; `analyses.0` is the first analysis)
+#   (`analyses.0` is the first analysis: --set indexes lists by number)
 # Plot:  /usr/bin/python3 tools/plot_campbell.py spin_sweep.h5 --seed-claims --compare spin_sweep_seed.h5
 #        /usr/bin/python3 tools/plot_campbell.py spin_sweep.h5 --shapes-at 10
 #

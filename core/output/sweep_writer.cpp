@@ -25,7 +25,14 @@ void check_consistent(const MeshData& mesh, const SweepData& s) {
       (s.node_displacement.rows() != points * modes || s.node_displacement.cols() != 3 * mesh.nodes.rows()))
     mismatch("node_displacement is " + n(s.node_displacement.rows()) + " x " + n(s.node_displacement.cols()));
   if (static_cast<int>(s.line_message.size()) != s.lines) mismatch("line_message size");
-  if (!s.frequency_hz.allFinite() || !s.real_part.allFinite() || !s.mac.allFinite())
+  for (const auto& e : s.events)
+    if (e.mode_a < 0 || e.mode_a >= modes || e.mode_b < 0 || e.mode_b >= modes || e.line < 0 || e.line >= s.lines)
+      mismatch("an event refers to a mode or line out of range");
+  for (const auto& c : s.critical)
+    if (c.mode < 0 || c.mode >= modes || c.line < 0 || c.line >= s.lines)
+      mismatch("a critical point refers to a mode or line out of range");
+  if (!s.frequency_hz.allFinite() || !s.real_part.allFinite() || !s.mac.allFinite() || !s.spin_rad_s.allFinite() ||
+      !s.pressure_pa.allFinite() || !s.residual.allFinite())
     mismatch("non-finite values (a failed point must stop the line, not be written)");
 }
 

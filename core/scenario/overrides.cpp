@@ -61,7 +61,7 @@ std::map<std::string, std::string> apply_overrides(YAML::Node& root, const std::
         // A number picks an item of a list (analyses.0.linearization); the path is then written
         // the way the loader names it, analyses[0].linearization.
         const std::string& key = o.keys[i];
-        const bool digits = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+        const bool digits = !key.empty() && key.size() <= 9 && key.find_first_not_of("0123456789") == std::string::npos;
         if (!digits || std::stoul(key) >= parent.size())
           throw ScenarioError(o.location(), o.path,
                               "'" + walked + "' is a list of " + std::to_string(parent.size()) + " items; '" + key +

@@ -176,13 +176,14 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
     if (map.optional("from") || map.optional("to") || map.optional("points"))
       values->fail("given together with from/to/points", "either values: [...] or from, to and points");
     w.values = read_value_list(*values, swept_range);
+    if (w.values.size() < 2) values->fail("a sweep needs at least 2 values", "a list of 2 or more increasing values");
   } else {
     const double from = read_non_negative(map.required("from"), swept_range);
     const ValueReader to_v = map.required("to");
     const double to = read_non_negative(to_v, swept_range);
     const int points = read_int_at_least(map, "points", 2, std::nullopt);
     if (!(to > from)) to_v.fail("must be larger than from (" + number_text(from) + ")", "to > from");
-    for (int k = 0; k < points; ++k) w.values.push_back(from + (to - from) * k / (points - 1));
+    for (int k = 0; k < points; ++k) w.values.push_back(k + 1 == points ? to : from + (to - from) * k / (points - 1));
   }
   for (size_t k = 1; k < w.values.size(); ++k)
     if (!(w.values[k] > w.values[k - 1]))

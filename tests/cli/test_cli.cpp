@@ -250,7 +250,7 @@ TEST(CliSweep, SweepOnALoneTubeFailsWithOneLine) {
   write_lone_tube_sweep(dir / "lone.yaml");
   const auto r = run("run lone.yaml -o l.h5", dir);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("lone.yaml: a sweep needs a supported structure (bodies and tube.ends)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("lone.yaml: analyses[0]: a sweep needs an equilibrium under spin or pressure, which a lone free tube has not"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_FALSE(fs::exists(dir / "l.h5"));
@@ -258,8 +258,6 @@ TEST(CliSweep, SweepOnALoneTubeFailsWithOneLine) {
 }
 
 TEST(CliSweep, SweepOnALoneTubeIsAnInputError) {
-  GTEST_SKIP() << "defect: run_scenario.cpp check_analyses throws std::invalid_argument, which main.cpp maps to "
-                  "exit 1 (a failed run), not 2 (bad input, as its header states)";
   const fs::path dir = temp_dir("sweep_lone2");
   write_lone_tube_sweep(dir / "lone.yaml");
   EXPECT_EQ(run("run lone.yaml -o l.h5", dir).status, 2);
@@ -270,7 +268,7 @@ TEST(CliSweep, TwoSweepsFailWithClearMessage) {
   const fs::path dir = temp_dir("sweep_two");
   const auto r = run("run '" + kSource + "/scenarios/spin_sweep.yaml' -o two.h5" + kTwoSweeps, dir);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("spin_sweep.yaml: analyses: at most one `type: modal` and one `type: sweep` per scenario"),
+  EXPECT_NE(r.err.find("spin_sweep.yaml: analyses: more than one analysis of one type; allowed: at most one `type: modal` and one `type: sweep`"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

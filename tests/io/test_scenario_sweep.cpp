@@ -443,8 +443,6 @@ TEST(ScenarioIndexOverrides, IndexNotANumber) {
 }
 
 TEST(ScenarioIndexOverrides, HugeIndexIsAScenarioError) {
-  GTEST_SKIP() << "defect: core/scenario/overrides.cpp calls std::stoul on the index; 20 digits throw "
-                  "std::out_of_range('stoul'), which is not a ScenarioError (spinflate exits 1 with 'error: stoul')";
   // 20 digits do not fit an unsigned long: still a one-line input error, not std::out_of_range.
   const std::string m = error_of(kSweep, {"analyses.99999999999999999999.x=1"});
   EXPECT_TRUE(Contains(m, "is not an index into it"));

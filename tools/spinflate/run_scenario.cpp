@@ -8,6 +8,7 @@
 
 #include "core/model/rotating_frame.hpp"
 #include "core/output/h5_writer.hpp"
+#include "core/scenario/scenario_error.hpp"
 #include "core/output/xdmf_writer.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
 #include "modal/free_vibration.hpp"
@@ -72,10 +73,6 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellMod
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;
   if (ms.shift) opt.shift = -(*ms.shift) * (*ms.shift);  // K + α²M = K − σM with σ = −α²
-  if (ms.spin > 0.0)
-    throw std::invalid_argument("spin needs a supported structure: a lone free tube has no relative equilibrium (add bodies and a support)");
-  if (ms.solver == scenario::ModalAnalysisSpec::Solver::NullSpace)
-    throw std::invalid_argument("solver null_space needs constraints; this scenario has none (use krylov or dense)");
   opt.solver = ms.solver == scenario::ModalAnalysisSpec::Solver::Dense ? modal::FreeVibrationOptions::Solver::Dense
                                                                         : modal::FreeVibrationOptions::Solver::Krylov;
   const auto t1 = Clock::now();
@@ -172,15 +169,27 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
   }
 }
 
-// At most one analysis of each type per scenario (one /modal and one /sweep group per file).
+// Input checks that need the whole scenario (exit code 2 like every input error): at most one
+// analysis of each type (one /modal and one /sweep group per file); what a lone tube cannot do.
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   int modal = 0, sweep = 0;
   for (const auto& a : spec.analyses) (a.type == "modal" ? modal : sweep)++;
+  auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
+    throw scenario::ScenarioError(spec.source_path, key, problem, std::nullopt, allowed);
+  };
   if (modal > 1 || sweep > 1)
-    throw std::invalid_argument(spec.source_path + ": analyses: at most one `type: modal` and one `type: sweep` per scenario");
-  if (sweep > 0 && !system)
-    throw std::invalid_argument(spec.source_path + ": a sweep needs a supported structure (bodies and tube.ends); a lone "
-                                "tube has no equilibrium under spin or pressure");
+    fail("analyses", "more than one analysis of one type", "at most one `type: modal` and one `type: sweep`");
+  if (system) return;
+  const std::string need = "add bodies and tube.ends (a supported structure)";
+  for (size_t i = 0; i < spec.analyses.size(); ++i) {
+    const auto& a = spec.analyses[i];
+    const std::string key = "analyses[" + std::to_string(i) + "]";
+    if (a.type == "sweep") fail(key, "a sweep needs an equilibrium under spin or pressure, which a lone free tube has not", need);
+    if (a.modal.spin > 0.0) fail(key + ".spin", "a lone free tube has no relative equilibrium under spin", need);
+    if (a.modal.pressure > 0.0) fail(key + ".pressure", "a lone free tube has no equilibrium under pressure", need);
+    if (a.modal.solver == scenario::ModalAnalysisSpec::Solver::NullSpace)
+      fail(key + ".solver", "null_space needs constraints; this scenario has none", "krylov, dense");
+  }
 }
 
 }  // namespace
@@ -216,9 +225,6 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
         << " elements, " << model.n_coordinates() << " coordinates, quadrature " << spec.element.quadrature << "x"
         << spec.element.quadrature << ", mass " << std::setprecision(6) << model.total_mass() << " kg\n";
     const auto& ms = spec.analyses[0].modal;
-    if (ms.pressure > 0.0)
-      throw std::invalid_argument("pressure needs a supported structure: a lone free tube has no equilibrium under pressure "
-                                  "(add bodies and tube.ends)");
     run_free_modal(ms, model, k, summary, log);
     summary.has_modal = true;
     print_table(summary.modal, out);
