@@ -41,8 +41,19 @@ bool KluLu::same_pattern(const SparseMatrix& A) const {
 bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
   if (A.rows() != A.cols()) throw std::invalid_argument("KluLu::factor: the matrix is not square");
   if (!A.isCompressed()) throw std::invalid_argument("KluLu::factor: the matrix must be compressed");
-  release_numeric();
   klu_common& c = s_->common;
+  // Same pattern as the last successful factorization: klu_refactor keeps its pivot order and only
+  // redoes the arithmetic (several times faster). If that order has gone bad for the new values
+  // (a tiny pivot, a poor condition estimate) the full factorization below pivots afresh.
+  if (s_->numeric && same_pattern(A)) {
+    if (klu_refactor(outer_.data(), inner_.data(), const_cast<double*>(A.valuePtr()), s_->symbolic, s_->numeric, &c) &&
+        c.status == KLU_OK && klu_rcond(s_->symbolic, s_->numeric, &c) && c.rcond > min_rcond) {
+      rcond_ = c.rcond;
+      ++refactorizations_;
+      return true;
+    }
+  }
+  release_numeric();
   if (!same_pattern(A)) {
     release();
     n_ = static_cast<int>(A.rows());

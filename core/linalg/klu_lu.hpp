@@ -1,7 +1,8 @@
 // Sparse LU with SuiteSparse KLU, for the KKT matrices of statics and the shifted quadratic of the
 // eigensolver. The symbolic analysis (ordering, block triangular form) depends only on the
 // pattern, so it is kept and reused while successive matrices have the same pattern: Newton
-// iterations and sweep points then pay for the numeric factorization only.
+// iterations and sweep points then pay for the numeric factorization only — and, while the
+// previous pivot order stays good, only for klu_refactor.
 #pragma once
 
 #include <Eigen/Sparse>
@@ -28,6 +29,8 @@ class KluLu {
   double rcond() const { return rcond_; }
   /// Symbolic analyses done so far (1 while the pattern stays the same).
   int analyses() const { return analyses_; }
+  /// Factorizations that reused the previous pivot order (klu_refactor).
+  int refactorizations() const { return refactorizations_; }
 
  private:
   void release_numeric();
@@ -41,6 +44,7 @@ class KluLu {
   int n_ = 0;
   double rcond_ = 0.0;
   int analyses_ = 0;
+  int refactorizations_ = 0;
 };
 
 }  // namespace spinflate::linalg

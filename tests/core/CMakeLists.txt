@@ -1,4 +1,5 @@
 spinflate_test(test_core
   SOURCES test_quadrature.cpp test_shape_functions.cpp test_shell_invariants.cpp test_shell_derivatives.cpp
           test_patch.cpp test_tube_mesh.cpp test_assembly.cpp test_constraints.cpp test_rotating_frame.cpp
-  LIBS spinflate_core)
+          test_klu_lu.cpp
+  LIBS spinflate_core spinflate_linalg)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <random>
 
 #include "core/body/ncf_body.hpp"
@@ -80,6 +81,26 @@ TEST(Constraints, NodeToBodyHoldsUnderRigidMotionAndDerivatives) {
   EXPECT_LT(set.residual(q).norm(), 1e-13);
   q(0) += 1e-3;  // the node leaves the body point
   EXPECT_NEAR(set.residual(q).norm(), 1e-3, 1e-12);
+  check_derivatives(set, q, 1e-8);
+}
+
+// A rigid end ring: the node's circumferential gradient turns with the body (a direction: the
+// translation must not enter) and is held against any other change.
+TEST(Constraints, NodeGradientToBodyTurnsWithTheBodyOnly) {
+  const auto f = frame();
+  const Eigen::Vector3d g0 = Eigen::Vector3d(0.2, -0.9, 0.4) * 1.3;  // not unit: a scaled tangent
+  Eigen::Matrix3d X;
+  X << f.rj - f.ri, f.u, f.v;
+  const Eigen::Vector3d alpha = X.fullPivLu().solve(g0);
+  cs::ConstraintSet set(15);
+  set.add(cs::NodeGradientToBody(0, 3, alpha), "ring tangent");
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-0.3, 1, 0.7).normalized()).toRotationMatrix();
+  const Eigen::Vector3d p(0.2, 0.3, -0.1), t(0.5, -1.0, 2.0);
+  Eigen::VectorXd q(15);
+  q << R * g0, moved(f, R, p, t);
+  EXPECT_LT(set.residual(q).norm(), 1e-13);  // rotation and translation: satisfied
+  q.head<3>() = g0;                            // the gradient did not turn with the body
+  EXPECT_GT(set.residual(q).norm(), 0.5 * g0.norm());
   check_derivatives(set, q, 1e-8);
 }
 
