@@ -57,6 +57,7 @@ class LineRunner {
     // An equilibrium exists only for a supported structure, which keeps at most the free rotation
     // about Z as a zero mode: reserving room for six (the default) only costs Arnoldi vectors.
     point_opt_.eigen.max_zero_modes = std::min(point_opt_.eigen.max_zero_modes, 2);
+    point_opt_.eigen.tolerance = 1e-10;
     line_.fixed = fixed;
   }
 
@@ -136,8 +137,10 @@ class LineRunner {
 
   // Advances from the last accepted point to p, halving the step where the point fails or the
   // tracking is ambiguous.
-  bool step_to(double p, int depth) {
-    Computed c = compute(p, &last_.op);
+  // A point that was computed but not accepted (its step was refined) is kept in `ready`: its
+  // equilibrium and roots do not depend on the warm start, only its tracking must be redone.
+  bool step_to(double p, int depth, Computed* ready = nullptr) {
+    Computed c = ready && ready->op.ok ? std::move(*ready) : compute(p, &last_.op);
     TrackStep ts;
     Eigen::MatrixXd sim;
     bool good = c.op.ok;
@@ -152,7 +155,7 @@ class LineRunner {
     const bool unclear = good && ts.mac.minCoeff() < opt_.mac_ambiguous;
     if ((!good || unclear) && depth < opt_.max_refinements) {
       const double mid = 0.5 * (last_.p + p);
-      return step_to(mid, depth + 1) && step_to(p, depth + 1);
+      return step_to(mid, depth + 1) && step_to(p, depth + 1, &c);
     }
     if (!good) {
       line_.message = "stopped before " + parameter_text(p) + ": " + (c.op.ok ? ts.reason : c.op.message);
