@@ -8,6 +8,10 @@
 #include <mutex>
 #include <thread>
 
+#if defined(SPINFLATE_HAVE_OPENMP)
+#include <omp.h>
+#endif
+
 #include "core/model/rotating_frame.hpp"
 #include "modal/structure_mode_labels.hpp"
 #include "modal/sweep/critical_points.hpp"
@@ -323,14 +327,23 @@ SweepResult run_sweep(const model::SystemModel& sys, const SweepOptions& opt) {
     opt.progress(s);
   };
   std::atomic<int> next{0};
+  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::min(n_lines, opt.threads > 0 ? opt.threads : hw);
   auto worker = [&]() {
+#if defined(SPINFLATE_HAVE_OPENMP)
+    // Lines in parallel: each line's assembly runs serially, or the OpenMP teams of the lines
+    // would oversubscribe the cores (and spin-wait on each other).
+    const int saved = omp_get_max_threads();
+    if (threads > 1) omp_set_num_threads(1);
+#endif
     for (int l = next++; l < n_lines; l = next++) {
       LineRunner runner(sys, opt, M, G, opt.lines[static_cast<size_t>(l)], l, progress);
       res.lines[static_cast<size_t>(l)] = runner.run(critical[static_cast<size_t>(l)]);
     }
+#if defined(SPINFLATE_HAVE_OPENMP)
+    omp_set_num_threads(saved);  // the calling thread runs a worker too: leave its setting as it was
+#endif
   };
-  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int threads = std::min(n_lines, opt.threads > 0 ? opt.threads : hw);
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
