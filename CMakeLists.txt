@@ -27,6 +27,17 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS idas sunlinsolklu sunmatrixsparse 
 if(SPINFLATE_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()
+# MPI task farm for sweeps (spinflate-mpi): built when OpenMPI is found, unless switched off.
+option(SPINFLATE_MPI "Build the MPI task farm for sweeps (spinflate-mpi) when MPI is found" ON)
+set(SPINFLATE_HAVE_MPI OFF)
+if(SPINFLATE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SPINFLATE_HAVE_MPI ON)
+  else()
+    message(STATUS "spinflate: MPI not found; spinflate-mpi is not built")
+  endif()
+endif()
 
 # Warnings for our own targets only.
 add_library(spinflate_warnings INTERFACE)

@@ -7,3 +7,8 @@ target_link_libraries(spinflate_app PUBLIC spinflate_core spinflate_modal spinfl
 
 add_executable(spinflate spinflate/main.cpp)
 target_link_libraries(spinflate PRIVATE spinflate_app CLI11::CLI11 spinflate_warnings)
+
+if(SPINFLATE_HAVE_MPI)
+  add_executable(spinflate-mpi spinflate/main_mpi.cpp)
+  target_link_libraries(spinflate-mpi PRIVATE spinflate_app spinflate_sweep_mpi CLI11::CLI11 spinflate_warnings)
+endif()

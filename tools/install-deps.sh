@@ -14,6 +14,7 @@ PACKAGES=(
   libspectra-dev                # Spectra (Krylov eigensolvers on Eigen)
   libcli11-dev                  # CLI11 command line
   libbenchmark-dev              # Google Benchmark
+  libopenmpi-dev openmpi-bin    # OpenMPI: the sweep task farm spinflate-mpi (optional at build time)
   python3-h5py python3-matplotlib python3-numpy
 )
 

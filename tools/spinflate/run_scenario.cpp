@@ -215,7 +215,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
         summary.has_modal = true;
         print_table(summary.modal, out);
       } else {
-        summary.sweep = run_sweep_analysis(a.sweep, sys, out, log);
+        summary.sweep = run_sweep_analysis(a.sweep, sys, out, log, options.sweep_runner);
       }
     }
     mesh = mesh_data(sys, k);
@@ -230,6 +230,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
     print_table(summary.modal, out);
     mesh = mesh_data(model, k);
   }
+  if (!options.writer) return summary;  // an MPI rank other than 0: rank 0 writes the file
   write_outputs(spec, options, mesh, summary);
   out << "wrote " << summary.h5_path;
   if (!summary.xmf_path.empty()) out << " and " << summary.xmf_path;

@@ -3,18 +3,24 @@
 // run_scenario directly.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
 
 #include "core/output/results.hpp"
 #include "core/scenario/scenario_spec.hpp"
+#include "modal/sweep/sweep.hpp"
 
 namespace spinflate::app {
 
 struct RunOptions {
   std::string output_path;  ///< HDF5 file; empty: spec.output.file
   std::string command;      ///< stored as the root attribute `command`
+  /// Runs a sweep; empty: modal::run_sweep in this process. spinflate-mpi passes the task farm.
+  std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)> sweep_runner;
+  /// false on the MPI ranks other than 0: compute, but write no file and print nothing.
+  bool writer = true;
 };
 
 struct RunSummary {

@@ -16,8 +16,9 @@ modal::ConstrainedEigenOptions::Solver solver_of(scenario::ModalAnalysisSpec::So
                              : modal::ConstrainedEigenOptions::Solver::Krylov;
 }
 
-output::SweepData run_sweep_analysis(const scenario::SweepAnalysisSpec& spec, const model::SystemModel& sys,
-                                     std::ostream& out, std::ostream& log) {
+output::SweepData run_sweep_analysis(
+    const scenario::SweepAnalysisSpec& spec, const model::SystemModel& sys, std::ostream& out, std::ostream& log,
+    const std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)>& runner) {
   const bool spin = spec.parameter == scenario::SweepAnalysisSpec::Parameter::Spin;
   modal::SweepOptions opt;
   opt.parameter = spin ? modal::SweepParameter::Spin : modal::SweepParameter::Pressure;
@@ -34,7 +35,7 @@ output::SweepData run_sweep_analysis(const scenario::SweepAnalysisSpec& spec, co
   log << "spinflate: sweep over " << (spin ? "spin" : "pressure") << ", " << spec.values.size() << " points x "
       << spec.lines.size() << " line(s), " << spec.modes << " tracked modes, linearization "
       << (spec.linearization == scenario::LinearizationSpec::Seed ? "seed" : "correct") << "\n";
-  const modal::SweepResult r = modal::run_sweep(sys, opt);
+  const modal::SweepResult r = runner ? runner(sys, opt) : modal::run_sweep(sys, opt);
 
   output::SweepData d;
   d.parameter = spin ? "spin_rad_s" : "pressure_pa";

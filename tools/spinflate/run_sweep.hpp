@@ -2,6 +2,7 @@
 // result in the writers' container (output::SweepData) plus a summary for people.
 #pragma once
 
+#include <functional>
 #include <ostream>
 
 #include "core/model/system_model.hpp"
@@ -15,7 +16,9 @@ model::Linearization linearization_of(scenario::LinearizationSpec l);
 modal::ConstrainedEigenOptions::Solver solver_of(scenario::ModalAnalysisSpec::Solver s);
 
 /// Runs the sweep; progress lines go to `log`, the summary (critical points, events, stops) to `out`.
-output::SweepData run_sweep_analysis(const scenario::SweepAnalysisSpec& spec, const model::SystemModel& system,
-                                     std::ostream& out, std::ostream& log);
+/// `runner` computes the sweep (empty: modal::run_sweep here).
+output::SweepData run_sweep_analysis(
+    const scenario::SweepAnalysisSpec& spec, const model::SystemModel& system, std::ostream& out, std::ostream& log,
+    const std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)>& runner = {});
 
 }  // namespace spinflate::app
