@@ -5,6 +5,8 @@ add_library(spinflate_output
   h5_writer.cpp
   sweep_writer.cpp
   xdmf_writer.cpp
+  transient_writer.cpp
+  transient_xdmf.cpp
 )
 target_include_directories(spinflate_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # HDF5 is PUBLIC because h5_file.hpp exposes hid_t for callers that add their own datasets.

@@ -71,3 +71,50 @@ message(STATUS "exit code 2 as expected: ${err}${err2}")
 add_test(NAME plot_campbell_missing_file
          COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/plot_campbell_missing_file.cmake)
 set_tests_properties(plot_campbell_missing_file PROPERTIES LABELS unit TIMEOUT 60)
+
+# tools/plot_transient.py on a synthetic transient file: histories + snapshots PNGs (> 10 kB);
+# a missing file and a file without /transient give exit code 2.
+set(plot_transient ${PROJECT_SOURCE_DIR}/tools/plot_transient.py)
+set(transient_fixture ${CMAKE_CURRENT_SOURCE_DIR}/make_transient_fixture.py)
+set(transient_dir ${CMAKE_CURRENT_BINARY_DIR}/plot_transient)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/plot_transient_fixture.cmake @ONLY CONTENT [=[
+file(REMOVE_RECURSE "@transient_dir@")
+file(MAKE_DIRECTORY "@transient_dir@")
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@transient_fixture@" "@transient_dir@/spinup.h5"
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "make_transient_fixture.py failed (${rc})")
+endif()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_transient@" "@transient_dir@/spinup.h5"
+                        -o "@transient_dir@/spinup.png" --snapshots 0 2.5 5 8 --dpi 100
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "plot_transient.py failed (${rc})")
+endif()
+foreach(png spinup.png spinup_snapshots.png)
+  if(NOT EXISTS "@transient_dir@/${png}")
+    message(FATAL_ERROR "${png} was not written")
+  endif()
+  file(SIZE "@transient_dir@/${png}" size)
+  if(size LESS 10240)
+    message(FATAL_ERROR "${png} is only ${size} bytes")
+  endif()
+  message(STATUS "${png}: ${size} bytes")
+endforeach()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_transient@" "@transient_dir@/no_such_file.h5"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "missing file: exit code ${rc}, expected 2 (${err})")
+endif()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" -c
+                        "import h5py; h5py.File('@transient_dir@/no_transient.h5', 'w').create_group('mesh')")
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_transient@" "@transient_dir@/no_transient.h5"
+                RESULT_VARIABLE rc ERROR_VARIABLE err2)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "file without /transient: exit code ${rc}, expected 2 (${err2})")
+endif()
+message(STATUS "exit code 2 as expected: ${err}${err2}")
+]=])
+add_test(NAME plot_transient_fixture
+         COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/plot_transient_fixture.cmake)
+set_tests_properties(plot_transient_fixture PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,0 +1,569 @@
+#include "core/output/transient_writer.hpp"
+
+#include "core/output/h5_file.hpp"
+#include "core/output/h5_writer.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace spinflate::output {
+namespace {
+
+using h5::check_id;
+using h5::check_status;
+using h5::Handle;
+
+// An h5::Object over a handle opened here with the plain C API (h5_file.hpp only creates).
+class Obj : public h5::Object {
+ public:
+  explicit Obj(Handle handle) : Object(std::move(handle)) {}
+};
+
+std::string child(const std::string& where, const std::string& name) {
+  return where + (!where.empty() && where.back() == '/' ? "" : "/") + name;
+}
+
+Handle vlen_string_type(const std::string& where) {
+  Handle type(check_id(H5Tcopy(H5T_C_S1), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
+  check_status(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size", where);
+  check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset", where);
+  return type;
+}
+
+Handle plist(hid_t cls, const std::string& where) {
+  return Handle(check_id(H5Pcreate(cls), "H5Pcreate", where), H5Pclose, "H5Pclose", where);
+}
+
+template <typename T>  // Handle or h5::Object
+Handle space_of(const T& dataset) {
+  return Handle(check_id(H5Dget_space(dataset.id()), "H5Dget_space", dataset.where()), H5Sclose, "H5Sclose",
+                dataset.where());
+}
+
+/// Opens `path` without HDF5's file locking, writer and readers alike: a file that a running
+/// writer holds open stays readable by any reader (h5py with default settings included, and
+/// read_last_frame in the writer's own process, where HDF5 requires equal locking flags).
+Obj open_file(const std::string& path, bool writable) {
+  h5::silence_error_printing();
+  const std::string where = path + ":/";
+  const Handle fapl = plist(H5P_FILE_ACCESS, where);
+  check_status(H5Pset_file_locking(fapl.id(), false, true), "H5Pset_file_locking", where);
+  const hid_t id = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.id());
+  return Obj(Handle(check_id(id, "H5Fopen", path), H5Fclose, "H5Fclose", where));
+}
+
+Obj open_group(const h5::Object& parent, const std::string& name) {
+  const std::string where = child(parent.where(), name);
+  return Obj(Handle(check_id(H5Gopen2(parent.id(), name.c_str(), H5P_DEFAULT), "H5Gopen2", where), H5Gclose,
+                    "H5Gclose", where));
+}
+
+bool has_link(const h5::Object& parent, const std::string& name) {
+  return H5Lexists(parent.id(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+bool has_attribute(const h5::Object& object, const std::string& name) {
+  const htri_t e = H5Aexists(object.id(), name.c_str());
+  check_status(e, "H5Aexists", object.where() + "@" + name);
+  return e > 0;
+}
+
+template <typename T>
+void replace_attribute(const h5::Object& object, const std::string& name, const T& value) {
+  if (has_attribute(object, name)) {
+    check_status(H5Adelete(object.id(), name.c_str()), "H5Adelete", object.where() + "@" + name);
+  }
+  h5::write_attribute(object, name, value);
+}
+
+Handle open_attribute(const h5::Object& object, const std::string& name) {
+  const std::string where = object.where() + "@" + name;
+  return Handle(check_id(H5Aopen(object.id(), name.c_str(), H5P_DEFAULT), "H5Aopen", where), H5Aclose, "H5Aclose",
+                where);
+}
+
+// A scalar string attribute, variable- or fixed-length.
+std::string read_string_attribute(const h5::Object& object, const std::string& name) {
+  const Handle attribute = open_attribute(object, name);
+  const std::string& where = attribute.where();
+  const Handle type(check_id(H5Aget_type(attribute.id()), "H5Aget_type", where), H5Tclose, "H5Tclose", where);
+  if (H5Tget_class(type.id()) != H5T_STRING) throw std::runtime_error("'" + where + "' is not a string attribute");
+  if (H5Tis_variable_str(type.id()) > 0) {
+    const Handle memory = vlen_string_type(where);
+    char* text = nullptr;
+    check_status(H5Aread(attribute.id(), memory.id(), &text), "H5Aread", where);
+    std::string value = text != nullptr ? text : "";
+    H5free_memory(text);
+    return value;
+  }
+  const size_t size = H5Tget_size(type.id());
+  std::string value(size, '\0');
+  const Handle memory(check_id(H5Tcopy(H5T_C_S1), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
+  check_status(H5Tset_size(memory.id(), size), "H5Tset_size", where);
+  check_status(H5Aread(attribute.id(), memory.id(), value.data()), "H5Aread", where);
+  value.resize(std::min(value.find('\0'), value.size()));
+  return value;
+}
+
+int read_int_attribute(const h5::Object& object, const std::string& name) {
+  const Handle attribute = open_attribute(object, name);
+  int value = 0;
+  check_status(H5Aread(attribute.id(), H5T_NATIVE_INT, &value), "H5Aread", attribute.where());
+  return value;
+}
+
+// Rows per chunk: up to 256, and about 512 KiB per chunk.
+hsize_t chunk_rows(hsize_t row_bytes) {
+  const hsize_t target = 512 * 1024;
+  return std::clamp<hsize_t>(target / std::max<hsize_t>(row_bytes, 1), 1, 256);
+}
+
+/// One dataset extendible along its first dimension (the frames); every row has shape `row`.
+class Series {
+ public:
+  enum class Kind { f64, i32, string };
+
+  static Series create(const h5::Object& parent, const std::string& name, std::vector<hsize_t> row, Kind kind,
+                       const std::string& units) {
+    const std::string where = child(parent.where(), name);
+    Handle type = file_type(kind, where);
+    std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk;
+    hsize_t row_values = 1;
+    for (hsize_t d : row) {
+      dims.push_back(d);
+      max_dims.push_back(d);
+      row_values *= d;
+    }
+    const hsize_t value_bytes = kind == Kind::f64 ? 8 : kind == Kind::i32 ? 4 : sizeof(char*);
+    chunk.push_back(chunk_rows(row_values * value_bytes));
+    chunk.insert(chunk.end(), row.begin(), row.end());
+    const Handle space(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
+                                "H5Screate_simple", where),
+                       H5Sclose, "H5Sclose", where);
+    const Handle dcpl = plist(H5P_DATASET_CREATE, where);
+    check_status(H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data()), "H5Pset_chunk", where);
+    const Handle dapl = access_plist(chunk, value_bytes, where);
+    Handle dataset(check_id(H5Dcreate2(parent.id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, dcpl.id(),
+                                       dapl.id()),
+                            "H5Dcreate2", where),
+                   H5Dclose, "H5Dclose", where);
+    Series s(Obj(std::move(dataset)), kind, std::move(row));
+    h5::write_attribute(s.object_, "units", units);
+    return s;
+  }
+
+  static Series open(const h5::Object& parent, const std::string& name, Kind kind) {
+    const std::string where = child(parent.where(), name);
+    Handle dataset(check_id(H5Dopen2(parent.id(), name.c_str(), H5P_DEFAULT), "H5Dopen2", where), H5Dclose,
+                   "H5Dclose", where);
+    const Handle space = space_of(dataset);
+    const int rank = H5Sget_simple_extent_ndims(space.id());
+    check_status(rank, "H5Sget_simple_extent_ndims", where);
+    std::vector<hsize_t> dims(static_cast<size_t>(rank));
+    check_status(H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr), "H5Sget_simple_extent_dims", where);
+    if (dims.empty()) throw std::runtime_error("'" + where + "' is a scalar, expected [frames, ...]");
+    Series s(Obj(std::move(dataset)), kind, std::vector<hsize_t>(dims.begin() + 1, dims.end()));
+    s.rows_ = dims[0];
+    return s;
+  }
+
+  hsize_t rows() const { return rows_; }
+  const std::vector<hsize_t>& row() const { return row_; }
+  hsize_t row_values() const {
+    hsize_t n = 1;
+    for (hsize_t d : row_) n *= d;
+    return n;
+  }
+  const std::string& where() const { return object_.where(); }
+
+  /// Appends one row from `data` (row_values() doubles / ints / const char*).
+  void append(const void* data) {
+    resize(rows_ + 1);
+    write_row(rows_ - 1, data);
+  }
+
+  void resize(hsize_t rows) {
+    std::vector<hsize_t> dims{rows};
+    dims.insert(dims.end(), row_.begin(), row_.end());
+    check_status(H5Dset_extent(object_.id(), dims.data()), "H5Dset_extent", where());
+    rows_ = rows;
+  }
+
+  void read_row(hsize_t index, void* data) const { transfer_row(index, data, false); }
+  /// All rows (doubles), row-major.
+  std::vector<double> read_all_doubles() const {
+    std::vector<double> values(static_cast<size_t>(rows_ * row_values()));
+    if (!values.empty()) {
+      check_status(H5Dread(object_.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dread",
+                   where());
+    }
+    return values;
+  }
+  std::vector<std::string> read_all_strings() const {
+    std::vector<std::string> values;
+    if (rows_ == 0) return values;
+    const Handle type = vlen_string_type(where());
+    std::vector<char*> pointers(static_cast<size_t>(rows_ * row_values()), nullptr);
+    check_status(H5Dread(object_.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), "H5Dread", where());
+    for (char* p : pointers) values.emplace_back(p != nullptr ? p : "");
+    const Handle all = space_of(object_);
+    H5Dvlen_reclaim(type.id(), all.id(), H5P_DEFAULT, pointers.data());
+    return values;
+  }
+
+  void close() { object_.close(); }
+
+ private:
+  Series(Obj object, Kind kind, std::vector<hsize_t> row) : object_(std::move(object)), kind_(kind), row_(std::move(row)) {}
+
+  static Handle file_type(Kind kind, const std::string& where) {
+    switch (kind) {
+      case Kind::f64: return Handle(check_id(H5Tcopy(H5T_IEEE_F64LE), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
+      case Kind::i32: return Handle(check_id(H5Tcopy(H5T_STD_I32LE), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
+      case Kind::string: break;
+    }
+    return vlen_string_type(where);
+  }
+
+  // The raw-data chunk cache holds four chunks (at least 1 MiB), and a fully written chunk
+  // is the first to go (w0 = 1): frames are written row after row.
+  static Handle access_plist(const std::vector<hsize_t>& chunk, hsize_t value_bytes, const std::string& where) {
+    Handle dapl = plist(H5P_DATASET_ACCESS, where);
+    hsize_t bytes = value_bytes;
+    for (hsize_t c : chunk) bytes *= c;
+    check_status(H5Pset_chunk_cache(dapl.id(), 521, std::max<size_t>(4 * bytes, 1 << 20), 1.0), "H5Pset_chunk_cache",
+                 where);
+    return dapl;
+  }
+
+  void write_row(hsize_t index, const void* data) { transfer_row(index, const_cast<void*>(data), true); }
+
+  void transfer_row(hsize_t index, void* data, bool write) const {
+    const Handle file_space = space_of(object_);
+    std::vector<hsize_t> start(row_.size() + 1, 0), count{1};
+    start[0] = index;
+    count.insert(count.end(), row_.begin(), row_.end());
+    check_status(H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+                 "H5Sselect_hyperslab", where());
+    const Handle memory_space(check_id(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                                       "H5Screate_simple", where()),
+                              H5Sclose, "H5Sclose", where());
+    Handle string_type;
+    hid_t memory_type = H5T_NATIVE_DOUBLE;
+    if (kind_ == Kind::i32) memory_type = H5T_NATIVE_INT;
+    if (kind_ == Kind::string) {
+      string_type = vlen_string_type(where());
+      memory_type = string_type.id();
+    }
+    if (write) {
+      check_status(H5Dwrite(object_.id(), memory_type, memory_space.id(), file_space.id(), H5P_DEFAULT, data),
+                   "H5Dwrite", where());
+    } else {
+      check_status(H5Dread(object_.id(), memory_type, memory_space.id(), file_space.id(), H5P_DEFAULT, data),
+                   "H5Dread", where());
+    }
+  }
+
+  Obj object_;
+  Kind kind_;
+  std::vector<hsize_t> row_;
+  hsize_t rows_ = 0;
+};
+
+using Kind = Series::Kind;
+
+// The scalar f64 series of a frame: name under /transient, units, member.
+struct ScalarField {
+  const char* name;
+  const char* units;
+  double TransientFrame::*member;
+};
+const ScalarField kScalars[] = {
+    {"spin_rate_rad_s", "rad/s", &TransientFrame::spin_rate},
+    {"pressure_pa", "Pa", &TransientFrame::pressure},
+    {"energy/kinetic", "J", &TransientFrame::kinetic},
+    {"energy/strain", "J", &TransientFrame::strain},
+    {"energy/pressure_work", "J", &TransientFrame::pressure_work},
+    {"energy/external_work", "J", &TransientFrame::external_work},
+    {"energy/dissipated", "J", &TransientFrame::dissipated},
+    {"energy/balance_error", "J", &TransientFrame::balance_error},
+    {"constraint_norm", "m", &TransientFrame::constraint_norm},
+    {"velocity_constraint_norm", "m/s", &TransientFrame::velocity_constraint_norm},
+    {"wrinkle_indicator", "1", &TransientFrame::wrinkle_indicator},
+    {"step_size", "s", &TransientFrame::step_size},
+};
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+// Creates the file with everything but frames; closed again before the writer opens it.
+void create_transient_file(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates) {
+  h5::File file = h5::File::create(path);
+  h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
+  h5::write_attribute(file, "version", run.version);
+  h5::write_attribute(file, "command", run.command);
+  write_mesh(file, mesh);
+  h5::Group transient = h5::Group::create(file, "transient");
+  h5::write_attribute(transient, "status", std::string("running"));
+  h5::write_attribute(transient, "n_coordinates", n_coordinates);
+  h5::write_attribute(transient, "nodes", static_cast<int>(mesh.nodes.rows()));
+  h5::write_attribute(transient, "coords_per_node", mesh.coords_per_node);
+  h5::write_attribute(transient, "restarts", 0);
+  const auto C = static_cast<hsize_t>(n_coordinates);
+  const auto N = static_cast<hsize_t>(mesh.nodes.rows());
+  Series::create(transient, "time", {}, Kind::f64, "s").close();
+  Series::create(transient, "q", {C}, Kind::f64, "m, 1 (r: m; r_x, r_y: 1)").close();
+  Series::create(transient, "v", {C}, Kind::f64, "m/s, 1/s (r: m/s; r_x, r_y: 1/s)").close();
+  Series::create(transient, "node_position", {N, 3}, Kind::f64, "m").close();
+  h5::Group energy = h5::Group::create(transient, "energy");
+  energy.close();
+  for (const ScalarField& f : kScalars) Series::create(transient, f.name, {}, Kind::f64, f.units).close();
+  Series::create(transient, "order", {}, Kind::i32, "1").close();
+  h5::Group events = h5::Group::create(transient, "events");
+  Series::create(events, "name", {}, Kind::string, "1").close();
+  Series::create(events, "time", {}, Kind::f64, "s").close();
+  Series::create(events, "value", {}, Kind::f64, "1").close();
+  events.close();
+  transient.close();
+  file.close();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+struct TransientWriter::Impl {
+  // Declaration order matters: members are destroyed in reverse, so the datasets close
+  // before their groups and the file.
+  std::string path;
+  Obj file;
+  Obj transient;
+  Obj events;
+  Series time, q, v, node_position, order;
+  std::vector<Series> scalars;  // kScalars order
+  Series event_name, event_time, event_value;
+  int n_coordinates = 0, nodes = 0, coords_per_node = 9;
+  int flush_every = 10, frames = 0, since_flush = 0;
+  double last_time = -std::numeric_limits<double>::infinity();
+  bool finished = false;
+  std::vector<double> row;  // node_position buffer
+
+  Impl(std::string file_path, Obj file_object, Obj transient_group, Obj events_group)
+      : path(std::move(file_path)),
+        file(std::move(file_object)),
+        transient(std::move(transient_group)),
+        events(std::move(events_group)),
+        time(Series::open(transient, "time", Kind::f64)),
+        q(Series::open(transient, "q", Kind::f64)),
+        v(Series::open(transient, "v", Kind::f64)),
+        node_position(Series::open(transient, "node_position", Kind::f64)),
+        order(Series::open(transient, "order", Kind::i32)),
+        event_name(Series::open(events, "name", Kind::string)),
+        event_time(Series::open(events, "time", Kind::f64)),
+        event_value(Series::open(events, "value", Kind::f64)) {
+    for (const ScalarField& f : kScalars) scalars.push_back(Series::open(transient, f.name, Kind::f64));
+    n_coordinates = read_int_attribute(transient, "n_coordinates");
+    nodes = read_int_attribute(transient, "nodes");
+    coords_per_node = read_int_attribute(transient, "coords_per_node");
+    if (q.row() != std::vector<hsize_t>{static_cast<hsize_t>(n_coordinates)} ||
+        v.row() != q.row() || node_position.row() != std::vector<hsize_t>{static_cast<hsize_t>(nodes), 3}) {
+      throw std::runtime_error("'" + path + "': /transient/q, v, node_position do not match the attributes "
+                               "n_coordinates = " + std::to_string(n_coordinates) + ", nodes = " +
+                               std::to_string(nodes));
+    }
+    row.resize(3 * static_cast<size_t>(nodes));
+  }
+
+  std::vector<Series*> per_frame() {
+    std::vector<Series*> all{&time, &q, &v, &node_position, &order};
+    for (Series& s : scalars) all.push_back(&s);
+    return all;
+  }
+
+  static std::unique_ptr<Impl> open(const std::string& path, int flush_every) {
+    if (flush_every < 1) throw std::invalid_argument("TransientWriter: flush_every must be >= 1, got " + std::to_string(flush_every));
+    Obj file = open_file(path, true);
+    Obj transient = open_group(file, "transient");
+    Obj events = open_group(transient, "events");
+    auto impl = std::make_unique<Impl>(path, std::move(file), std::move(transient), std::move(events));
+    impl->flush_every = flush_every;
+    return impl;
+  }
+
+  void flush() {
+    check_status(H5Fflush(file.id(), H5F_SCOPE_LOCAL), "H5Fflush", file.where());
+    since_flush = 0;
+  }
+
+  void require_open(const char* what) const {
+    if (finished) throw std::logic_error(std::string("TransientWriter::") + what + " after finish() for '" + path + "'");
+  }
+
+  void close() {
+    for (Series* s : per_frame()) s->close();
+    event_name.close();
+    event_time.close();
+    event_value.close();
+    events.close();
+    transient.close();
+    file.close();
+  }
+};
+
+TransientWriter::TransientWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+TransientWriter::TransientWriter(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates,
+                                 int flush_every) {
+  const long long node_coords = static_cast<long long>(mesh.coords_per_node) * mesh.nodes.rows();
+  if (mesh.coords_per_node < 3)
+    throw std::invalid_argument("TransientWriter: coords_per_node is " + std::to_string(mesh.coords_per_node) + ", need >= 3");
+  if (mesh.nodes.rows() < 1) throw std::invalid_argument("TransientWriter: the mesh has no nodes");
+  if (n_coordinates < node_coords)
+    throw std::invalid_argument("TransientWriter: n_coordinates = " + std::to_string(n_coordinates) + " < " +
+                                std::to_string(node_coords) + " (coords_per_node · nodes)");
+  if (flush_every < 1)
+    throw std::invalid_argument("TransientWriter: flush_every must be >= 1, got " + std::to_string(flush_every));
+  create_transient_file(path, run, mesh, n_coordinates);
+  impl_ = Impl::open(path, flush_every);
+}
+
+TransientWriter::~TransientWriter() = default;
+TransientWriter::TransientWriter(TransientWriter&&) noexcept = default;
+TransientWriter& TransientWriter::operator=(TransientWriter&&) noexcept = default;
+
+void TransientWriter::append(const TransientFrame& frame) {
+  Impl& w = *impl_;
+  w.require_open("append");
+  if (frame.q.size() != w.n_coordinates || frame.v.size() != w.n_coordinates) {
+    throw std::invalid_argument("TransientWriter::append: q has " + std::to_string(frame.q.size()) + " and v " +
+                                std::to_string(frame.v.size()) + " values, expected " +
+                                std::to_string(w.n_coordinates) + " ('" + w.path + "')");
+  }
+  if (!std::isfinite(frame.time) || !(frame.time > w.last_time)) {
+    throw std::invalid_argument("TransientWriter::append: time " + number(frame.time) +
+                                " is not finite or not later than the previous frame's " + number(w.last_time) +
+                                " ('" + w.path + "')");
+  }
+  for (int n = 0; n < w.nodes; ++n)
+    for (int c = 0; c < 3; ++c) w.row[3 * n + c] = frame.q[static_cast<Eigen::Index>(w.coords_per_node) * n + c];
+  w.time.append(&frame.time);
+  w.q.append(frame.q.data());
+  w.v.append(frame.v.data());
+  w.node_position.append(w.row.data());
+  w.order.append(&frame.order);
+  for (size_t k = 0; k < w.scalars.size(); ++k) w.scalars[k].append(&(frame.*kScalars[k].member));
+  w.last_time = frame.time;
+  ++w.frames;
+  if (++w.since_flush >= w.flush_every) w.flush();
+}
+
+void TransientWriter::set_attribute(const std::string& name, const std::string& value) {
+  impl_->require_open("set_attribute");
+  if (name == "status") throw std::invalid_argument("TransientWriter::set_attribute: 'status' is set by finish()");
+  replace_attribute(impl_->transient, name, value);
+}
+
+void TransientWriter::add_event(const std::string& name, double time, double value) {
+  Impl& w = *impl_;
+  w.require_open("add_event");
+  const char* text = name.c_str();
+  w.event_name.append(&text);
+  w.event_time.append(&time);
+  w.event_value.append(&value);
+}
+
+void TransientWriter::flush() {
+  impl_->require_open("flush");
+  impl_->flush();
+}
+
+void TransientWriter::finish(const std::string& status) {
+  Impl& w = *impl_;
+  w.require_open("finish");
+  replace_attribute(w.transient, "status", status);
+  w.flush();
+  w.finished = true;
+  w.close();
+}
+
+int TransientWriter::frames() const { return impl_->frames; }
+const std::string& TransientWriter::path() const { return impl_->path; }
+
+// ---------------------------------------------------------------------------------------------
+TransientState read_last_frame(const std::string& path) {
+  try {
+    Obj file = open_file(path, false);
+    if (!has_link(file, "transient")) throw std::runtime_error("no /transient group");
+    Obj transient = open_group(file, "transient");
+    const Series time = Series::open(transient, "time", Kind::f64);
+    const Series q = Series::open(transient, "q", Kind::f64);
+    const Series v = Series::open(transient, "v", Kind::f64);
+    // After a crash between flushes the datasets may disagree; the shortest one counts.
+    const hsize_t frames = std::min({time.rows(), q.rows(), v.rows()});
+    if (frames == 0) throw std::runtime_error("no frames in /transient");
+    TransientState s;
+    s.frames = static_cast<int>(frames);
+    time.read_row(frames - 1, &s.time);
+    s.q.resize(static_cast<Eigen::Index>(q.row_values()));
+    s.v.resize(static_cast<Eigen::Index>(v.row_values()));
+    q.read_row(frames - 1, s.q.data());
+    v.read_row(frames - 1, s.v.data());
+    s.status = has_attribute(transient, "status") ? read_string_attribute(transient, "status") : "";
+    s.scenario_yaml = has_attribute(file, "scenario_yaml") ? read_string_attribute(file, "scenario_yaml") : "";
+    return s;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("read_last_frame: cannot read a transient frame from '" + path + "': " + e.what());
+  }
+}
+
+std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart, int flush_every) {
+  std::unique_ptr<TransientWriter::Impl> w;
+  try {
+    w = TransientWriter::Impl::open(path, flush_every);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("reopen_transient: cannot open '" + path + "' for a restart: " + e.what());
+  }
+  // Kept: the leading frames with time <= t_restart (and strictly increasing), no more than
+  // the shortest per-frame dataset holds.
+  const std::vector<double> times = w->time.read_all_doubles();
+  hsize_t keep = 0;
+  while (keep < times.size() && times[keep] <= t_restart && (keep == 0 || times[keep] > times[keep - 1])) ++keep;
+  for (Series* s : w->per_frame()) keep = std::min(keep, s->rows());
+  for (Series* s : w->per_frame()) s->resize(keep);
+  w->frames = static_cast<int>(keep);
+  w->last_time = keep > 0 ? times[keep - 1] : -std::numeric_limits<double>::infinity();
+
+  // Events after t_restart will happen again (or not) in the continued run.
+  const hsize_t n_events = std::min({w->event_name.rows(), w->event_time.rows(), w->event_value.rows()});
+  std::vector<std::string> names = w->event_name.read_all_strings();
+  std::vector<double> event_times = w->event_time.read_all_doubles();
+  std::vector<double> event_values = w->event_value.read_all_doubles();
+  w->event_name.resize(0);
+  w->event_time.resize(0);
+  w->event_value.resize(0);
+  TransientWriter writer(std::move(w));
+  for (hsize_t k = 0; k < n_events; ++k) {
+    if (event_times[k] <= t_restart) writer.add_event(names[k], event_times[k], event_values[k]);
+  }
+  TransientWriter::Impl& impl = *writer.impl_;
+  writer.add_event("restart", keep > 0 ? impl.last_time : t_restart, static_cast<double>(keep));
+  const int restarts = has_attribute(impl.transient, "restarts") ? read_int_attribute(impl.transient, "restarts") : 0;
+  replace_attribute(impl.transient, "restarts", restarts + 1);
+  replace_attribute(impl.transient, "status", std::string("running"));
+  impl.flush();
+  return std::make_unique<TransientWriter>(std::move(writer));
+}
+
+std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart) {
+  return reopen_transient(path, t_restart, 10);
+}
+
+}  // namespace spinflate::output
