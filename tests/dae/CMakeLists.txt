@@ -1,0 +1,1 @@
+spinflate_test(test_ida_integrator SOURCES test_ida_integrator.cpp LIBS spinflate_dae)
