@@ -211,6 +211,95 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
   return w;
 }
 
+// A number (constant) or {from, to, start, duration, shape: smooth | linear}.
+ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negative) {
+  auto check = [&](const ValueReader& x) {
+    const double d = x.as_double();
+    if (!std::isfinite(d) || (non_negative && d < 0.0))
+      x.fail(non_negative ? "must be finite and not negative" : "must be finite", std::string("a number (") + unit + ")");
+    return d;
+  };
+  if (!v.is_map()) return ProfileSpec::constant(check(v));
+  MapReader map = v.as_map();
+  map.expect_keys({"from", "to", "start", "duration", "shape"});
+  ProfileSpec p;
+  if (const auto f = map.optional("from")) p.from = check(*f);
+  p.to = check(map.required("to"));
+  if (const auto st = map.optional("start")) p.start = check(*st);
+  const ValueReader d = map.required("duration");
+  p.duration = d.as_double();
+  if (!(p.duration >= 0.0) || !std::isfinite(p.duration)) d.fail("must be finite and not negative", "a duration >= 0 (s)");
+  if (const auto shape = map.optional("shape")) {
+    const std::string sh = shape->as_string();
+    if (sh == "smooth") p.smooth = true;
+    else if (sh == "linear") p.smooth = false;
+    else shape->fail("unknown ramp shape", "smooth (C1 smoothstep), linear");
+  }
+  map.finish();
+  return p;
+}
+
+TransientAnalysisSpec read_transient(MapReader& map) {
+  map.expect_keys({"type", "duration", "output_interval", "formulation", "spin", "pressure", "thrusters", "damping",
+                   "rtol", "atol_position", "max_order", "max_step", "initial", "wrinkle_threshold"});
+  TransientAnalysisSpec t;
+  t.duration = read_positive(map, "duration", "s");
+  t.output_interval = read_positive(map, "output_interval", "s");
+  if (const auto f = map.optional("formulation")) {
+    const std::string s = f->as_string();
+    if (s == "index2") t.formulation = TransientAnalysisSpec::Formulation::Index2;
+    else if (s == "index3") t.formulation = TransientAnalysisSpec::Formulation::Index3;
+    else f->fail("unknown formulation", "index2 (stabilized GGL), index3");
+  }
+  if (const auto spin = map.optional("spin")) t.spin = read_non_negative(*spin, kSpinRange);
+  if (const auto p = map.optional("pressure")) t.pressure = read_profile(*p, "Pa", true);
+  if (const auto list = map.optional("thrusters")) {
+    for (const ValueReader& item : list->as_sequence()) {
+      MapReader m = item.as_map();
+      m.expect_keys({"body", "point", "direction", "force"});
+      ThrusterSpec th;
+      th.body = m.required("body").as_string();
+      th.point = m.required("point").as_vector3();
+      const ValueReader dir = m.required("direction");
+      th.direction = dir.as_vector3();
+      if (!(th.direction.norm() > 1e-12)) dir.fail("the direction has zero length", "3 numbers, not all zero");
+      th.direction.normalize();
+      th.force = read_profile(m.required("force"), "N", false);
+      m.finish();
+      t.thrusters.push_back(th);
+    }
+  }
+  if (const auto d = map.optional("damping")) {
+    MapReader m = d->as_map();
+    m.expect_keys({"mass", "stiffness"});
+    if (const auto a = m.optional("mass")) t.rayleigh_mass = read_non_negative(*a, "a mass-proportional damping >= 0 (1/s)");
+    if (const auto b = m.optional("stiffness")) t.rayleigh_stiffness = read_non_negative(*b, "a stiffness-proportional damping >= 0 (s)");
+    m.finish();
+  }
+  if (const auto r = map.optional("rtol")) {
+    t.rtol = r->as_double();
+    if (!(t.rtol >= 1e-12 && t.rtol <= 1e-1)) r->fail("out of range", "a relative tolerance in [1e-12, 0.1]");
+  }
+  if (const auto a = map.optional("atol_position")) {
+    t.atol_position = a->as_double();
+    if (!(t.atol_position > 0.0) || !std::isfinite(t.atol_position)) a->fail("must be positive", "a length > 0 (m)");
+  }
+  t.max_order = read_int_in(map, "max_order", 1, 5, t.max_order);
+  if (const auto h = map.optional("max_step")) t.max_step = read_non_negative(*h, "a step >= 0 (s; 0: no limit)");
+  if (const auto i = map.optional("initial")) {
+    const std::string s = i->as_string();
+    if (s == "rest") t.initial = TransientAnalysisSpec::Initial::Rest;
+    else if (s == "equilibrium") t.initial = TransientAnalysisSpec::Initial::Equilibrium;
+    else i->fail("unknown initial state", "rest (reference, at rest), equilibrium (statics at the t = 0 loads)");
+  }
+  if (const auto w = map.optional("wrinkle_threshold")) {
+    t.wrinkle_threshold = w->as_double();
+    if (!(t.wrinkle_threshold > 0.0 && t.wrinkle_threshold < 1.0)) w->fail("out of range", "a ratio in (0, 1)");
+  }
+  map.finish();
+  return t;
+}
+
 // Analyses are tagged maps: `type` picks the struct member and the set of allowed keys.
 AnalysisSpec read_analysis(const ValueReader& item) {
   MapReader map = item.as_map();
@@ -221,8 +310,10 @@ AnalysisSpec read_analysis(const ValueReader& item) {
     a.modal = read_modal(map);
   } else if (a.type == "sweep") {
     a.sweep = read_sweep(map);
+  } else if (a.type == "transient") {
+    a.transient = read_transient(map);
   } else {
-    type.fail("unknown analysis type", "modal, sweep");
+    type.fail("unknown analysis type", "modal, sweep, transient");
   }
   return a;
 }

@@ -123,11 +123,53 @@ struct SweepAnalysisSpec {
   int threads = 0;                    ///< lines in parallel, 0 = all cores
 };
 
+/// A value in time: constant, or a ramp from `from` to `to` over [start, start + duration]
+/// (shape smooth: C¹ smoothstep 3s² − 2s³; linear: C⁰), constant before and after.
+struct ProfileSpec {
+  double from = 0.0, to = 0.0, start = 0.0, duration = 0.0;
+  bool smooth = true;
+  double at(double t) const {
+    if (duration <= 0.0) return t < start ? from : to;
+    const double s = t <= start ? 0.0 : t >= start + duration ? 1.0 : (t - start) / duration;
+    return from + (to - from) * (smooth ? s * s * (3.0 - 2.0 * s) : s);
+  }
+  static ProfileSpec constant(double v) { ProfileSpec p; p.from = p.to = v; return p; }
+};
+
+/// A thruster on a body: force magnitude profile (N) at a body point, along a body-fixed direction
+/// (both given in the reference placement, global axes).
+struct ThrusterSpec {
+  std::string body;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();       ///< m, reference position of the point
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitY();  ///< reference direction (normalized)
+  ProfileSpec force;                                      ///< N
+};
+
+/// `type: transient` — the nonlinear DAE integrated with IDAS + KLU (THEORY §4).
+struct TransientAnalysisSpec {
+  double duration = 0.0;          ///< s, > 0
+  double output_interval = 0.0;   ///< s, > 0
+  enum class Formulation { Index2, Index3 };
+  Formulation formulation = Formulation::Index2;
+  double spin = 0.0;              ///< Ω of a frame spinning about Z (rad/s); 0: inertial frame
+  ProfileSpec pressure;           ///< Pa
+  std::vector<ThrusterSpec> thrusters;
+  double rayleigh_mass = 0.0, rayleigh_stiffness = 0.0;  ///< 1/s, s
+  double rtol = 1e-6;
+  double atol_position = 1e-7;    ///< m
+  int max_order = 2;              ///< 1..5
+  double max_step = 0.0;          ///< s; 0: none
+  enum class Initial { Rest, Equilibrium };
+  Initial initial = Initial::Rest;  ///< rest: reference state at rest; equilibrium: statics at t = 0 loads
+  double wrinkle_threshold = 0.01;  ///< ring n ≥ 2 Fourier amplitude / radius that counts as wrinkled
+};
+
 /// One entry of `analyses:`. `type` names which member is meaningful.
 struct AnalysisSpec {
-  std::string type;  ///< "modal" or "sweep"
+  std::string type;  ///< "modal", "sweep" or "transient"
   ModalAnalysisSpec modal;
   SweepAnalysisSpec sweep;
+  TransientAnalysisSpec transient;
 };
 
 /// Where and how results are written.

@@ -5,3 +5,9 @@ target_include_directories(spinflate_dae PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spinflate_dae
   PUBLIC Eigen3::Eigen SUNDIALS::idas SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial
   PRIVATE spinflate_warnings)
+
+# spinflate_multibody_dae: the structure (SystemModel) as a DAE for IdaIntegrator: index 3 / GGL
+# index 2, pressure, thrusters, damping, consistent initial values.
+add_library(spinflate_multibody_dae multibody_dae.cpp)
+target_include_directories(spinflate_multibody_dae PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spinflate_multibody_dae PUBLIC spinflate_dae spinflate_core PRIVATE spinflate_linalg spinflate_warnings)

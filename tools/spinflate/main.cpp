@@ -5,13 +5,14 @@
 //   spinflate run scenarios/free_tube.yaml -o /tmp/fine.h5 --set tube.mesh.circumferential=12
 //   spinflate run scenarios/free_tube.yaml --print-scenario
 //
-// Exit status: 0 on success, 2 for bad input (scenario or command line), 1 for a failed run;
-// the reason is one line on stderr.
+// Exit status: 0 on success, 2 for bad input (scenario or command line), 1 for a failed run, 3 when
+// a transient integration stopped (at an instability; the frames up to then are saved); the reason is one line on stderr.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "core/scenario/scenario_loader.hpp"
 #include "tools/spinflate/run_scenario.hpp"
+#include "tools/spinflate/run_transient.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"spinflate " SPINFLATE_VERSION " — inflatable spinning structures: ANCF shell tubes, modal analysis"};
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
   } catch (const spinflate::scenario::ScenarioError& e) {
     std::cerr << "spinflate: error: " << e.what() << "\n";
     return 2;
+  } catch (const spinflate::app::SolverStopped& e) {
+    std::cerr << "spinflate: stopped: " << e.what() << " (results up to then are saved)\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "spinflate: error: " << e.what() << "\n";
     return 1;

@@ -17,6 +17,7 @@
 #include "modal/sweep/operating_point.hpp"
 #include "tools/spinflate/build_model.hpp"
 #include "tools/spinflate/run_sweep.hpp"
+#include "tools/spinflate/run_transient.hpp"
 #include "tools/spinflate/vis_surface.hpp"
 
 namespace spinflate::app {
@@ -172,19 +173,23 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
 // Input checks that need the whole scenario (exit code 2 like every input error): at most one
 // analysis of each type (one /modal and one /sweep group per file); what a lone tube cannot do.
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
-  int modal = 0, sweep = 0;
-  for (const auto& a : spec.analyses) (a.type == "modal" ? modal : sweep)++;
+  int modal = 0, sweep = 0, transient = 0;
+  for (const auto& a : spec.analyses) (a.type == "modal" ? modal : a.type == "sweep" ? sweep : transient)++;
   auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
     throw scenario::ScenarioError(spec.source_path, key, problem, std::nullopt, allowed);
   };
   if (modal > 1 || sweep > 1)
     fail("analyses", "more than one analysis of one type", "at most one `type: modal` and one `type: sweep`");
+  if (transient > 0 && spec.analyses.size() > 1)
+    fail("analyses", "a transient analysis shares its scenario with other analyses",
+         "a transient alone (its file grows while it runs; put modal analyses and sweeps in another scenario)");
   if (system) return;
   const std::string need = "add bodies and tube.ends (a supported structure)";
   for (size_t i = 0; i < spec.analyses.size(); ++i) {
     const auto& a = spec.analyses[i];
     const std::string key = "analyses[" + std::to_string(i) + "]";
     if (a.type == "sweep") fail(key, "a sweep needs an equilibrium under spin or pressure, which a lone free tube has not", need);
+    if (a.type == "transient") fail(key, "transient analyses are built for the supported structure", need);
     if (a.modal.spin > 0.0) fail(key + ".spin", "a lone free tube has no relative equilibrium under spin", need);
     if (a.modal.pressure > 0.0) fail(key + ".pressure", "a lone free tube has no equilibrium under pressure", need);
     if (a.modal.solver == scenario::ModalAnalysisSpec::Solver::NullSpace)
@@ -209,6 +214,20 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
         << sys.constraints().n_equations() << " constraints, " << sys.caps().size() << " pressure caps, quadrature "
         << spec.element.quadrature << "x" << spec.element.quadrature << ", mass " << std::setprecision(6)
         << sys.total_mass() << " kg\n";
+    if (spec.analyses[0].type == "transient") {
+      mesh = mesh_data(sys, k);
+      summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
+      if (spec.output.xdmf) summary.xmf_path = replace_extension(summary.h5_path, ".xmf");
+      if (!options.writer) return summary;
+      output::RunInfo info;
+      info.scenario_yaml = spec.effective_yaml;
+      info.version = SPINFLATE_VERSION;
+      info.command = options.command;
+      run_transient_analysis(spec, spec.analyses[0].transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log);
+      out << "wrote " << summary.h5_path << (summary.xmf_path.empty() ? "" : " and " + summary.xmf_path) << " ("
+          << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
+      return summary;
+    }
     for (const auto& a : spec.analyses) {
       if (a.type == "modal") {
         run_system_modal(a.modal, sys, k, summary, log);

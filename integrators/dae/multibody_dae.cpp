@@ -1,0 +1,251 @@
+#include "integrators/dae/multibody_dae.hpp"
+
+#include <stdexcept>
+
+#include "core/linalg/klu_lu.hpp"
+#include "core/model/rotating_frame.hpp"
+
+namespace spinflate::integrators {
+
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+void add(Triplets& t, const SparseMatrix& A, int row0, int col0, double scale, bool transpose = false) {
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+      const int r = static_cast<int>(it.row()), cc = static_cast<int>(it.col());
+      if (transpose) {
+        t.emplace_back(row0 + cc, col0 + r, scale * it.value());
+      } else {
+        t.emplace_back(row0 + r, col0 + cc, scale * it.value());
+      }
+    }
+}
+
+void add_identity(Triplets& t, int row0, int col0, int n, double value) {
+  for (int i = 0; i < n; ++i) t.emplace_back(row0 + i, col0 + i, value);
+}
+
+// D(α) (3×12): the body direction α1 (r_j − r_i) + α2 u + α3 v as a map of e.
+body::NcfPointMap direction_map(const Eigen::Vector3d& a) {
+  body::NcfPointMap D;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  D << -a(0) * I, a(0) * I, a(1) * I, a(2) * I;
+  return D;
+}
+
+}  // namespace
+
+MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions options)
+    : sys_(sys), opt_(std::move(options)) {
+  n_ = sys.n_coordinates();
+  m_ = sys.constraints().n_equations();
+  const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
+  size_ = 2 * n_ + (ggl ? 2 : 1) * m_;
+  for (const auto& th : opt_.thrusters)
+    if (th.body < 0 || th.body >= static_cast<int>(sys.bodies().size()) || !th.magnitude)
+      throw std::invalid_argument("MultibodyDae: a thruster names no body or has no magnitude");
+  M_ = sys.mass_matrix();
+  const auto rf = model::rotating_frame_matrices(M_);
+  G_ = rf.G;
+  Pc_ = rf.Pc;
+  const Eigen::VectorXd& q0 = sys.reference_coordinates();
+  const SparseMatrix K0 = sys.tangent_stiffness(q0, Eigen::VectorXd());
+  s_ = K0.diagonal().cwiseAbs().mean();
+  D_ = opt_.rayleigh_mass * M_ + opt_.rayleigh_stiffness * K0;
+  D_.prune(0.0);
+
+  // The pattern: the Jacobian with every structurally possible entry non-zero.
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(size_), yp = Eigen::VectorXd::Ones(size_);
+  y.head(n_) = q0;
+  for (int i = 0; i < n_; ++i) y(n_ + i) = 0.5 + 0.001 * i;  // a generic velocity
+  const auto saved = opt_;
+  opt_.pressure = [](double) { return 1.0; };
+  for (auto& th : opt_.thrusters) th.magnitude = [](double) { return 1.0; };
+  const double spin = opt_.spin;
+  opt_.spin = spin != 0.0 ? spin : 1.0;
+  SparseMatrix full(size_, size_);
+  pattern_.resize(size_, size_);
+  jacobian(0.0, 1.0, y, yp, full);  // pattern_ empty: jacobian() builds `full` directly
+  opt_ = saved;
+  opt_.spin = spin;
+  pattern_ = full;
+  pattern_.makeCompressed();
+  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + pattern_.nonZeros(), 0.0);
+}
+
+Eigen::VectorXd MultibodyDae::differential_mask() const {
+  Eigen::VectorXd id = Eigen::VectorXd::Zero(size_);
+  id.head(2 * n_).setOnes();
+  return id;
+}
+
+Eigen::VectorXd MultibodyDae::thrust_load(double t, const Eigen::VectorXd& q) const {
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(n_);
+  for (const auto& th : opt_.thrusters) {
+    const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
+    const Eigen::Vector3d d = direction_map(th.direction_coefficients) * q.segment<body::kNcfCoords>(o);
+    Q.segment<body::kNcfCoords>(o) += body::point_force_generalized(th.point_coefficients, th.magnitude(t) * d);
+  }
+  return Q;
+}
+
+// f = Q_p + Q_t − F(q) + Ω²Pc q − (D + 2ΩG) v: everything but inertia and constraint forces.
+void MultibodyDae::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const {
+  f = -sys_.elastic_force(q);
+  const double P = pressure_at(t);
+  if (P != 0.0) f += sys_.pressure_load(q, P);
+  if (!opt_.thrusters.empty()) f += thrust_load(t, q);
+  if (opt_.spin != 0.0) f += (opt_.spin * opt_.spin) * (Pc_ * q) - (2.0 * opt_.spin) * (G_ * v);
+  if (D_.nonZeros() > 0) f -= D_ * v;
+}
+
+void MultibodyDae::residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) {
+  const auto q = y.head(n_), v = y.segment(n_, n_), lh = y.segment(2 * n_, m_);
+  const SparseMatrix J = sys_.constraint_jacobian(q);
+  Eigen::VectorXd f;
+  forces(t, q, v, f);
+  r.resize(size_);
+  r.head(n_) = yp.head(n_) - v;
+  r.segment(n_, n_) = M_ * yp.segment(n_, n_) - f + s_ * (J.transpose() * lh);
+  if (opt_.formulation == MultibodyDaeOptions::Formulation::Index3) {
+    r.segment(2 * n_, m_) = s_ * sys_.constraints().residual(q);
+  } else {
+    const auto mu = y.segment(2 * n_ + m_, m_);
+    r.head(n_) += J.transpose() * mu;
+    r.segment(2 * n_, m_) = s_ * (J * v);
+    r.segment(2 * n_ + m_, m_) = s_ * sys_.constraints().residual(q);
+  }
+}
+
+void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd&, SparseMatrix& Jout) {
+  const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
+  const Eigen::VectorXd q = y.head(n_), v = y.segment(n_, n_), lh = y.segment(2 * n_, m_);
+  const SparseMatrix J = sys_.constraint_jacobian(q);
+  Triplets& t3 = triplets_;
+  t3.clear();
+  // Row block 1: q̇ − v (+ Φ_qᵀμ).
+  add_identity(t3, 0, 0, n_, cj);
+  add_identity(t3, 0, n_, n_, -1.0);
+  if (ggl) {
+    const Eigen::VectorXd mu = y.segment(2 * n_ + m_, m_);
+    sys_.constraints().hessian_weighted(mu, t3);  // H(μ) into block (0, 0)
+    add(t3, J, 0, 2 * n_ + m_, 1.0, true);
+  }
+  // Row block 2: K_T + sH(λ̂) − Ω²Pc − ∂Q_t/∂q | c_j M + D + 2ΩG | sΦ_qᵀ.
+  const SparseMatrix K = sys_.tangent_stiffness(q, s_ * lh, pressure_at(t), true);
+  add(t3, K, n_, 0, 1.0);
+  if (opt_.spin != 0.0) {
+    add(t3, Pc_, n_, 0, -opt_.spin * opt_.spin);
+    add(t3, G_, n_, n_, 2.0 * opt_.spin);
+  }
+  for (const auto& th : opt_.thrusters) {
+    const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
+    // Q_t = F C(c)ᵀ D e  ⇒  −∂Q_t/∂e = −F C(c)ᵀ D (constant in e).
+    const body::NcfMatrix k = -th.magnitude(t) * body::body_point_map(th.point_coefficients).transpose() *
+                              direction_map(th.direction_coefficients);
+    for (int j = 0; j < body::kNcfCoords; ++j)
+      for (int i = 0; i < body::kNcfCoords; ++i)
+        if (k(i, j) != 0.0) t3.emplace_back(n_ + o + i, o + j, k(i, j));
+  }
+  add(t3, M_, n_, n_, cj);
+  if (D_.nonZeros() > 0) add(t3, D_, n_, n_, 1.0);
+  add(t3, J, n_, 2 * n_, s_, true);
+  // Constraint rows.
+  if (ggl) {
+    const SparseMatrix Jv = sys_.constraint_jacobian(v) - sys_.constraint_jacobian(Eigen::VectorXd::Zero(n_));
+    add(t3, Jv, 2 * n_, 0, s_);
+    add(t3, J, 2 * n_, n_, s_);
+    add(t3, J, 2 * n_ + m_, 0, s_);
+  } else {
+    add(t3, J, 2 * n_, 0, s_);
+  }
+  SparseMatrix A(size_, size_);
+  A.setFromTriplets(t3.begin(), t3.end());
+  if (pattern_.nonZeros() == 0) {
+    Jout = A;  // building the pattern
+    return;
+  }
+  scatter(A, Jout);
+}
+
+// Values of A into J's fixed pattern (J's other entries zero); A's pattern must lie inside it.
+void MultibodyDae::scatter(const SparseMatrix& A, SparseMatrix& J) const {
+  if (J.nonZeros() != pattern_.nonZeros() || J.rows() != size_) J = pattern_;
+  std::fill(J.valuePtr(), J.valuePtr() + J.nonZeros(), 0.0);
+  for (int c = 0; c < size_; ++c) {
+    int k = J.outerIndexPtr()[c];
+    const int end = J.outerIndexPtr()[c + 1];
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+      while (k < end && J.innerIndexPtr()[k] < it.row()) ++k;
+      if (k == end || J.innerIndexPtr()[k] != it.row())
+        throw std::logic_error("MultibodyDae: Jacobian entry outside the fixed pattern");
+      J.valuePtr()[k] += it.value();
+    }
+  }
+}
+
+void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, const Eigen::VectorXd& v_in,
+                                      Eigen::VectorXd& y0, Eigen::VectorXd& yp0) const {
+  if (q_in.size() != n_ || v_in.size() != n_) throw std::invalid_argument("consistent_initial: wrong sizes");
+  linalg::KluLu lu;
+  std::string why;
+  auto kkt = [&](const Eigen::VectorXd& q, double scale) {
+    const SparseMatrix J = sys_.constraint_jacobian(q);
+    Triplets t;
+    add(t, M_, 0, 0, 1.0);
+    add(t, J, n_, 0, scale);
+    add(t, J, 0, n_, scale, true);
+    SparseMatrix A(n_ + m_, n_ + m_);
+    A.setFromTriplets(t.begin(), t.end());
+    A.makeCompressed();
+    if (!lu.factor(A, why)) throw std::runtime_error("consistent initial values: the KKT matrix is singular: " + why);
+  };
+  const double ms = M_.diagonal().cwiseAbs().mean();
+  // 1. Positions onto Φ = 0 by M-orthogonal Newton corrections.
+  Eigen::VectorXd q = q_in;
+  for (int it = 0; it < 20; ++it) {
+    const Eigen::VectorXd phi = sys_.constraints().residual(q);
+    if (phi.norm() <= 1e-14 * (1.0 + q.norm())) break;
+    kkt(q, ms);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n_ + m_);
+    b.tail(m_) = -ms * phi;
+    lu.solve_in_place(b);
+    q += b.head(n_);
+  }
+  // 2. Velocities onto Φ_q v = 0, M-orthogonally.
+  kkt(q, ms);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n_ + m_);
+  b.head(n_) = M_ * v_in;
+  lu.solve_in_place(b);
+  const Eigen::VectorXd v = b.head(n_);
+  // 3. Accelerations and multipliers: M v̇ + sΦ_qᵀλ̂ = f, sΦ_q v̇ = −s(Φ_q(v) − Φ_q(0)) v.
+  kkt(q, s_);
+  Eigen::VectorXd f;
+  forces(t0, q, v, f);
+  const SparseMatrix Jv = sys_.constraint_jacobian(v) - sys_.constraint_jacobian(Eigen::VectorXd::Zero(n_));
+  b.head(n_) = f;
+  b.tail(m_) = -s_ * (Jv * v);
+  lu.solve_in_place(b);
+  y0 = Eigen::VectorXd::Zero(size_);
+  yp0 = Eigen::VectorXd::Zero(size_);
+  y0.head(n_) = q;
+  y0.segment(n_, n_) = v;
+  y0.segment(2 * n_, m_) = b.tail(m_);
+  yp0.head(n_) = v;
+  yp0.segment(n_, n_) = b.head(n_);
+}
+
+Eigen::VectorXd MultibodyDae::absolute_tolerances(double position, double time_scale) const {
+  Eigen::VectorXd a(size_);
+  const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
+  a.head(n_).setConstant(position);
+  // Index 3: v is an index-2 variable; a loose tolerance keeps it out of the error test in effect.
+  a.segment(n_, n_).setConstant(position / time_scale * (ggl ? 1.0 : 1e3));
+  a.segment(2 * n_, m_).setConstant(position);  // λ̂ = λ/s has the unit of a length
+  if (ggl) a.segment(2 * n_ + m_, m_).setConstant(position / time_scale);
+  return a;
+}
+
+}  // namespace spinflate::integrators

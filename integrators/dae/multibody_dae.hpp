@@ -1,0 +1,95 @@
+// The rigid–flexible structure as a DAE for IDAS (THEORY §4.1–4.2), in the inertial frame or in a
+// frame spinning at a constant Ω about Z:
+//
+//   index 3,  y = [q, v, λ̂]:        F1 = q̇ − v
+//                                   F2 = M v̇ + (D + 2ΩG) v − Ω²Pc q + F(q) − Q_p(q, t) − Q_t(q, t) + sΦ_qᵀλ̂
+//                                   F3 = s Φ(q)
+//   index 2 (GGL), y = [q, v, λ̂, μ]: F1 = q̇ − v + Φ_qᵀ μ,  F2 as above,  F3 = s Φ_q v,  F4 = s Φ(q)
+//
+// λ = s λ̂ with s = mean|diag K| at the reference (the scaling of the statics and the eigensolver,
+// THEORY §3.4), which keeps the constraint rows and columns of the Newton matrix the size of the
+// stiffness ones. Q_p: follower pressure P(t) on the wall and caps; Q_t: thrusters, body-fixed
+// forces at body points; D = α_M M + β_K K_0 Rayleigh damping (K_0 the tangent at the reference).
+// All our constraints are affine or quadratic in q, so ∂(Φ_q v)/∂q = Φ_q(v) − Φ_q(0) exactly.
+//
+// Jacobian ∂F/∂y + c_j ∂F/∂ẏ (blocks; H(w) = Σ w_k∇²Φ_k, K_T = F_q − ∂Q_p/∂q − ∂Q_t/∂q):
+//   [c_j I + H(μ)    −I                    0        Φ_qᵀ ]
+//   [K_T + sH(λ̂) − Ω²Pc   c_j M + D + 2ΩG     sΦ_qᵀ     0   ]
+//   [s(Φ_q(v) − Φ_q(0))   sΦ_q               0        0   ]     (index 3: F3 = sΦ has the row [sΦ_q, 0, 0])
+//   [sΦ_q            0                     0        0    ]
+// assembled into a pattern fixed at construction (the union over all values), so KLU's symbolic
+// analysis is done once.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "core/model/system_model.hpp"
+#include "integrators/dae/ida_integrator.hpp"
+
+namespace spinflate::integrators {
+
+/// A thruster: a force of magnitude F(t) (N) at a body point, along a direction fixed in the body.
+struct Thruster {
+  int body = 0;                              ///< index into SystemModel::bodies()
+  Eigen::Vector3d point_coefficients;        ///< c of the point (ncf_body.hpp)
+  Eigen::Vector3d direction_coefficients;    ///< α: d = α1 (r_j − r_i) + α2 u + α3 v, unit in the reference
+  std::function<double(double t)> magnitude; ///< N
+};
+
+struct MultibodyDaeOptions {
+  enum class Formulation { Index3, Index2 };
+  Formulation formulation = Formulation::Index2;
+  double spin = 0.0;                          ///< Ω of the frame (rad/s); 0: inertial frame
+  std::function<double(double t)> pressure;   ///< P(t) (Pa); empty: 0
+  std::vector<Thruster> thrusters;
+  double rayleigh_mass = 0.0;                 ///< α_M (1/s)
+  double rayleigh_stiffness = 0.0;            ///< β_K (s)
+};
+
+class MultibodyDae : public DaeSystem {
+ public:
+  MultibodyDae(const model::SystemModel& system, MultibodyDaeOptions options);
+
+  int size() const override { return size_; }
+  void residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) override;
+  const SparseMatrix& jacobian_pattern() const override { return pattern_; }
+  void jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, SparseMatrix& J) override;
+  Eigen::VectorXd differential_mask() const override;
+
+  int n() const { return n_; }
+  int m() const { return m_; }
+  double constraint_scale() const { return s_; }
+  const MultibodyDaeOptions& options() const { return opt_; }
+  const model::SystemModel& system() const { return sys_; }
+
+  /// Consistent y0, ẏ0 from positions and velocities (THEORY §4.3): q projected onto Φ = 0, v
+  /// M-orthogonally onto Φ_q v = 0, μ = 0, and [v̇; λ] from the KKT system with the acceleration
+  /// constraint. `lambda_guess` (size m, unscaled) is only used when q0 needs no projection.
+  void consistent_initial(double t0, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, Eigen::VectorXd& y0,
+                          Eigen::VectorXd& yp0) const;
+
+  /// Per-component absolute tolerances with physical scales: `position` (m) on q, `position`/T
+  /// on v (index 3: ×1e3, THEORY §4.1: v out of the error test in effect), force scale on λ̂, μ.
+  Eigen::VectorXd absolute_tolerances(double position, double time_scale) const;
+
+  double pressure_at(double t) const { return opt_.pressure ? opt_.pressure(t) : 0.0; }
+  /// Power dissipated by the Rayleigh damping, vᵀDv (W).
+  double damping_power(const Eigen::VectorXd& v) const { return D_.nonZeros() > 0 ? v.dot(D_ * v) : 0.0; }
+  /// Generalized thruster force at (t, q) (n).
+  Eigen::VectorXd thrust_load(double t, const Eigen::VectorXd& q) const;
+
+ private:
+  void forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const;
+  void scatter(const SparseMatrix& A, SparseMatrix& J) const;
+
+  const model::SystemModel& sys_;
+  MultibodyDaeOptions opt_;
+  int n_ = 0, m_ = 0, size_ = 0;
+  double s_ = 1.0;
+  SparseMatrix M_, G_, Pc_, D_;  // constant
+  SparseMatrix pattern_;
+  std::vector<Eigen::Triplet<double>> triplets_;  // reused buffer
+};
+
+}  // namespace spinflate::integrators
