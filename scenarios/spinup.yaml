@@ -35,7 +35,12 @@ tube:
   axis: [1.0, 0.0, 0.0]
   material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}
   mesh: {axial: 60, circumferential: 6}
-  ends: {root: hub, tip: sub_satellite}
+  # rigid end rings: the ring tangents turn with the bodies, so wall and caps enclose the gas
+  # exactly and the follower pressure is conservative. With the seed's pinned rings (ring: pinned)
+  # the volume leaks at the rings, the pressure can do work on closed cycles, and in the time
+  # domain it pumps energy into the end rings (a spurious ovalization after a few seconds of
+  # spin-up; docs/validation.md §6).
+  ends: {root: hub, tip: sub_satellite, ring: rigid}
   caps: true
 element:
   quadrature: 3

@@ -190,6 +190,17 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     return f;
   };
 
+  // Between outputs, a line every 2 s of wall time shows where the integrator is (long steps
+  // sequences at an instability are visible as they happen).
+  auto last_note = Clock::now();
+  ida.on_step = [&](double time, double h, int order) {
+    if (std::chrono::duration<double>(Clock::now() - last_note).count() < 2.0) return;
+    last_note = Clock::now();
+    std::ostringstream line;
+    line << "spinflate:   ... t = " << std::setprecision(6) << time << " s, h = " << std::scientific << std::setprecision(2) << h
+         << " s, order " << order << ", " << ida.stats().steps << " steps";
+    log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
+  };
   output::TransientFrame last = frame_at(0.0, y);
   writer.append(last);
   times.push_back(0.0);
