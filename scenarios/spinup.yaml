@@ -48,7 +48,9 @@ analyses:
   - type: transient
     duration: 300.0                 # s
     output_interval: 1.0            # s
-    formulation: index2
+    formulation: index3             # index 3 keeps v out of the error test: with GGL index 2 the
+                                    # error control follows the ring vibrations and the step falls
+                                    # to ~5e-4 s after a few seconds (docs/performance.md)
     initial: equilibrium            # statics at the t = 0 loads: inflated to 2000 Pa, at rest
     pressure: 2000.0                # Pa, held
     thrusters:
