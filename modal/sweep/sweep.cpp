@@ -214,7 +214,7 @@ class LineRunner {
     parity_.push_back(parity);
     if (pt > 0) step_mac_.push_back(step_mac);
 
-    if (pt > 0) find_critical(c, shapes, states);
+    if (pt > 0) find_critical(c, states);
 
     if (progress_) {
       char b[256];
@@ -231,7 +231,7 @@ class LineRunner {
   }
 
   // A change of stability of a tracked mode between the last point and the new one: locate it.
-  void find_critical(const Computed& c, const Eigen::MatrixXcd& shapes, const std::vector<ModeState>& states) {
+  void find_critical(const Computed& c, const std::vector<ModeState>& states) {
     for (size_t j = 0; j < states.size(); ++j) {
       const auto kind = critical_change(last_states_[j], states[j], flutter_tol_);
       if (!kind) continue;
@@ -249,8 +249,8 @@ class LineRunner {
         Eigen::Index idx = 0;
         s.row(0).maxCoeff(&idx);
         const ModeState st = state_of(m, static_cast<int>(idx));
-        known.emplace_back(std::move(m), known.back().second);
-        known.back().second = known.back().first.op.eigen.shapes.col(idx);
+        Eigen::VectorXcd matched = m.op.eigen.shapes.col(idx);
+        known.emplace_back(std::move(m), std::move(matched));
         return st;
       };
       double bracket = c.p - last_.p;
@@ -277,7 +277,6 @@ class LineRunner {
                     cp.mode + 1, cp.label.c_str(), parameter_text(cp.parameter).c_str(), bracket, what,
                     where ? "" : "; not located to the tolerance (a probe failed)");
       cp.description = b;
-      (void)shapes;
       critical_.push_back(cp);
     }
   }
