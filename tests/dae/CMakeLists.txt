@@ -2,3 +2,7 @@ spinflate_test(test_ida_integrator SOURCES test_ida_integrator.cpp LIBS spinflat
 spinflate_test(test_multibody_dae SOURCES test_multibody_dae.cpp LIBS spinflate_multibody_dae spinflate_app)
 spinflate_test(test_inflation_transient SOURCES test_inflation_transient.cpp LIBS spinflate_multibody_dae spinflate_app
                LABELS "validation")
+spinflate_test(test_transient_physics SOURCES test_transient_physics.cpp LIBS spinflate_multibody_dae spinflate_sweep spinflate_app)
+spinflate_test(test_transient_physics_validation SOURCES test_transient_physics.cpp
+               LIBS spinflate_multibody_dae spinflate_sweep spinflate_app LABELS "validation")
+target_compile_definitions(test_transient_physics_validation PRIVATE SPINFLATE_TRANSIENT_VALIDATION)

@@ -1,0 +1,244 @@
+// The command-line contract of `type: transient` (tools/spinflate/run_transient.cpp) through the
+// binary: a short inflation completes and writes /transient at the output interval with an .xmf;
+// bad transient input exits 2 with one line naming the key; a run killed with SIGKILL leaves a
+// readable journal with status "running"; a run the integrator cannot continue exits 3 with the
+// frames before it kept.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <hdf5.h>
+
+#include "core/output/transient_writer.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kSource = SPINFLATE_SOURCE_DIR;
+const std::string kBinary = SPINFLATE_BINARY;
+const std::string kInflation = kSource + "/scenarios/inflation.yaml";
+const std::string kSpinup = kSource + "/scenarios/spinup.yaml";
+const std::string kCoarse = " --set 'tube.mesh={axial: 10, circumferential: 6}'";
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("spinflate_clitr_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Result run(const std::string& args, const fs::path& dir) {
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  const std::string cmd = "cd '" + dir.string() + "' && '" + kBinary + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int rc = std::system(cmd.c_str());
+  return {WEXITSTATUS(rc), slurp(out), slurp(err)};
+}
+
+std::string read_string_attr(hid_t f, const char* object, const char* name) {
+  const hid_t a = H5Aopen_by_name(f, object, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return "<missing>";
+  const hid_t type = H5Aget_type(a);
+  std::string s;
+  if (H5Tis_variable_str(type) > 0) {
+    char* text = nullptr;
+    H5Aread(a, type, &text);
+    s = text != nullptr ? text : "";
+    const hid_t space = H5Aget_space(a);
+    H5Dvlen_reclaim(type, space, H5P_DEFAULT, &text);
+    H5Sclose(space);
+  } else {
+    std::vector<char> buf(H5Tget_size(type) + 1, '\0');
+    H5Aread(a, type, buf.data());
+    s = buf.data();
+  }
+  H5Tclose(type);
+  H5Aclose(a);
+  return s;
+}
+
+std::vector<double> read_vector(hid_t f, const char* name) {
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  if (d < 0) return {};
+  const hid_t sp = H5Dget_space(d);
+  std::vector<double> v(static_cast<size_t>(H5Sget_simple_extent_npoints(sp)));
+  if (!v.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  return v;
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+}  // namespace
+
+// (a) 10×6, inflation to 500 Pa over 0.5 s (smooth), 1 s, frames every 0.1 s (about 17 s).
+TEST(CliTransient, ShortInflationCompletesWithFramesAtTheOutputInterval) {
+  const fs::path dir = temp_dir("ok");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = run("run '" + kInflation + "' -o inf.h5" + kCoarse +
+                         " --set analyses.0.duration=1 --set analyses.0.output_interval=0.1"
+                         " --set 'analyses.0.pressure={from: 0, to: 500, start: 0, duration: 0.5}'",
+                     dir);
+  std::printf("[cli transient] 1 s inflation: %.1f s wall\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "inf.h5"));
+  EXPECT_TRUE(fs::exists(dir / "inf.xmf"));
+  EXPECT_FALSE(fs::exists(dir / "inf.h5.partial"));
+  EXPECT_NE(r.out.find("transient: 11 frames to t = 1 s"), std::string::npos) << r.out;
+
+  const auto last = spinflate::output::read_last_frame((dir / "inf.h5").string());
+  EXPECT_EQ(last.status, "complete");
+  EXPECT_EQ(last.frames, 11);
+  EXPECT_DOUBLE_EQ(last.time, 1.0);
+  EXPECT_TRUE(last.q.allFinite() && last.v.allFinite());
+
+  const hid_t f = H5Fopen((dir / "inf.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_string_attr(f, "/transient", "status"), "complete");
+  EXPECT_EQ(read_string_attr(f, "/transient", "formulation"), "index2");
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  ASSERT_EQ(t.size(), 11u);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], 0.1 * static_cast<double>(k), 1e-12) << k;
+  const std::vector<double> p = read_vector(f, "/transient/pressure_pa");
+  ASSERT_EQ(p.size(), 11u);
+  EXPECT_EQ(p.front(), 0.0);
+  EXPECT_NEAR(p[5], 500.0, 1e-9);
+  EXPECT_NEAR(p.back(), 500.0, 1e-9);
+  for (double c : read_vector(f, "/transient/constraint_norm")) EXPECT_LT(c, 1e-6);
+  H5Fclose(f);
+  const std::string xmf = slurp(dir / "inf.xmf");
+  EXPECT_NE(xmf.find("inf.h5"), std::string::npos);
+  EXPECT_NE(xmf.find("/transient/node_position"), std::string::npos);
+}
+
+// (b) Bad transient input: exit 2, one line on stderr naming the key, no file.
+TEST(CliTransient, NegativeDurationIsAnInputError) {
+  const fs::path dir = temp_dir("bad_duration");
+  const auto r = run("run '" + kInflation + "' -o x.h5" + kCoarse + " --set analyses.0.duration=-1", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("analyses[0].duration"), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.h5"));
+}
+
+TEST(CliTransient, UnknownFormulationIsAnInputError) {
+  const fs::path dir = temp_dir("bad_formulation");
+  const auto r = run("run '" + kInflation + "' -o x.h5" + kCoarse + " --set analyses.0.formulation=index4", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("analyses[0].formulation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("index4"), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.h5"));
+}
+
+TEST(CliTransient, ThrusterOnUnknownBodyIsAnInputError) {
+  const fs::path dir = temp_dir("bad_thruster");
+  const auto r = run("run '" + kSpinup + "' -o x.h5" + kCoarse + " --set analyses.0.thrusters.0.body=moon", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("analyses[0].thrusters[0].body"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("moon"), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.h5"));
+}
+
+// (c) SIGKILL once the journal holds frames: the file stays readable, status "running".
+TEST(CliTransient, KilledRunLeavesReadableJournal) {
+  const fs::path dir = temp_dir("killed");
+  const std::string h5 = (dir / "k.h5").string();
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // the child: a 30 s inflation with frames every 0.01 s (flushed every 10 frames)
+    if (::chdir(dir.c_str()) != 0) ::_exit(99);
+    std::FILE* devnull = std::fopen("/dev/null", "w");
+    if (devnull != nullptr) {
+      ::dup2(::fileno(devnull), STDOUT_FILENO);
+      ::dup2(::fileno(devnull), STDERR_FILENO);
+    }
+    ::execl(kBinary.c_str(), kBinary.c_str(), "run", kInflation.c_str(), "-o", "k.h5", "--set",
+            "tube.mesh={axial: 10, circumferential: 6}", "--set", "analyses.0.output_interval=0.01",
+            static_cast<char*>(nullptr));
+    ::_exit(98);
+  }
+  int frames_seen = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 25.0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    int st = 0;
+    if (::waitpid(pid, &st, WNOHANG) == pid) FAIL() << "the run ended before it was killed, status " << st;
+    if (!fs::exists(h5)) continue;
+    try {
+      const auto s = spinflate::output::read_last_frame(h5);
+      if (s.frames >= 2) {
+        frames_seen = s.frames;
+        break;
+      }
+    } catch (const std::exception&) {
+      // no frames flushed yet
+    }
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL);
+  ASSERT_GE(frames_seen, 2) << "no frames in the journal within 25 s";
+  const auto s = spinflate::output::read_last_frame(h5);
+  std::printf("[cli transient] killed with %d frames flushed (last t = %.3f s)\n", s.frames, s.time);
+  EXPECT_EQ(s.status, "running");
+  EXPECT_GE(s.frames, frames_seen);
+  EXPECT_GT(s.time, 0.0);
+  EXPECT_TRUE(s.q.allFinite() && s.v.allFinite());
+  EXPECT_NE(s.scenario_yaml.find("transient"), std::string::npos);
+}
+
+// (d) A run the integrator cannot continue: exit 3, "stopped" on stderr, the frames before kept.
+// The trigger found reliable (about 2 s): GGL index 2 at rtol 1e-5, hub fixed, a pressure step
+// 0 → 2000 Pa at t = 0.01 s; IDAS halves h down to ~1e-14 at the jump and stops with
+// IDA_CONV_FAIL. (A numerical stop, not a physical instability: the open cantilever at 9× its
+// Beck flutter pressure and a 0.2 mm wall at 1 MPa both go on with h ~ 1e-6 s for minutes.) If
+// the integrator learns to step over load discontinuities, this needs another trigger.
+TEST(CliTransient, StoppedIntegratorExitsThreeAndKeepsTheFrames) {
+  const fs::path dir = temp_dir("stopped");
+  const auto r = run("run '" + kInflation + "' -o st.h5" + kCoarse +
+                         " --set 'bodies.0.support={type: fixed}' --set analyses.0.rtol=1e-5"
+                         " --set analyses.0.duration=0.05 --set analyses.0.output_interval=0.002"
+                         " --set 'analyses.0.pressure={from: 0, to: 2000, start: 0.01, duration: 0}'",
+                     dir);
+  ASSERT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("spinflate: stopped: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("results up to then are saved"), std::string::npos) << r.err;
+  const auto s = spinflate::output::read_last_frame((dir / "st.h5").string());
+  std::printf("[cli transient] stopped: %d frames kept, last t = %.4f s; status '%s'\n", s.frames, s.time,
+              s.status.substr(0, 60).c_str());
+  EXPECT_EQ(s.status.rfind("stopped: ", 0), 0u) << s.status;
+  EXPECT_GE(s.frames, 5);  // 0, 0.002, ..., 0.008 before the step
+  EXPECT_LT(s.time, 0.0100001);
+  EXPECT_TRUE(s.q.allFinite() && s.v.allFinite());
+  EXPECT_TRUE(fs::exists(dir / "st.xmf"));
+}
