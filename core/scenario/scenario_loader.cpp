@@ -241,7 +241,7 @@ ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negati
 
 TransientAnalysisSpec read_transient(MapReader& map) {
   map.expect_keys({"type", "duration", "output_interval", "formulation", "spin", "pressure", "thrusters", "damping",
-                   "rtol", "atol_position", "max_order", "max_step", "initial", "wrinkle_threshold"});
+                   "rtol", "atol_position", "max_order", "max_step", "max_steps", "initial", "wrinkle_threshold"});
   TransientAnalysisSpec t;
   t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
@@ -286,6 +286,7 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   }
   t.max_order = read_int_in(map, "max_order", 1, 5, t.max_order);
   if (const auto h = map.optional("max_step")) t.max_step = read_non_negative(*h, "a step >= 0 (s; 0: no limit)");
+  t.max_steps = read_int_at_least(map, "max_steps", 1, static_cast<int>(t.max_steps));
   if (const auto i = map.optional("initial")) {
     const std::string s = i->as_string();
     if (s == "rest") t.initial = TransientAnalysisSpec::Initial::Rest;

@@ -159,6 +159,7 @@ struct TransientAnalysisSpec {
   double atol_position = 1e-7;    ///< m
   int max_order = 2;              ///< 1..5
   double max_step = 0.0;          ///< s; 0: none
+  long max_steps = 500000;        ///< integrator steps allowed per output interval (bounds the work)
   enum class Initial { Rest, Equilibrium };
   Initial initial = Initial::Rest;  ///< rest: reference state at rest; equilibrium: statics at t = 0 loads
   double wrinkle_threshold = 0.01;  ///< ring n ≥ 2 Fourier amplitude / radius that counts as wrinkled

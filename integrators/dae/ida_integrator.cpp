@@ -360,6 +360,12 @@ IdaIntegrator::IdaIntegrator(DaeSystem& system, double t0, const Eigen::VectorXd
 
 IdaIntegrator::~IdaIntegrator() = default;
 
+void IdaIntegrator::set_stop_time(double tstop) {
+  if (!(tstop > impl_->t)) throw std::invalid_argument("IdaIntegrator::set_stop_time: tstop must lie after t");
+  if (IDASetStopTime(impl_->mem, tstop) != IDA_SUCCESS)
+    throw std::runtime_error("IdaIntegrator::set_stop_time: IDASetStopTime failed");
+}
+
 IdaStep IdaIntegrator::advance_to(double tout) {
   Impl& d = *impl_;
   if (d.failed) {

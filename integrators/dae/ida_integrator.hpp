@@ -114,6 +114,9 @@ class IdaIntegrator {
   /// the last good state (IDAS's last successful step) and t() its time; later calls fail at once.
   /// Throws std::invalid_argument if tout lies before t().
   IdaStep advance_to(double tout);
+  /// The integrator will not step past `tstop` (IDASetStopTime): a load kink or jump there is not
+  /// stepped over. Cleared by IDAS once reached.
+  void set_stop_time(double tstop);
 
   const Eigen::VectorXd& y() const;
   const Eigen::VectorXd& yp() const;

@@ -218,17 +218,18 @@ TEST(CliTransient, KilledRunLeavesReadableJournal) {
 }
 
 // (d) A run the integrator cannot continue: exit 3, "stopped" on stderr, the frames before kept.
-// The trigger found reliable (about 2 s): GGL index 2 at rtol 1e-5, hub fixed, a pressure step
-// 0 → 2000 Pa at t = 0.01 s; IDAS halves h down to ~1e-14 at the jump and stops with
-// IDA_CONV_FAIL. (A numerical stop, not a physical instability: the open cantilever at 9× its
-// Beck flutter pressure and a 0.2 mm wall at 1 MPa both go on with h ~ 1e-6 s for minutes.) If
-// the integrator learns to step over load discontinuities, this needs another trigger.
+// Trigger: a pressure step 0 → 2000 Pa at t = 0.01 s (the integrator is restarted there, THEORY
+// §4.3) with the work bounded by max_steps: the ringing after the step needs more steps per
+// output than allowed, so IDAS stops with IDA_TOO_MUCH_WORK. (No physical instability was found
+// that stops the integrator quickly: the open cantilever at 9× its Beck flutter pressure and a
+// 0.2 mm wall at 1 MPa both go on with h ~ 1e-6 s for minutes.)
 TEST(CliTransient, StoppedIntegratorExitsThreeAndKeepsTheFrames) {
   const fs::path dir = temp_dir("stopped");
   const auto r = run("run '" + kInflation + "' -o st.h5" + kCoarse +
                          " --set 'bodies.0.support={type: fixed}' --set analyses.0.rtol=1e-5"
                          " --set analyses.0.duration=0.05 --set analyses.0.output_interval=0.002"
-                         " --set 'analyses.0.pressure={from: 0, to: 2000, start: 0.01, duration: 0}'",
+                         " --set 'analyses.0.pressure={from: 0, to: 2000, start: 0.01, duration: 0}'"
+                         " --set analyses.0.max_steps=20",
                      dir);
   ASSERT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("spinflate: stopped: "), std::string::npos) << r.err;

@@ -183,6 +183,21 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   if (transient > 0 && spec.analyses.size() > 1)
     fail("analyses", "a transient analysis shares its scenario with other analyses",
          "a transient alone (its file grows while it runs; put modal analyses and sweeps in another scenario)");
+  for (size_t i = 0; i < spec.analyses.size(); ++i) {
+    const auto& th = spec.analyses[i].transient.thrusters;
+    for (size_t k = 0; k < th.size(); ++k) {
+      bool known = false;
+      std::string names;
+      for (const auto& b : spec.bodies) {
+        known = known || b.name == th[k].body;
+        names += (names.empty() ? "" : ", ") + b.name;
+      }
+      if (!known)
+        throw scenario::ScenarioError(spec.source_path,
+                                      "analyses[" + std::to_string(i) + "].thrusters[" + std::to_string(k) + "].body",
+                                      "no body of that name", th[k].body, names.empty() ? "(no bodies)" : names);
+    }
+  }
   if (system) return;
   const std::string need = "add bodies and tube.ends (a supported structure)";
   for (size_t i = 0; i < spec.analyses.size(); ++i) {

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -138,7 +140,22 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   io.atol = dae.absolute_tolerances(t.atol_position, 1.0);
   io.max_order = t.max_order;
   io.max_step = t.max_step;
-  integrators::IdaIntegrator ida(dae, 0.0, y, yp, io);
+  io.max_steps = t.max_steps;
+  // The loads' kinks (ramp starts and ends, steps) are where BDF's polynomial history is wrong:
+  // the integrator is stopped there and started afresh from the state reached, with consistent
+  // accelerations and multipliers for the loads after the kink (THEORY §4.3).
+  std::vector<double> breaks;
+  auto add_breaks = [&](const scenario::ProfileSpec& p) {
+    if (p.from == p.to) return;
+    for (double b : {p.start, p.start + p.duration})
+      if (b > 0.0 && b < t.duration) breaks.push_back(b);
+  };
+  add_breaks(t.pressure);
+  for (const auto& th : t.thrusters) add_breaks(th.force);
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  auto ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, 0.0, y, yp, io);
+  integrators::IdaStats earlier{};  // statistics of the integrators before the last restart
 
   output::TransientWriter writer(h5_path, info, mesh, n, 10);
   writer.set_attribute("formulation", t.formulation == scenario::TransientAnalysisSpec::Formulation::Index3 ? "index3" : "index2");
@@ -184,7 +201,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     f.velocity_constraint_norm = (sys.constraint_jacobian(f.q) * f.v).norm();
     f.spin_rate = t.spin + body_spin_rate(sys.bodies()[static_cast<size_t>(hub)], f.q, f.v);
     f.wrinkle_indicator = wrinkle_indicator(sys, f.q, t.wrinkle_threshold);
-    const auto st = ida.stats();
+    const auto st = ida_ptr->stats();
     f.step_size = st.last_step;
     f.order = st.last_order;
     return f;
@@ -193,28 +210,53 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   // Between outputs, a line every 2 s of wall time shows where the integrator is (long steps
   // sequences at an instability are visible as they happen).
   auto last_note = Clock::now();
-  ida.on_step = [&](double time, double h, int order) {
+  std::function<void(double, double, int)> note_step = [&](double time, double h, int order) {
     if (std::chrono::duration<double>(Clock::now() - last_note).count() < 2.0) return;
     last_note = Clock::now();
     std::ostringstream line;
     line << "spinflate:   ... t = " << std::setprecision(6) << time << " s, h = " << std::scientific << std::setprecision(2) << h
-         << " s, order " << order << ", " << ida.stats().steps << " steps";
+         << " s, order " << order << ", " << earlier.steps + ida_ptr->stats().steps << " steps";
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
   };
+  ida_ptr->on_step = note_step;
   output::TransientFrame last = frame_at(0.0, y);
   writer.append(last);
   times.push_back(0.0);
   const int outputs = static_cast<int>(std::ceil(t.duration / t.output_interval - 1e-9));
   for (int k = 1; k <= outputs; ++k) {
     const double tout = std::min(k * t.output_interval, t.duration);
-    const integrators::IdaStep step = ida.advance_to(tout);
+    integrators::IdaStep step;
+    for (double b : breaks) {
+      if (b <= ida_ptr->t() || b > tout) continue;
+      // Up to just before the kink (a step in a load takes its new value at b itself).
+      const double eps = 1e-9 * std::max(1.0, b);
+      ida_ptr->set_stop_time(b - eps);
+      step = ida_ptr->advance_to(b - eps);
+      if (step.status == integrators::IdaStep::Status::Failed) break;
+      const auto st = ida_ptr->stats();
+      earlier.steps += st.steps;
+      earlier.residual_evals += st.residual_evals;
+      earlier.jacobian_evals += st.jacobian_evals;
+      earlier.nonlinear_iterations += st.nonlinear_iterations;
+      earlier.error_test_failures += st.error_test_failures;
+      Eigen::VectorXd yb, ypb;
+      // Restart at the kink itself: a profile takes its new value at b (ProfileSpec::at), so the
+      // accelerations and multipliers are those of the loads after it.
+      dae.consistent_initial(b, ida_ptr->y().head(n), ida_ptr->y().segment(n, n), yb, ypb);
+      integrators::IdaOptions restart = io;
+      restart.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
+      ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, b, yb, ypb, restart);
+      ida_ptr->on_step = note_step;
+      writer.add_event("restart_at_load_kink", b, 0.0);
+    }
+    if (step.status != integrators::IdaStep::Status::Failed) step = ida_ptr->advance_to(tout);
     if (step.status == integrators::IdaStep::Status::Failed) {
       writer.finish("stopped: " + step.message);
       if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
       if (tty) log << "\n";
-      throw SolverStopped("the integrator stopped at t = " + std::to_string(ida.t()) + " s: " + step.message, ida.t());
+      throw SolverStopped("the integrator stopped at t = " + std::to_string(ida_ptr->t()) + " s: " + step.message, ida_ptr->t());
     }
-    const output::TransientFrame f = frame_at(ida.t(), ida.y());
+    const output::TransientFrame f = frame_at(ida_ptr->t(), ida_ptr->y());
     if (sum.wrinkle_time < 0.0 && f.wrinkle_indicator >= 1.0) {
       // Linear interpolation of the indicator between the two outputs.
       const double a = (1.0 - last.wrinkle_indicator) / std::max(f.wrinkle_indicator - last.wrinkle_indicator, 1e-300);
@@ -229,7 +271,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     last = f;
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
     const double done = f.time / t.duration;
-    const auto st = ida.stats();
+    const auto st = ida_ptr->stats();
     std::ostringstream line;
     line << "spinflate: t = " << std::fixed << std::setprecision(3) << f.time << " s (" << std::setprecision(1)
          << 100.0 * done << " %), h = " << std::scientific << std::setprecision(2) << st.last_step << " s, order "
@@ -239,8 +281,13 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
   }
   if (tty) log << "\n";
-  const auto st = ida.stats();
-  sum.end_time = ida.t();
+  auto st = ida_ptr->stats();
+  st.steps += earlier.steps;
+  st.residual_evals += earlier.residual_evals;
+  st.jacobian_evals += earlier.jacobian_evals;
+  st.nonlinear_iterations += earlier.nonlinear_iterations;
+  st.error_test_failures += earlier.error_test_failures;
+  sum.end_time = ida_ptr->t();
   sum.frames = writer.frames();
   sum.steps = st.steps;
   writer.set_attribute("ida_statistics", "steps " + std::to_string(st.steps) + ", residuals " + std::to_string(st.residual_evals) +
