@@ -44,8 +44,9 @@ add_library(spinflate_warnings INTERFACE)
 target_compile_options(spinflate_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                        -Wno-deprecated-copy
                        # GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsics
-                       # when Eigen is compiled with -march=native.
-                       -Wno-maybe-uninitialized)
+                       # when Eigen is compiled with -march=native; likewise "array subscript is partly
+                       # outside array bounds" for fixed-size 3-vectors inside _mm512 loads.
+                       -Wno-maybe-uninitialized -Wno-array-bounds)
 if(SPINFLATE_NATIVE)
   add_compile_options(-march=native)
 endif()
