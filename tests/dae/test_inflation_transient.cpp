@@ -26,34 +26,6 @@ spinflate::model::SystemModel structure(int axial, int circ) {
   return spinflate::app::build_system(spec);
 }
 
-in::MultibodyDaeOptions loaded(Formulation f, const spinflate::model::SystemModel& sys) {
-  in::MultibodyDaeOptions o;
-  o.formulation = f;
-  o.spin = 1.3;
-  o.pressure = [](double t) { return 1500.0 + 100.0 * t; };
-  in::Thruster th;
-  th.body = 1;
-  th.point_coefficients = spinflate::body::body_point_coefficients(sys.bodies()[1].frame, Eigen::Vector3d(3.5, 0.1, 0.05));
-  th.direction_coefficients = Eigen::Vector3d(0.1, 0.9, 0.2);
-  th.magnitude = [](double t) { return 2.0 + t; };
-  o.thrusters.push_back(th);
-  o.rayleigh_mass = 0.05;
-  o.rayleigh_stiffness = 1e-4;
-  return o;
-}
-
-// A generic state: deformed positions, velocities, multipliers (and μ).
-void generic_state(const in::MultibodyDae& dae, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
-  const int n = dae.n();
-  y.resize(dae.size());
-  yp.resize(dae.size());
-  for (int i = 0; i < dae.size(); ++i) {
-    y(i) = 1e-3 * std::sin(0.37 * i + 1.0);
-    yp(i) = 1e-2 * std::cos(0.23 * i);
-  }
-  y.head(n) += dae.system().reference_coordinates();
-}
-
 }  // namespace
 
 // Slow inflation to 2000 Pa (smooth ramp over 20 s, 10×6) ends at the statics module's
