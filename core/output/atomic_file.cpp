@@ -1,5 +1,7 @@
 #include "core/output/atomic_file.hpp"
 
+#include <fstream>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -25,6 +27,16 @@ void write_atomically(const std::string& path, const std::function<void(const st
     std::remove(partial.c_str());
     throw;
   }
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& partial) {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot create '" + partial + "'");
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write '" + partial + "'");
+  });
 }
 
 }  // namespace spinflate::output

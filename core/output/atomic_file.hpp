@@ -13,4 +13,7 @@ namespace spinflate::output {
 /// `write`, when the directory of `path` does not exist.
 void write_atomically(const std::string& path, const std::function<void(const std::string& partial)>& write);
 
+/// `text` into `path` through write_atomically (the XDMF writers' output).
+void write_text_atomically(const std::string& path, const std::string& text);
+
 }  // namespace spinflate::output

@@ -1,6 +1,7 @@
 #include "core/output/transient_xdmf.hpp"
 
 #include "core/output/atomic_file.hpp"
+#include "core/output/xml_escape.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -9,21 +10,6 @@
 
 namespace spinflate::output {
 namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 void check_inputs(const MeshData& mesh, const std::vector<double>& times) {
   if (mesh.nodes.rows() < 1 || mesh.quads.rows() < 1)
@@ -99,13 +85,7 @@ void write_transient_xdmf(const std::string& xmf_path, const std::string& h5_nam
                           const std::vector<double>& times) {
   check_inputs(mesh, times);
   const std::string text = transient_xdmf_text(h5_name, mesh, times);
-  write_atomically(xmf_path, [&](const std::string& partial) {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create '" + partial + "'");
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write '" + partial + "'");
-  });
+  write_text_atomically(xmf_path, text);
 }
 
 }  // namespace spinflate::output

@@ -1,6 +1,7 @@
 #include "core/output/xdmf_writer.hpp"
 
 #include "core/output/atomic_file.hpp"
+#include "core/output/xml_escape.hpp"
 #include "core/output/h5_writer.hpp"
 
 #include <fstream>
@@ -9,24 +10,6 @@
 #include <stdexcept>
 
 namespace spinflate::output {
-namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string modal_xdmf_text(const std::string& h5_file_name, const MeshData& mesh, const ModalData& modal) {
   const bool vis = has_vis_data(mesh, modal);
@@ -87,13 +70,7 @@ void write_modal_xdmf(const std::string& xmf_path, const std::string& h5_file_na
                       const ModalData& modal) {
   check_consistent(mesh, modal);
   const std::string text = modal_xdmf_text(h5_file_name_relative, mesh, modal);
-  write_atomically(xmf_path, [&](const std::string& partial) {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create '" + partial + "'");
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write '" + partial + "'");
-  });
+  write_text_atomically(xmf_path, text);
 }
 
 }  // namespace spinflate::output
