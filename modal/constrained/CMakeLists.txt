@@ -6,5 +6,5 @@ add_library(spinflate_constrained_eigen
 )
 target_include_directories(spinflate_constrained_eigen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spinflate_constrained_eigen
-  PUBLIC Eigen3::Eigen Spectra::Spectra SuiteSparse::KLU
-  PRIVATE spinflate_warnings)
+  PUBLIC Eigen3::Eigen Spectra::Spectra
+  PRIVATE spinflate_linalg spinflate_warnings)

@@ -1,6 +1,6 @@
 #include "modal/constrained/constrained_eigen.hpp"
 
-#include <klu.h>
+#include "core/linalg/klu_lu.hpp"
 
 #include <Eigen/Dense>
 #include <Spectra/GenEigsRealShiftSolver.h>
@@ -184,54 +184,6 @@ void finish(std::vector<Root> roots, const ConstrainedProblem& p, const Constrai
 // ---------------------------------------------------------------------------------------------
 // Krylov: one KLU factorization of P(α), shift-invert Arnoldi on the 2n+m companion pencil.
 
-// KLU (SuiteSparse) LU of a square CSC matrix; every call checked.
-class KluLu {
- public:
-  explicit KluLu(SparseMatrix A) : A_(std::move(A)) {
-    A_.makeCompressed();
-    klu_defaults(&common_);
-    const int n = static_cast<int>(A_.rows());
-    symbolic_ = klu_analyze(n, A_.outerIndexPtr(), A_.innerIndexPtr(), &common_);
-    if (!symbolic_) fail("constrained_eigen: klu_analyze failed (status " + status() + ")");
-    numeric_ = klu_factor(A_.outerIndexPtr(), A_.innerIndexPtr(), A_.valuePtr(), symbolic_, &common_);
-    if (!numeric_ || common_.status != KLU_OK)
-      fail("constrained_eigen: klu_factor of P(alpha) failed (status " + status() +
-                               (common_.status == KLU_SINGULAR
-                                    ? ": singular; Phi_q rank deficient, a coordinate without mass, stiffness and "
-                                      "constraint, or alpha is a root)"
-                                    : ")"));
-    if (!klu_rcond(symbolic_, numeric_, &common_)) fail("constrained_eigen: klu_rcond failed (status " + status() + ")");
-    if (!(common_.rcond > 1e3 * std::numeric_limits<double>::epsilon()))
-      fail("constrained_eigen: P(alpha) is numerically singular (KLU rcond " +
-                               std::to_string(common_.rcond) +
-                               "); Phi_q rank deficient, or alpha too close to a root");
-  }
-  KluLu(const KluLu&) = delete;
-  KluLu& operator=(const KluLu&) = delete;
-  ~KluLu() { release(); }
-  /// b ← A⁻¹ b.
-  void solve_in_place(Eigen::VectorXd& b) const {
-    if (!klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, b.data(), &common_))
-      throw std::runtime_error("constrained_eigen: klu_solve failed (status " + status() + ")");
-  }
-
- private:
-  std::string status() const { return std::to_string(common_.status); }
-  void release() {
-    if (numeric_) klu_free_numeric(&numeric_, &common_);
-    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
-  }
-  // A throwing constructor runs no destructor: free KLU's memory first.
-  [[noreturn]] void fail(const std::string& message) {
-    release();
-    throw std::runtime_error(message);
-  }
-  SparseMatrix A_;
-  mutable klu_common common_{};
-  klu_symbolic* symbolic_ = nullptr;
-  klu_numeric* numeric_ = nullptr;
-};
-
 // P(α) = α²M̄ + αC̄ + K̄ with K̄ = [[K, sΦ_qᵀ], [sΦ_q, 0]] (size n+m).
 SparseMatrix shifted_quadratic(const ConstrainedProblem& p, const Prepared& d, double alpha) {
   const int n = d.n, m = d.m;
@@ -270,8 +222,13 @@ class CompanionShiftInvert {
   Eigen::Index cols() const { return size_; }
   void set_shift(double alpha) {
     alpha_ = alpha;
-    lu_.reset();
-    lu_ = std::make_unique<KluLu>(shifted_quadratic(p_, d_, alpha));
+    SparseMatrix A = shifted_quadratic(p_, d_, alpha);
+    A.makeCompressed();
+    std::string why;
+    if (!lu_.factor(A, why))
+      throw std::runtime_error("constrained_eigen: the LU of P(alpha) failed: " + why +
+                               "; Phi_q rank deficient, a coordinate without mass, stiffness and constraint, or "
+                               "alpha too close to a root");
   }
   void perform_op(const double* x_in, double* y_out) const {
     const int n = d_.n, m = d_.m;
@@ -279,7 +236,7 @@ class CompanionShiftInvert {
     Eigen::Map<Eigen::VectorXd> y(y_out, size_);
     rhs_.head(n) = -(p_.M * (xr + alpha_ * xv) + d_.C * xv);
     rhs_.tail(m).setZero();
-    lu_->solve_in_place(rhs_);
+    lu_.solve_in_place(rhs_);
     y.head(n) = rhs_.head(n);
     y.segment(n, n) = xv + alpha_ * rhs_.head(n);
     y.segment(2 * n, m) = rhs_.tail(m);
@@ -293,7 +250,7 @@ class CompanionShiftInvert {
   const Prepared& d_;
   Eigen::Index size_;
   double alpha_ = 0.0;
-  std::unique_ptr<KluLu> lu_;
+  linalg::KluLu lu_;
   mutable Eigen::VectorXd rhs_;
   mutable int applications_ = 0;
 };
