@@ -55,6 +55,7 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   s_ = K0.diagonal().cwiseAbs().mean();
   D_ = opt_.rayleigh_mass * M_ + opt_.rayleigh_stiffness * K0;
   D_.prune(0.0);
+  J0_ = sys.constraint_jacobian(Eigen::VectorXd::Zero(n_));
 
   // The pattern: the Jacobian with every structurally possible entry non-zero.
   Eigen::VectorXd y = Eigen::VectorXd::Ones(size_), yp = Eigen::VectorXd::Ones(size_);
@@ -154,7 +155,7 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
   add(t3, J, n_, 2 * n_, s_, true);
   // Constraint rows.
   if (ggl) {
-    const SparseMatrix Jv = sys_.constraint_jacobian(v) - sys_.constraint_jacobian(Eigen::VectorXd::Zero(n_));
+    const SparseMatrix Jv = sys_.constraint_jacobian(v) - J0_;
     add(t3, Jv, 2 * n_, 0, s_);
     add(t3, J, 2 * n_, n_, s_);
     add(t3, J, 2 * n_ + m_, 0, s_);
@@ -224,7 +225,7 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   kkt(q, s_);
   Eigen::VectorXd f;
   forces(t0, q, v, f);
-  const SparseMatrix Jv = sys_.constraint_jacobian(v) - sys_.constraint_jacobian(Eigen::VectorXd::Zero(n_));
+  const SparseMatrix Jv = sys_.constraint_jacobian(v) - J0_;
   b.head(n_) = f;
   b.tail(m_) = -s_ * (Jv * v);
   lu.solve_in_place(b);

@@ -88,6 +88,7 @@ class MultibodyDae : public DaeSystem {
   int n_ = 0, m_ = 0, size_ = 0;
   double s_ = 1.0;
   SparseMatrix M_, G_, Pc_, D_;  // constant
+  SparseMatrix J0_;              // Φ_q(0): Φ_q(v) − Φ_q(0) = ∂(Φ_q v)/∂q for affine and quadratic Φ
   SparseMatrix pattern_;
   std::vector<Eigen::Triplet<double>> triplets_;  // reused buffer
 };
