@@ -2,8 +2,6 @@
 // sweep point (warm-started equilibrium + linearization + tracked roots), at the seed's mesh.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "core/scenario/scenario_loader.hpp"
 #include "core/shell/pressure_load.hpp"
@@ -16,11 +14,8 @@ namespace {
 namespace md = spinflate::modal;
 
 spinflate::scenario::ScenarioSpec seed_structure(int axial, int circ) {
-  std::ifstream in(SPINFLATE_SOURCE_DIR "/scenarios/spin_sweep.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return spinflate::scenario::load_scenario_string(
-      text.str(), "spin_sweep.yaml",
+  return spinflate::scenario::load_scenario_file(
+      SPINFLATE_SOURCE_DIR "/scenarios/spin_sweep.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ)});
 }
 

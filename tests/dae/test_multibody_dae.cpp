@@ -4,8 +4,6 @@
 // equilibrium of the statics module.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "core/scenario/scenario_loader.hpp"
 #include "integrators/dae/ida_integrator.hpp"
@@ -19,11 +17,8 @@ using Formulation = in::MultibodyDaeOptions::Formulation;
 namespace {
 
 spinflate::model::SystemModel structure(int axial, int circ) {
-  std::ifstream f(SPINFLATE_SOURCE_DIR "/scenarios/spin_sweep.yaml");
-  std::stringstream text;
-  text << f.rdbuf();
-  const auto spec = spinflate::scenario::load_scenario_string(
-      text.str(), "spin_sweep.yaml",
+  const auto spec = spinflate::scenario::load_scenario_file(
+      SPINFLATE_SOURCE_DIR "/scenarios/spin_sweep.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ)});
   return spinflate::app::build_system(spec);
 }

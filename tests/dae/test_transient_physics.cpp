@@ -11,8 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,11 +35,8 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 // scenarios/spinup.yaml (rigid end rings, caps) on an axial × circ mesh with the hub held fixed.
 SystemModel fixed_hub_structure(int axial, int circ) {
-  std::ifstream f(SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml");
-  std::stringstream text;
-  text << f.rdbuf();
-  const auto spec = spinflate::scenario::load_scenario_string(
-      text.str(), "spinup.yaml",
+  const auto spec = spinflate::scenario::load_scenario_file(
+      SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ),
        "bodies.0.support={type: fixed}"});
   return spinflate::app::build_system(spec);
