@@ -64,13 +64,13 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   const auto saved = opt_;
   opt_.pressure = [](double) { return 1.0; };
   for (auto& th : opt_.thrusters) th.magnitude = [](double) { return 1.0; };
-  const double spin = opt_.spin;
-  opt_.spin = spin != 0.0 ? spin : 1.0;
+  // Frame terms always in the pattern, so that a frame rate can be set later (set_frame_rate).
+  opt_.spin_rate = [](double) { return 1.0; };
+  opt_.spin_acceleration = [](double) { return 1.0; };
   SparseMatrix full(size_, size_);
   pattern_.resize(size_, size_);
   jacobian(0.0, 1.0, y, yp, full);  // pattern_ empty: jacobian() builds `full` directly
   opt_ = saved;
-  opt_.spin = spin;
   pattern_ = full;
   pattern_.makeCompressed();
   std::fill(pattern_.valuePtr(), pattern_.valuePtr() + pattern_.nonZeros(), 0.0);
@@ -92,13 +92,21 @@ Eigen::VectorXd MultibodyDae::thrust_load(double t, const Eigen::VectorXd& q) co
   return Q;
 }
 
-// f = Q_p + Q_t − F(q) + Ω²Pc q − (D + 2ΩG) v: everything but inertia and constraint forces.
+double MultibodyDae::frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  const double a = spin_acceleration_at(t);
+  if (a == 0.0) return 0.0;
+  return -a * v.dot(G_ * q) - spin_at(t) * a * q.dot(Pc_ * q);
+}
+
+// f = Q_p + Q_t − F(q) + Ω²Pc q − Ω̇Gq − (D + 2ΩG) v: everything but inertia and constraint forces.
 void MultibodyDae::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const {
   f = -sys_.elastic_force(q);
   const double P = pressure_at(t);
   if (P != 0.0) f += sys_.pressure_load(q, P);
   if (!opt_.thrusters.empty()) f += thrust_load(t, q);
-  if (opt_.spin != 0.0) f += (opt_.spin * opt_.spin) * (Pc_ * q) - (2.0 * opt_.spin) * (G_ * v);
+  const double w = spin_at(t), a = spin_acceleration_at(t);
+  if (w != 0.0) f += (w * w) * (Pc_ * q) - (2.0 * w) * (G_ * v);
+  if (a != 0.0) f -= a * (G_ * q);
   if (D_.nonZeros() > 0) f -= D_ * v;
 }
 
@@ -137,10 +145,12 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
   // Row block 2: K_T + sH(λ̂) − Ω²Pc − ∂Q_t/∂q | c_j M + D + 2ΩG | sΦ_qᵀ.
   const SparseMatrix K = sys_.tangent_stiffness(q, s_ * lh, pressure_at(t), true);
   add(t3, K, n_, 0, 1.0);
-  if (opt_.spin != 0.0) {
-    add(t3, Pc_, n_, 0, -opt_.spin * opt_.spin);
-    add(t3, G_, n_, n_, 2.0 * opt_.spin);
+  const double w = spin_at(t), a = spin_acceleration_at(t);
+  if (w != 0.0) {
+    add(t3, Pc_, n_, 0, -w * w);
+    add(t3, G_, n_, n_, 2.0 * w);
   }
+  if (a != 0.0) add(t3, G_, n_, 0, a);
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
     // Q_t = F C(c)ᵀ D e  ⇒  −∂Q_t/∂e = −F C(c)ᵀ D (constant in e).

@@ -1,20 +1,22 @@
 // The rigid–flexible structure as a DAE for IDAS (THEORY §4.1–4.2), in the inertial frame or in a
-// frame spinning at a constant Ω about Z:
+// frame spinning about Z at a rate Ω(t) (constant, prescribed, or re-based by the caller to follow
+// the hub: the co-rotating frame of run_transient):
 //
 //   index 3,  y = [q, v, λ̂]:        F1 = q̇ − v
-//                                   F2 = M v̇ + (D + 2ΩG) v − Ω²Pc q + F(q) − Q_p(q, t) − Q_t(q, t) + sΦ_qᵀλ̂
+//                                   F2 = M v̇ + (D + 2ΩG) v + (Ω̇G − Ω²Pc) q + F(q) − Q_p(q, t) − Q_t(q, t) + sΦ_qᵀλ̂
 //                                   F3 = s Φ(q)
 //   index 2 (GGL), y = [q, v, λ̂, μ]: F1 = q̇ − v + Φ_qᵀ μ,  F2 as above,  F3 = s Φ_q v,  F4 = s Φ(q)
 //
 // λ = s λ̂ with s = mean|diag K| at the reference (the scaling of the statics and the eigensolver,
 // THEORY §3.4), which keeps the constraint rows and columns of the Newton matrix the size of the
-// stiffness ones. Q_p: follower pressure P(t) on the wall and caps; Q_t: thrusters, body-fixed
+// stiffness ones. Ω̇Gq is the Euler term of a frame that accelerates (THEORY §3.1: AᵀMÄ =
+// Ω̇ m̂⊗E − Ω² m̂⊗P). Q_p: follower pressure P(t) on the wall and caps; Q_t: thrusters, body-fixed
 // forces at body points; D = α_M M + β_K K_0 Rayleigh damping (K_0 the tangent at the reference).
 // All our constraints are affine or quadratic in q, so ∂(Φ_q v)/∂q = Φ_q(v) − Φ_q(0) exactly.
 //
 // Jacobian ∂F/∂y + c_j ∂F/∂ẏ (blocks; H(w) = Σ w_k∇²Φ_k, K_T = F_q − ∂Q_p/∂q − ∂Q_t/∂q):
 //   [c_j I + H(μ)    −I                    0        Φ_qᵀ ]
-//   [K_T + sH(λ̂) − Ω²Pc   c_j M + D + 2ΩG     sΦ_qᵀ     0   ]
+//   [K_T + sH(λ̂) + Ω̇G − Ω²Pc   c_j M + D + 2ΩG   sΦ_qᵀ   0   ]
 //   [s(Φ_q(v) − Φ_q(0))   sΦ_q               0        0   ]     (index 3: F3 = sΦ has the row [sΦ_q, 0, 0])
 //   [sΦ_q            0                     0        0    ]
 // assembled into a pattern fixed at construction (the union over all values), so KLU's symbolic
@@ -40,7 +42,9 @@ struct Thruster {
 struct MultibodyDaeOptions {
   enum class Formulation { Index3, Index2 };
   Formulation formulation = Formulation::Index2;
-  double spin = 0.0;                          ///< Ω of the frame (rad/s); 0: inertial frame
+  double spin = 0.0;                          ///< Ω of the frame (rad/s) when `spin_rate` is empty; 0: inertial frame
+  std::function<double(double t)> spin_rate;          ///< Ω(t) (rad/s) of the frame; empty: the constant `spin`
+  std::function<double(double t)> spin_acceleration;  ///< Ω̇(t) (rad/s²), the derivative of spin_rate; empty: 0
   std::function<double(double t)> pressure;   ///< P(t) (Pa); empty: 0
   std::vector<Thruster> thrusters;
   double rayleigh_mass = 0.0;                 ///< α_M (1/s)
@@ -74,6 +78,17 @@ class MultibodyDae : public DaeSystem {
   Eigen::VectorXd absolute_tolerances(double position, double time_scale) const;
 
   double pressure_at(double t) const { return opt_.pressure ? opt_.pressure(t) : 0.0; }
+  double spin_at(double t) const { return opt_.spin_rate ? opt_.spin_rate(t) : opt_.spin; }
+  double spin_acceleration_at(double t) const { return opt_.spin_acceleration ? opt_.spin_acceleration(t) : 0.0; }
+  /// A new frame rate Ω(t), Ω̇(t) (the pattern holds the frame terms whatever the rate). The
+  /// caller restarts the integrator: the state is that of the old frame.
+  void set_frame_rate(std::function<double(double)> rate, std::function<double(double)> acceleration) {
+    opt_.spin_rate = std::move(rate);
+    opt_.spin_acceleration = std::move(acceleration);
+  }
+  /// Power of the frame's fictitious loads that the Jacobi integral T + U − ½Ω²qᵀPc q does not
+  /// absorb when Ω varies: −Ω̇ vᵀGq − ΩΩ̇ qᵀPc q (W).
+  double frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   /// Power dissipated by the Rayleigh damping, vᵀDv (W).
   double damping_power(const Eigen::VectorXd& v) const { return D_.nonZeros() > 0 ? v.dot(D_ * v) : 0.0; }
   /// Generalized thruster force at (t, q) (n).

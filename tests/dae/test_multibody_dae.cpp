@@ -86,3 +86,66 @@ TEST(MultibodyDae, ConsistentInitialValuesSatisfyTheResidual) {
   }
 }
 
+
+// A frame whose rate varies, Ω(t) = Ω0 + a t: the Jacobian with the Euler term Ω̇Gq.
+TEST(MultibodyDae, JacobianMatchesFiniteDifferencesInAnAcceleratingFrame) {
+  const auto sys = structure(4, 6);
+  for (Formulation f : {Formulation::Index3, Formulation::Index2}) {
+    auto o = loaded(f, sys);
+    o.spin_rate = [](double t) { return 0.4 + 0.9 * t; };
+    o.spin_acceleration = [](double) { return 0.9; };
+    in::MultibodyDae dae(sys, o);
+    Eigen::VectorXd y, yp;
+    generic_state(dae, y, yp);
+    in::JacobianCheckWorst worst;
+    const double err = in::jacobian_check(dae, 0.7, 37.0, y, yp, &worst);
+    EXPECT_LT(err, 1e-5) << (f == Formulation::Index3 ? "index 3" : "index 2") << ": worst at (" << worst.row << ", "
+                         << worst.col << ")";
+  }
+}
+
+// The structure at rest in the inertial frame, seen from a frame turning at Ω(t) = Ω0 + a t
+// (angle θ = Ω0 t + a t²/2): q_r = Aᵀ(θ) q0, q̇_r = −Ω E q_r, q̈_r = −Ω̇ E q_r − Ω² P q_r (THEORY §3.1).
+// It solves the rotating-frame equations exactly (λ = 0, F = 0 by objectivity); without the Euler
+// term Ω̇Gq it does not.
+TEST(MultibodyDae, RestInTheInertialFrameSolvesTheAcceleratingFrameEquations) {
+  const auto spec = spinflate::scenario::load_scenario_file(SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml",
+                                                            {"tube.mesh.axial=6", "tube.mesh.circumferential=6"});
+  const auto sys = spinflate::app::build_system(spec);  // hub on a revolute joint about Z: invariant
+  const double w0 = 0.4, a = 0.9, t = 1.3, w = w0 + a * t, th = w0 * t + 0.5 * a * t * t;
+  const int n = sys.n_coordinates();
+  Eigen::Matrix3d R;  // Aᵀ(θ): rotation by −θ about Z
+  R << std::cos(th), std::sin(th), 0, -std::sin(th), std::cos(th), 0, 0, 0, 1;
+  Eigen::Matrix3d E, P;
+  E << 0, -1, 0, 1, 0, 0, 0, 0, 0;
+  P = -E * E;
+  Eigen::VectorXd q(n), v(n), acc(n);
+  const Eigen::VectorXd& q0 = sys.reference_coordinates();
+  for (int i = 0; i < n; i += 3) {
+    const Eigen::Vector3d x = R * q0.segment<3>(i);
+    q.segment<3>(i) = x;
+    v.segment<3>(i) = -w * (E * x);
+    acc.segment<3>(i) = -a * (E * x) - w * w * (P * x);
+  }
+  for (Formulation f : {Formulation::Index3, Formulation::Index2}) {
+    in::MultibodyDaeOptions o;
+    o.formulation = f;
+    o.spin_rate = [=](double time) { return w0 + a * time; };
+    o.spin_acceleration = [=](double) { return a; };
+    in::MultibodyDae dae(sys, o);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(dae.size()), yp = Eigen::VectorXd::Zero(dae.size()), r;
+    y.head(n) = q;
+    y.segment(n, n) = v;
+    yp.head(n) = v;
+    yp.segment(n, n) = acc;
+    dae.residual(t, y, yp, r);
+    const double inertia = (sys.mass_matrix() * acc).cwiseAbs().maxCoeff();
+    EXPECT_LT(r.segment(n, n).cwiseAbs().maxCoeff(), 1e-10 * inertia) << "dynamics";
+    EXPECT_LT(r.head(n).cwiseAbs().maxCoeff(), 1e-12) << "kinematics";
+    // The same frame without its Euler term: off by M Ω̇ E q.
+    o.spin_acceleration = nullptr;
+    in::MultibodyDae no_euler(sys, o);
+    no_euler.residual(t, y, yp, r);
+    EXPECT_GT(r.segment(n, n).cwiseAbs().maxCoeff(), 0.1 * inertia) << "the Euler term matters here";
+  }
+}
