@@ -12,6 +12,7 @@ add_library(spinflate_core
   model/shell_model.cpp
   model/system_model.cpp
   model/rotating_frame.cpp
+  model/membrane_stress.cpp
   constraints/constraint_kernels.cpp
   constraints/constraint_set.cpp
 )

@@ -3,3 +3,6 @@ spinflate_test(test_core
           test_patch.cpp test_tube_mesh.cpp test_assembly.cpp test_constraints.cpp test_rotating_frame.cpp
           test_klu_lu.cpp
   LIBS spinflate_core spinflate_linalg)
+spinflate_test(test_membrane_stress
+  SOURCES test_membrane_stress.cpp
+  LIBS spinflate_core)
