@@ -4,12 +4,12 @@
 # fires or the run ends past 25 rad/s. The onset is reported beside the modal sweep's critical
 # speed (scenarios/spin_sweep.yaml).
 #
-# Run:   spinflate run scenarios/spinup.yaml
+# Run:   spinflate run scenarios/spinup.yaml          (about 3 min on 2 cores; --resume after a kill)
 # Plot:  /usr/bin/python3 tools/plot_transient.py spinup.h5 --snapshots 100 200 300
 #
 # SI units (m, kg, s, Pa; N; rad, rad/s). Structure as in spin_sweep.yaml (DESIGN.md §5 facts). The
 # seed does not give its thrust; 2 N at the sub-satellite (3.5 m from the axis, about 79 kg·m² about
-# Z) gives about 0.09 rad/s² — 25 rad/s after about 280 s.
+# Z) gives about 0.09 rad/s² at first, less as the tube stretches: 25 rad/s after about 340 s.
 scenario: spinup
 description: "Seed Fig. 10: thruster spin-up of the inflated structure to wrinkling or 25 rad/s"
 bodies:
@@ -46,11 +46,15 @@ element:
   quadrature: 3
 analyses:
   - type: transient
-    duration: 300.0                 # s
+    duration: 400.0                 # s, at most: the run ends once the spin passes stop_spin
+    stop_spin: 25.0                 # rad/s
     output_interval: 1.0            # s
-    formulation: index3             # index 3 keeps v out of the error test: with GGL index 2 the
-                                    # error control follows the ring vibrations and the step falls
-                                    # to ~5e-4 s after a few seconds (docs/performance.md)
+    formulation: index3             # index 3 keeps v out of the error test (docs/performance.md)
+    frame: co_rotating              # the equations in a frame that follows the hub, re-based when
+                                    # the hub drifts by frame_tolerance: exact, and the integrator
+                                    # no longer tracks the rotation itself (inertial frame: steps
+                                    # of ~5 ms at 1.5 rad/s; here ~0.3 s)
+    frame_tolerance: 0.02           # rad/s
     initial: equilibrium            # statics at the t = 0 loads: inflated to 2000 Pa, at rest
     pressure: 2000.0                # Pa, held
     thrusters:
@@ -62,5 +66,7 @@ analyses:
     atol_position: 1.0e-6           # m
     max_order: 2
     wrinkle_threshold: 0.01         # n >= 2 ring amplitude / radius
+    modal_snapshots: {every: 10, modes: 6}   # eigenvalues about the computed state every 10 s
+    cross_check: {points: 26, to: 25.0}      # modal sweeps 0..25 rad/s, both linearizations
 output:
   file: spinup.h5

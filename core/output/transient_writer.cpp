@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -296,7 +297,15 @@ const ScalarField kScalars[] = {
     {"velocity_constraint_norm", "m/s", &TransientFrame::velocity_constraint_norm},
     {"wrinkle_indicator", "1", &TransientFrame::wrinkle_indicator},
     {"step_size", "s", &TransientFrame::step_size},
+    {"frame_rate_rad_s", "rad/s", &TransientFrame::frame_rate},
+    {"frame_angle_rad", "rad", &TransientFrame::frame_angle},
+    {"min_membrane_stress_pa", "Pa", &TransientFrame::min_membrane_stress},
+    {"buckling_ratio", "1", &TransientFrame::buckling_ratio},
+    {"angular_momentum_z", "kg m^2/s", &TransientFrame::angular_momentum},
+    {"angular_momentum_error", "kg m^2/s", &TransientFrame::angular_momentum_error},
 };
+
+const char* const kModeSeries[] = {"time", "spin_rate_rad_s", "frequency_hz", "growth_rate"};
 
 std::string number(double x) {
   std::ostringstream s;
@@ -350,6 +359,8 @@ struct TransientWriter::Impl {
   Series time, q, v, node_position, order;
   std::vector<Series> scalars;  // kScalars order
   Series event_name, event_time, event_value;
+  std::vector<Series> modes;  // /transient/modes: time, spin_rate_rad_s, frequency_hz, growth_rate (empty: none yet)
+  std::optional<Obj> modes_group;
   int n_coordinates = 0, nodes = 0, coords_per_node = 9;
   int flush_every = 10, frames = 0, since_flush = 0;
   double last_time = -std::numeric_limits<double>::infinity();
@@ -380,6 +391,10 @@ struct TransientWriter::Impl {
                                std::to_string(nodes));
     }
     row.resize(3 * static_cast<size_t>(nodes));
+    if (has_link(transient, "modes")) {
+      modes_group.emplace(open_group(transient, "modes"));
+      for (const char* name : kModeSeries) modes.push_back(Series::open(*modes_group, name, Kind::f64));
+    }
   }
 
   std::vector<Series*> per_frame() {
@@ -409,6 +424,8 @@ struct TransientWriter::Impl {
 
   void close() {
     for (Series* s : per_frame()) s->close();
+    for (Series& s : modes) s.close();
+    if (modes_group) modes_group->close();
     event_name.close();
     event_time.close();
     event_value.close();
@@ -480,6 +497,33 @@ void TransientWriter::add_event(const std::string& name, double time, double val
   w.event_value.append(&value);
 }
 
+void TransientWriter::add_modal_snapshot(double time, double spin_rate, const Eigen::VectorXd& frequency_hz,
+                                         const Eigen::VectorXd& growth_rate) {
+  Impl& w = *impl_;
+  w.require_open("add_modal_snapshot");
+  const auto m = static_cast<hsize_t>(frequency_hz.size());
+  if (growth_rate.size() != frequency_hz.size() || m == 0)
+    throw std::invalid_argument("TransientWriter::add_modal_snapshot: " + std::to_string(frequency_hz.size()) +
+                                " frequencies and " + std::to_string(growth_rate.size()) + " growth rates ('" + w.path + "')");
+  if (w.modes.empty()) {
+    h5::Group g = h5::Group::create(w.transient, "modes");
+    Series::create(g, "time", {}, Kind::f64, "s").close();
+    Series::create(g, "spin_rate_rad_s", {}, Kind::f64, "rad/s").close();
+    Series::create(g, "frequency_hz", {m}, Kind::f64, "Hz").close();
+    Series::create(g, "growth_rate", {m}, Kind::f64, "1/s").close();
+    g.close();
+    w.modes_group.emplace(open_group(w.transient, "modes"));
+    for (const char* name : kModeSeries) w.modes.push_back(Series::open(*w.modes_group, name, Kind::f64));
+  }
+  if (w.modes[2].row() != std::vector<hsize_t>{m})
+    throw std::invalid_argument("TransientWriter::add_modal_snapshot: " + std::to_string(m) + " modes, the file has " +
+                                std::to_string(w.modes[2].row_values()) + " ('" + w.path + "')");
+  w.modes[0].append(&time);
+  w.modes[1].append(&spin_rate);
+  w.modes[2].append(frequency_hz.data());
+  w.modes[3].append(growth_rate.data());
+}
+
 void TransientWriter::flush() {
   impl_->require_open("flush");
   impl_->flush();
@@ -516,6 +560,16 @@ TransientState read_last_frame(const std::string& path) {
     s.v.resize(static_cast<Eigen::Index>(v.row_values()));
     q.read_row(frames - 1, s.q.data());
     v.read_row(frames - 1, s.v.data());
+    s.times = time.read_all_doubles();
+    s.times.resize(frames);
+    s.last.time = s.time;
+    s.last.q = s.q;
+    s.last.v = s.v;
+    for (const ScalarField& f : kScalars) {
+      if (!has_link(transient, f.name)) continue;
+      const Series series = Series::open(transient, f.name, Kind::f64);
+      if (series.rows() >= frames) series.read_row(frames - 1, &(s.last.*f.member));
+    }
     s.status = has_attribute(transient, "status") ? read_string_attribute(transient, "status") : "";
     s.scenario_yaml = has_attribute(file, "scenario_yaml") ? read_string_attribute(file, "scenario_yaml") : "";
     return s;
@@ -546,6 +600,12 @@ std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, doubl
   std::vector<std::string> names = w->event_name.read_all_strings();
   std::vector<double> event_times = w->event_time.read_all_doubles();
   std::vector<double> event_values = w->event_value.read_all_doubles();
+  if (!w->modes.empty()) {  // modal snapshots after t_restart are computed again
+    const std::vector<double> mt = w->modes[0].read_all_doubles();
+    hsize_t k = 0;
+    while (k < mt.size() && mt[k] <= t_restart) ++k;
+    for (Series& s : w->modes) s.resize(std::min(k, s.rows()));
+  }
   w->event_name.resize(0);
   w->event_time.resize(0);
   w->event_value.resize(0);

@@ -35,6 +35,14 @@
 // | `/transient/wrinkle_indicator`            | [S]       | f64    | 1     | ≥ 1 means wrinkled |
 // | `/transient/step_size`                    | [S]       | f64    | s     | integrator step size at the frame |
 // | `/transient/order`                        | [S]       | i32    | 1     | integrator order at the frame |
+// | `/transient/frame_rate_rad_s`             | [S]       | f64    | rad/s | rate of the frame q is written in (0: inertial) |
+// | `/transient/frame_angle_rad`              | [S]       | f64    | rad   | its angle about Z (inertial = q rotated by it) |
+// | `/transient/min_membrane_stress_pa`       | [S]       | f64    | Pa    | most compressive principal membrane stress of the wall |
+// | `/transient/buckling_ratio`               | [S]       | f64    | 1     | −that / local buckling stress of the wall (≥ 1: buckled) |
+// | `/transient/angular_momentum_z`          | [S]       | f64    | kg m²/s | inertial angular momentum about Z |
+// | `/transient/angular_momentum_error`      | [S]       | f64    | kg m²/s | H_z − H_z(0) − ∫ thruster torque dt (exact: 0 for a hub free about Z) |
+// | `/transient/modes/time`, `spin_rate_rad_s` | [K]      | f64    | s, rad/s | modal snapshots about the computed states (K of them) |
+// | `/transient/modes/frequency_hz`, `growth_rate` | [K, m] | f64  | Hz, 1/s | per mode: frequency (real pair: −|r|/2π), Re of the root |
 // | `/transient/events/name`                  | [E]       | string | 1     | event name (e.g. `wrinkle_onset`; `restart` is written by reopen_transient) |
 // | `/transient/events/time`                  | [E]       | f64    | s     | when it happened |
 // | `/transient/events/value`                 | [E]       | f64    | 1     | a value the event carries (unit depends on the event; for `restart`: frames kept) |
@@ -73,6 +81,12 @@ struct TransientFrame {
   double pressure = 0.0;           ///< Pa, the applied pressure at this time
   double step_size = 0.0;          ///< s
   int order = 0;                   ///< integrator order
+  double frame_rate = 0.0;         ///< rad/s, rate about Z of the frame q and v are written in (0: inertial)
+  double frame_angle = 0.0;        ///< rad, its angle: inertial positions are q rotated by frame_angle about Z
+  double min_membrane_stress = 0.0;  ///< Pa, most compressive principal membrane stress of the wall
+  double buckling_ratio = 0.0;     ///< 1, −(that stress) / local buckling stress (≥ 1: buckled)
+  double angular_momentum = 0.0;   ///< kg m²/s, inertial H_z about the origin
+  double angular_momentum_error = 0.0;  ///< kg m²/s, H_z − H_z(0) − ∫ thruster torque dt
 };
 
 /// Appends frames to the /transient group of a result file (layout above). Move-only; not
@@ -100,6 +114,11 @@ class TransientWriter {
   void set_attribute(const std::string& name, const std::string& value);
   /// Records an event (e.g. wrinkle onset) in /transient/events/{name,time,value}.
   void add_event(const std::string& name, double time, double value);
+  /// A modal analysis about the computed state at `time` (/transient/modes, created on the first
+  /// call): the hub's spin rate, and per mode the frequency (Hz; a real pair as −|r|/2π as in
+  /// /sweep) and the real part of the root (1/s, > 0: growing). All calls give the same count.
+  void add_modal_snapshot(double time, double spin_rate, const Eigen::VectorXd& frequency_hz,
+                          const Eigen::VectorXd& growth_rate);
   /// Flushes now (also done every flush_every frames and by finish()).
   void flush();
   /// Ends the run: /transient@status = `status` ("complete", or "stopped: <reason>"), flush,
@@ -126,6 +145,8 @@ struct TransientState {
   int frames = 0;          ///< frames in the file
   std::string status;      ///< /transient@status
   std::string scenario_yaml;  ///< root attribute scenario_yaml ("" if absent)
+  TransientFrame last;     ///< the last frame's scalars (time, q, v too)
+  std::vector<double> times;  ///< every frame's time
 };
 
 /// Reads the last frame of the transient file `path` (opened read-only, without file locking,

@@ -240,8 +240,9 @@ ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negati
 }
 
 TransientAnalysisSpec read_transient(MapReader& map) {
-  map.expect_keys({"type", "duration", "output_interval", "formulation", "spin", "pressure", "thrusters", "damping",
-                   "rtol", "atol_position", "max_order", "max_step", "max_steps", "initial", "wrinkle_threshold"});
+  map.expect_keys({"type", "duration", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
+                   "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps", "initial",
+                   "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check", "stop_spin"});
   TransientAnalysisSpec t;
   t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
@@ -251,7 +252,24 @@ TransientAnalysisSpec read_transient(MapReader& map) {
     else if (s == "index3") t.formulation = TransientAnalysisSpec::Formulation::Index3;
     else f->fail("unknown formulation", "index2 (stabilized GGL), index3");
   }
-  if (const auto spin = map.optional("spin")) t.spin = read_non_negative(*spin, kSpinRange);
+  if (const auto spin = map.optional("spin")) t.spin = read_profile(*spin, "rad/s", true);
+  const bool spinning = t.spin.from != 0.0 || t.spin.to != 0.0;
+  t.frame = spinning ? TransientAnalysisSpec::Frame::Rotating : TransientAnalysisSpec::Frame::Inertial;
+  if (const auto f = map.optional("frame")) {
+    const std::string s = f->as_string();
+    if (s == "inertial") t.frame = TransientAnalysisSpec::Frame::Inertial;
+    else if (s == "rotating") t.frame = TransientAnalysisSpec::Frame::Rotating;
+    else if (s == "co_rotating") t.frame = TransientAnalysisSpec::Frame::CoRotating;
+    else f->fail("unknown frame", "inertial, rotating (at the prescribed `spin`), co_rotating (follows the main satellite)");
+    if (t.frame == TransientAnalysisSpec::Frame::Inertial && spinning)
+      f->fail("an inertial frame with a non-zero `spin`", "frame: rotating or co_rotating, or no spin");
+    if (t.frame == TransientAnalysisSpec::Frame::CoRotating && t.spin.from != t.spin.to)
+      f->fail("a co-rotating frame with a spin profile", "a constant `spin` (the initial rate) with co_rotating");
+  }
+  if (const auto ft = map.optional("frame_tolerance")) {
+    t.frame_tolerance = ft->as_double();
+    if (!(t.frame_tolerance > 0.0 && t.frame_tolerance <= 10.0)) ft->fail("out of range", "a spin rate in (0, 10] (rad/s)");
+  }
   if (const auto p = map.optional("pressure")) t.pressure = read_profile(*p, "Pa", true);
   if (const auto list = map.optional("thrusters")) {
     for (const ValueReader& item : list->as_sequence()) {
@@ -296,6 +314,26 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   if (const auto w = map.optional("wrinkle_threshold")) {
     t.wrinkle_threshold = w->as_double();
     if (!(t.wrinkle_threshold > 0.0 && t.wrinkle_threshold < 1.0)) w->fail("out of range", "a ratio in (0, 1)");
+  }
+  if (const auto ss = map.optional("stop_spin")) t.stop_spin = read_non_negative(*ss, "a spin rate >= 0 (rad/s; 0: never)");
+  if (const auto k = map.optional("buckling_knockdown")) {
+    t.buckling_knockdown = k->as_double();
+    if (!(t.buckling_knockdown > 0.0 && t.buckling_knockdown <= 1.0)) k->fail("out of range", "a factor in (0, 1]");
+  }
+  if (const auto m = map.optional("modal_snapshots")) {
+    MapReader mm = m->as_map();
+    mm.expect_keys({"every", "modes"});
+    t.modal_every = read_int_at_least(mm, "every", 0, 1);  // 0: none
+    t.modal_modes = read_int_in(mm, "modes", 1, 50, t.modal_modes);
+    mm.finish();
+  }
+  if (const auto c = map.optional("cross_check")) {
+    MapReader cm = c->as_map();
+    cm.expect_keys({"points", "to"});
+    t.cross_check_points = read_int_in(cm, "points", 0, 1000, 26);  // 0: none
+    if (t.cross_check_points == 1) cm.required("points").fail("one point is no sweep", "0 (no cross-check) or 2 ... 1000");
+    if (const auto to = cm.optional("to")) t.cross_check_to = read_non_negative(*to, "the end of the swept range >= 0 (rad/s or Pa; 0: the run's final value)");
+    cm.finish();
   }
   map.finish();
   return t;

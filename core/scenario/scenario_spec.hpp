@@ -133,6 +133,12 @@ struct ProfileSpec {
     const double s = t <= start ? 0.0 : t >= start + duration ? 1.0 : (t - start) / duration;
     return from + (to - from) * (smooth ? s * s * (3.0 - 2.0 * s) : s);
   }
+  /// d/dt at(t) (the right derivative at the kinks; a step has rate 0).
+  double rate(double t) const {
+    if (duration <= 0.0 || t < start || t >= start + duration) return 0.0;
+    const double s = (t - start) / duration;
+    return (to - from) / duration * (smooth ? 6.0 * s * (1.0 - s) : 1.0);
+  }
   static ProfileSpec constant(double v) { ProfileSpec p; p.from = p.to = v; return p; }
 };
 
@@ -151,7 +157,14 @@ struct TransientAnalysisSpec {
   double output_interval = 0.0;   ///< s, > 0
   enum class Formulation { Index2, Index3 };
   Formulation formulation = Formulation::Index2;
-  double spin = 0.0;              ///< Ω of a frame spinning about Z (rad/s); 0: inertial frame
+  /// Frame of the equations. inertial; rotating: spins about Z at the prescribed rate `spin`
+  /// (with a hub `support: fixed` that is a spin driver of the hub); co_rotating: follows the
+  /// main satellite, re-based whenever its spin relative to the frame exceeds frame_tolerance
+  /// (exact: the state is transformed, only the integrator's step size gains).
+  enum class Frame { Inertial, Rotating, CoRotating };
+  Frame frame = Frame::Inertial;
+  ProfileSpec spin;               ///< rad/s: the rotating frame's rate, or the co-rotating frame's initial rate
+  double frame_tolerance = 0.02;  ///< rad/s, co_rotating only
   ProfileSpec pressure;           ///< Pa
   std::vector<ThrusterSpec> thrusters;
   double rayleigh_mass = 0.0, rayleigh_stiffness = 0.0;  ///< 1/s, s
@@ -163,6 +176,16 @@ struct TransientAnalysisSpec {
   enum class Initial { Rest, Equilibrium };
   Initial initial = Initial::Rest;  ///< rest: reference state at rest; equilibrium: statics at t = 0 loads
   double wrinkle_threshold = 0.01;  ///< ring n ≥ 2 Fourier amplitude / radius that counts as wrinkled
+  double stop_spin = 0.0;           ///< rad/s: the run ends at the first output past it (0: never)
+  double buckling_knockdown = 1.0;  ///< factor on the classical local buckling stress of the wall
+  /// Modal analysis about the computed states (every `modal_every` outputs; 0: none), in the frame
+  /// spinning at the instantaneous hub rate.
+  int modal_every = 0;
+  int modal_modes = 6;
+  /// Cross-check of the wrinkle onset against a modal sweep of the same structure over spin
+  /// (thruster spin-up) or pressure (pressure ramp), both linearizations; points 0: none.
+  int cross_check_points = 0;
+  double cross_check_to = 0.0;    ///< end of the swept range (rad/s or Pa); 0: the run's final value
 };
 
 /// One entry of `analyses:`. `type` names which member is meaningful.

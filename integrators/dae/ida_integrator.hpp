@@ -84,6 +84,9 @@ struct IdaStats {
   int last_order = 0;
   double last_step = 0.0;
   double current_time = 0.0;  ///< IDAS's internal time t_n (may lie beyond the last returned t)
+  /// Wall time (s) spent in the residual, the Jacobian, the KLU factorization (linear solver
+  /// setup) and the KLU solves since the start; the rest of a run is IDAS's own work.
+  double residual_seconds = 0.0, jacobian_seconds = 0.0, factorization_seconds = 0.0, solve_seconds = 0.0;
 };
 
 struct IdaStep {

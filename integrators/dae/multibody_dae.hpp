@@ -49,6 +49,8 @@ struct MultibodyDaeOptions {
   std::vector<Thruster> thrusters;
   double rayleigh_mass = 0.0;                 ///< α_M (1/s)
   double rayleigh_stiffness = 0.0;            ///< β_K (s)
+  /// Event functions g(t, q) for IDAS root finding (e.g. wrinkle indicator − 1).
+  std::vector<std::function<double(double t, const Eigen::VectorXd& q)>> events;
 };
 
 class MultibodyDae : public DaeSystem {
@@ -60,6 +62,10 @@ class MultibodyDae : public DaeSystem {
   const SparseMatrix& jacobian_pattern() const override { return pattern_; }
   void jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, SparseMatrix& J) override;
   Eigen::VectorXd differential_mask() const override;
+  int n_roots() const override { return static_cast<int>(opt_.events.size()); }
+  void roots(double t, const Eigen::VectorXd& y, const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd> g) override {
+    for (size_t k = 0; k < opt_.events.size(); ++k) g(static_cast<Eigen::Index>(k)) = opt_.events[k](t, y.head(n_));
+  }
 
   int n() const { return n_; }
   int m() const { return m_; }
@@ -91,6 +97,10 @@ class MultibodyDae : public DaeSystem {
   double frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   /// Power dissipated by the Rayleigh damping, vᵀDv (W).
   double damping_power(const Eigen::VectorXd& v) const { return D_.nonZeros() > 0 ? v.dot(D_ * v) : 0.0; }
+  /// Power of the damping force −Dv against the velocity w (the inertial one in a moving frame): wᵀDv (W).
+  double damping_power(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {
+    return D_.nonZeros() > 0 ? w.dot(D_ * v) : 0.0;
+  }
   /// Generalized thruster force at (t, q) (n).
   Eigen::VectorXd thrust_load(double t, const Eigen::VectorXd& q) const;
 

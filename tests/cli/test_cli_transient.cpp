@@ -93,6 +93,29 @@ std::vector<double> read_vector(hid_t f, const char* name) {
   return v;
 }
 
+// Times of the events named `name` in /transient/events.
+std::vector<double> read_events(const fs::path& file, const std::string& name) {
+  std::vector<double> out;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return out;
+  const std::vector<double> times = read_vector(f, "/transient/events/time");
+  const hid_t d = H5Dopen2(f, "/transient/events/name", H5P_DEFAULT);
+  if (d >= 0) {
+    const hid_t type = H5Dget_type(d);
+    std::vector<char*> names(times.size(), nullptr);
+    if (!names.empty()) H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, names.data());
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] != nullptr && name == names[k]) out.push_back(times[k]);
+    const hid_t space = H5Dget_space(d);
+    if (!names.empty()) H5Dvlen_reclaim(type, space, H5P_DEFAULT, names.data());
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  return out;
+}
+
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 }  // namespace
 
@@ -242,4 +265,84 @@ TEST(CliTransient, StoppedIntegratorExitsThreeAndKeepsTheFrames) {
   EXPECT_LT(s.time, 0.0100001);
   EXPECT_TRUE(s.q.allFinite() && s.v.allFinite());
   EXPECT_TRUE(fs::exists(dir / "st.xmf"));
+}
+
+namespace {
+// The spin-up on a coarse mesh, 6 s, without its modal cross-check and snapshots.
+const std::string kShortSpinup = " --set 'tube.mesh={axial: 10, circumferential: 6}' --set analyses.0.output_interval=1"
+                                 " --set analyses.0.cross_check.points=0 --set analyses.0.modal_snapshots.every=0";
+}  // namespace
+
+// Every 3-vector of q turned by `angle` about Z: the inertial coordinates of a state written in a
+// frame at that angle.
+Eigen::VectorXd inertial(const Eigen::VectorXd& q, double angle) {
+  Eigen::VectorXd x = q;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (Eigen::Index i = 0; i + 2 < q.size(); i += 3) {
+    x(i) = c * q(i) - s * q(i + 1);
+    x(i + 1) = s * q(i) + c * q(i + 1);
+  }
+  return x;
+}
+
+// Restart (issue #5 item 7): a run cut at 3 s and resumed from its file to 6 s ends where an
+// uninterrupted 6 s run ends, to the tolerance's order (rtol 1e-8: the two differ in one extra
+// integrator restart at 3 s and in the co-rotating frame chosen from there on, so the comparison
+// is of inertial quantities), with one file holding every frame and a restart event.
+TEST(CliTransient, ResumedRunContinuesTheFileAndMatchesAnUninterruptedRun) {
+  const fs::path dir = temp_dir("resume");
+  const std::string tight = kShortSpinup + " --set analyses.0.rtol=1e-8 --set analyses.0.atol_position=1e-9";
+  const auto whole = run("run '" + kSpinup + "' -o whole.h5" + tight + " --set analyses.0.duration=6", dir);
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const auto part = run("run '" + kSpinup + "' -o part.h5" + tight + " --set analyses.0.duration=3", dir);
+  ASSERT_EQ(part.status, 0) << part.err;
+  const auto resumed = run("run '" + kSpinup + "' -o part.h5" + tight + " --set analyses.0.duration=6 --resume", dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming"), std::string::npos) << resumed.err;
+  const auto a = spinflate::output::read_last_frame((dir / "whole.h5").string());
+  const auto b = spinflate::output::read_last_frame((dir / "part.h5").string());
+  EXPECT_EQ(b.status, "complete");
+  ASSERT_EQ(b.frames, 7);  // 0, 1, ..., 6 s
+  ASSERT_EQ(a.frames, 7);
+  for (int k = 0; k < 7; ++k) EXPECT_NEAR(b.times[static_cast<size_t>(k)], k, 1e-9);
+  const double dx = (inertial(a.q, a.last.frame_angle) - inertial(b.q, b.last.frame_angle)).cwiseAbs().maxCoeff();
+  std::printf("[cli transient] resumed: spin %.9f vs %.9f rad/s, max |dx| = %.3e (inertial), H error %.3e vs %.3e\n",
+              b.last.spin_rate, a.last.spin_rate, dx, b.last.angular_momentum_error, a.last.angular_momentum_error);
+  EXPECT_GT(a.last.spin_rate, 0.05);  // the thruster has spun it up
+  EXPECT_NEAR(b.last.spin_rate / a.last.spin_rate, 1.0, 2e-5);
+  EXPECT_LT(dx, 1e-5);
+  // The works and the impulse carried over: the balances of the resumed file stay at the level
+  // of the whole run's.
+  EXPECT_LT(std::abs(b.last.balance_error), 1e-4 * a.last.kinetic);
+  EXPECT_LT(std::abs(b.last.angular_momentum_error), 3e-5 * a.last.angular_momentum);
+  const std::vector<double> restarts = read_events(dir / "part.h5", "restart");
+  ASSERT_EQ(restarts.size(), 1u);
+  EXPECT_NEAR(restarts[0], 3.0, 1e-9);
+}
+
+// The co-rotating frame (re-based as the hub spins up) and the inertial frame integrate the same
+// physics. At rtol 1e-8 both give the spin and the inertial angular momentum of a 1e-9 run to
+// ~1e-5 (measured: spin 0.1343728 / 0.1343710 against 0.1343713 rad/s), and the angular momentum
+// equals the thruster's angular impulse to ~1e-5 (its quadrature floor; at rtol 1e-6 the
+// inertial frame is off by 1.6e-3 in spin, the co-rotating one by 2e-4).
+TEST(CliTransient, CoRotatingAndInertialFramesAgree) {
+  const fs::path dir = temp_dir("frames");
+  const std::string common = kShortSpinup + " --set analyses.0.duration=6 --set analyses.0.rtol=1e-8 --set analyses.0.atol_position=1e-9";
+  const auto co = run("run '" + kSpinup + "' -o co.h5" + common, dir);
+  ASSERT_EQ(co.status, 0) << co.err;
+  const auto in = run("run '" + kSpinup + "' -o in.h5" + common + " --set analyses.0.frame=inertial", dir);
+  ASSERT_EQ(in.status, 0) << in.err;
+  const auto a = spinflate::output::read_last_frame((dir / "co.h5").string());
+  const auto b = spinflate::output::read_last_frame((dir / "in.h5").string());
+  std::printf("[cli transient] co-rotating %.9f vs inertial %.9f rad/s; H %.6f vs %.6f; H errors %.2e, %.2e\n",
+              a.last.spin_rate, b.last.spin_rate, a.last.angular_momentum, b.last.angular_momentum,
+              a.last.angular_momentum_error, b.last.angular_momentum_error);
+  EXPECT_GT(a.last.frame_rate, 0.05);  // the frame did follow the hub
+  EXPECT_EQ(b.last.frame_rate, 0.0);
+  EXPECT_NEAR(a.last.spin_rate / b.last.spin_rate, 1.0, 3e-5);
+  EXPECT_NEAR(a.last.angular_momentum / b.last.angular_momentum, 1.0, 3e-5);
+  EXPECT_LT(std::abs(a.last.angular_momentum_error), 3e-5 * a.last.angular_momentum);
+  EXPECT_LT(std::abs(b.last.angular_momentum_error), 3e-5 * b.last.angular_momentum);
+  const double dx = (inertial(a.q, a.last.frame_angle) - b.q).cwiseAbs().maxCoeff();
+  EXPECT_LT(dx, 1e-5) << "inertial positions";
 }

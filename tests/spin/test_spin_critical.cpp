@@ -161,9 +161,13 @@ TEST(SpinCritical, OpenCantileverTubeFluttersLikeBecksColumn) {
   ASSERT_NE(fl, nullptr) << describe(r);
   EXPECT_NEAR(fl->parameter, PF, 0.02 * PF);
   const md::CriticalPoint* dv = first_of(r, Kind::Divergence);
-  if (dv) EXPECT_GT(dv->parameter, fl->parameter) << "a follower-loaded cantilever must not diverge first";
+  if (dv) {
+    EXPECT_GT(dv->parameter, fl->parameter) << "a follower-loaded cantilever must not diverge first";
+  }
   const md::CriticalPoint* zf = first_of(r, Kind::ZeroFrequency);
-  if (zf) EXPECT_GT(zf->parameter, fl->parameter);
+  if (zf) {
+    EXPECT_GT(zf->parameter, fl->parameter);
+  }
 }
 
 // Both end rings pinned to fixed bodies, caps off. The ends cannot move, so the end tangents are
@@ -212,13 +216,16 @@ TEST(SpinCritical, OpenTubeHeldAtBothEndsDivergesAtTheEffectiveEulerLoad) {
     // 2ν/(1 − 2ν) = 1.5) rises by ~3.7 %, minus ~0.9 % from the growth of R: −3 % expected, 5 % allowed.
     const double tol = nu == 0.0 ? 0.02 : 0.05;
     EXPECT_NEAR(dv->parameter, Pdiv, tol * Pdiv);
-    if (zf) EXPECT_GE(zf->parameter, 0.98 * dv->parameter) << "divergence must not be reported as 0 Hz";
+    if (zf) {
+      EXPECT_GE(zf->parameter, 0.98 * dv->parameter) << "divergence must not be reported as 0 Hz";
+    }
     // A conservative column cannot flutter. The model reports a "flutter" of the degenerate
     // (y, z) buckling pair about 1 % below the divergence for ν = 0 (Re r small): the open tube's
     // pressure stiffness is not exactly symmetric even with both ends held, because the end-ring
     // gradients are free (see test_spin_tube, DISABLED_...FullNullSpace). Reported; bounded here.
-    if (const md::CriticalPoint* fl = first_of(r, Kind::Flutter))
+    if (const md::CriticalPoint* fl = first_of(r, Kind::Flutter)) {
       EXPECT_GT(fl->parameter, 0.97 * dv->parameter) << "flutter far below the divergence";
+    }
   }
 }
 

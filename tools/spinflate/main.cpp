@@ -4,6 +4,7 @@
 //   spinflate run scenarios/free_tube.yaml
 //   spinflate run scenarios/free_tube.yaml -o /tmp/fine.h5 --set tube.mesh.circumferential=12
 //   spinflate run scenarios/free_tube.yaml --print-scenario
+//   spinflate run scenarios/spinup.yaml --resume          (after a kill: goes on from spinup.h5)
 //
 // Exit status: 0 on success, 2 for bad input (scenario or command line), 1 for a failed run, 3 when
 // a transient integration stopped (at an instability; the frames up to then are saved); the reason is one line on stderr.
@@ -21,11 +22,13 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run every analysis a scenario lists and write HDF5 (+ XDMF) results");
   std::string scenario_path, output_path;
   std::vector<std::string> overrides;
-  bool print_scenario = false;
+  bool print_scenario = false, resume = false;
   run->add_option("SCENARIO", scenario_path, "Scenario YAML file (SI units)")->required();
   run->add_option("-o,--output", output_path, "HDF5 output file (default: output.file of the scenario)");
   run->add_option("--set", overrides, "Override a scenario value: key.path=value (repeatable)");
   run->add_flag("--print-scenario", print_scenario, "Print the effective scenario (after --set) and exit");
+  run->add_flag("--resume", resume,
+                "Transient: go on from the last frame saved in the output file (after a kill or a stop), appending to it");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
     spinflate::app::RunOptions opt;
     opt.output_path = output_path;
     opt.command = command;
+    opt.resume = resume;
     spinflate::app::run_scenario(spec, opt, std::cout, std::cerr);
   } catch (const spinflate::scenario::ScenarioError& e) {
     std::cerr << "spinflate: error: " << e.what() << "\n";

@@ -238,7 +238,8 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       info.scenario_yaml = spec.effective_yaml;
       info.version = SPINFLATE_VERSION;
       info.command = options.command;
-      run_transient_analysis(spec, spec.analyses[0].transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log);
+      run_transient_analysis(spec, spec.analyses[0].transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
+                             options.resume);
       out << "wrote " << summary.h5_path << (summary.xmf_path.empty() ? "" : " and " + summary.xmf_path) << " ("
           << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
       return summary;

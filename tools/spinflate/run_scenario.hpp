@@ -21,6 +21,8 @@ struct RunOptions {
   std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)> sweep_runner;
   /// false on the MPI ranks other than 0: compute, but write no file and print nothing.
   bool writer = true;
+  /// A transient scenario goes on from the last frame of its output file (killed or stopped runs).
+  bool resume = false;
 };
 
 struct RunSummary {

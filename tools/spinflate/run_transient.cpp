@@ -4,27 +4,32 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 #include <Eigen/LU>
 
+#include "core/model/membrane_stress.hpp"
 #include "core/model/rotating_frame.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/output/transient_xdmf.hpp"
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
+#include "modal/sweep/operating_point.hpp"
+#include "tools/spinflate/transient_cross_check.hpp"
+#include "tools/spinflate/transient_observers.hpp"
 
 namespace spinflate::app {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kPi = 3.141592653589793;
+using Frame = scenario::TransientAnalysisSpec::Frame;
+constexpr int kSubsamples = 32;  // per output interval, for the work and impulse integrals
 
 // The main satellite: the body turning on a revolute joint (or fixed), else the first body.
 int main_body(const scenario::ScenarioSpec& spec) {
@@ -33,21 +38,21 @@ int main_body(const scenario::ScenarioSpec& spec) {
   return 0;
 }
 
-// ω_z of a body from its u vector (perpendicular to Z for the seed's hub): d/dt atan2(u_y, u_x).
-double body_spin_rate(const model::BodyModel& b, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  const int o = b.offset + 6;  // u = coordinates 6..8 of the body
-  const double ux = q(o), uy = q(o + 1), dux = v(o), duy = v(o + 1);
-  const double r2 = ux * ux + uy * uy;
-  return r2 > 1e-12 ? (ux * duy - uy * dux) / r2 : 0.0;
-}
-
 integrators::MultibodyDaeOptions dae_options(const scenario::ScenarioSpec& spec, const scenario::TransientAnalysisSpec& t,
-                                             const model::SystemModel& sys) {
+                                             const model::SystemModel& sys, const CoRotatingFrame& follower) {
   integrators::MultibodyDaeOptions o;
   o.formulation = t.formulation == scenario::TransientAnalysisSpec::Formulation::Index3
                       ? integrators::MultibodyDaeOptions::Formulation::Index3
                       : integrators::MultibodyDaeOptions::Formulation::Index2;
-  o.spin = t.spin;
+  if (t.frame == Frame::Rotating) {
+    const scenario::ProfileSpec w = t.spin;
+    o.spin_rate = [w](double time) { return w.at(time); };
+    o.spin_acceleration = [w](double time) { return w.rate(time); };
+  } else if (t.frame == Frame::CoRotating) {
+    const CoRotatingFrame* f = &follower;  // re-based by the driver between integrator runs
+    o.spin_rate = [f](double time) { return f->rate(time); };
+    o.spin_acceleration = [f](double) { return f->acceleration; };
+  }
   const scenario::ProfileSpec p = t.pressure;
   o.pressure = [p](double time) { return p.at(time); };
   for (const auto& th : t.thrusters) {
@@ -68,6 +73,14 @@ integrators::MultibodyDaeOptions dae_options(const scenario::ScenarioSpec& spec,
   }
   o.rayleigh_mass = t.rayleigh_mass;
   o.rayleigh_stiffness = t.rayleigh_stiffness;
+  const double threshold = t.wrinkle_threshold;
+  o.events.push_back([&sys, threshold](double, const Eigen::VectorXd& q) { return wrinkle_indicator(sys, q, threshold) - 1.0; });
+  // The shell's own criterion (THEORY §6): the most compressive membrane stress reaching the
+  // local buckling stress of the wall.
+  const double knockdown = t.buckling_knockdown;
+  o.events.push_back([&sys, p, knockdown](double time, const Eigen::VectorXd& q) {
+    return model::most_compressive_membrane_stress(sys.tube(), q.head(sys.n_tube_coordinates()), p.at(time), knockdown).ratio - 1.0;
+  });
   return o;
 }
 
@@ -78,62 +91,63 @@ std::string clock_text(double seconds) {
   return b;
 }
 
-}  // namespace
-
-double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q, double threshold) {
-  const auto& mesh = sys.tube().mesh();
-  const int na = mesh.axial, nc = mesh.circumferential;
-  std::vector<Eigen::Vector3d> centre(static_cast<size_t>(na + 1), Eigen::Vector3d::Zero());
-  for (int i = 0; i <= na; ++i) {
-    for (int j = 0; j < nc; ++j) centre[static_cast<size_t>(i)] += q.segment<3>(9 * mesh.node(i, j));
-    centre[static_cast<size_t>(i)] /= nc;
-  }
-  double worst = 0.0;
-  for (int i = 0; i <= na; ++i) {
-    const Eigen::Vector3d a = (centre[static_cast<size_t>(std::min(i + 1, na))] - centre[static_cast<size_t>(std::max(i - 1, 0))]).normalized();
-    std::vector<double> rho(static_cast<size_t>(nc));
-    double mean = 0.0;
-    for (int j = 0; j < nc; ++j) {
-      Eigen::Vector3d d = q.segment<3>(9 * mesh.node(i, j)) - centre[static_cast<size_t>(i)];
-      d -= d.dot(a) * a;
-      rho[static_cast<size_t>(j)] = d.norm();
-      mean += d.norm() / nc;
-    }
-    // r(θ_j) = a0 + Σ a_n cos nθ + b_n sin nθ, θ_j = 2πj/nc (equally spaced nodes), n = 2 … nc/2.
-    for (int n = 2; 2 * n <= nc; ++n) {
-      double an = 0.0, bn = 0.0;
-      for (int j = 0; j < nc; ++j) {
-        const double th = 2.0 * kPi * j / nc;
-        an += rho[static_cast<size_t>(j)] * std::cos(n * th);
-        bn += rho[static_cast<size_t>(j)] * std::sin(n * th);
-      }
-      const double amp = (2 * n == nc ? 1.0 : 2.0) / nc * std::hypot(an, bn);
-      worst = std::max(worst, amp / std::max(mean, 1e-300));
-    }
-  }
-  return worst / threshold;
+const char* frame_name(Frame f) {
+  return f == Frame::Inertial ? "inertial" : f == Frame::Rotating ? "rotating" : "co_rotating";
 }
+
+}  // namespace
 
 TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, const scenario::TransientAnalysisSpec& t,
                                         const model::SystemModel& sys, const output::RunInfo& info,
                                         const output::MeshData& mesh, const std::string& h5_path,
-                                        const std::string& xmf_path, std::ostream& out, std::ostream& log) {
+                                        const std::string& xmf_path, std::ostream& out, std::ostream& log,
+                                        bool resume) {
   const auto t_start = Clock::now();
-  integrators::MultibodyDae dae(sys, dae_options(spec, t, sys));
-  const int n = dae.n();
+  CoRotatingFrame follower;
+  follower.rate0 = t.spin.at(0.0);
+  integrators::MultibodyDae dae(sys, dae_options(spec, t, sys, follower));
+  const int n = dae.n(), m = dae.m();
+  const int hub = main_body(spec);
+  const auto& hub_body = sys.bodies()[static_cast<size_t>(hub)];
+  const bool inertial_energy = t.frame != Frame::Rotating;  // rotating: the Jacobi integral of the frame
 
-  // Initial state: the reference at rest, or the static equilibrium at the t = 0 loads.
+  // Initial state: the reference at rest, the static equilibrium at the t = 0 loads, or the last
+  // frame of the file when resuming.
+  double t0 = 0.0;
   Eigen::VectorXd q0 = sys.reference_coordinates(), v0 = Eigen::VectorXd::Zero(n);
-  if (t.initial == scenario::TransientAnalysisSpec::Initial::Equilibrium) {
+  output::TransientState saved;
+  if (resume) {
+    saved = output::read_last_frame(h5_path);
+    if (saved.q.size() != n) throw std::runtime_error("resume: '" + h5_path + "' holds " + std::to_string(saved.q.size()) +
+                                                      " coordinates, this scenario has " + std::to_string(n));
+    if (!saved.scenario_yaml.empty() && saved.scenario_yaml != info.scenario_yaml)
+      log << "spinflate: warning: the scenario differs from the one stored in " << h5_path << "; resuming anyway\n";
+    if (saved.time >= t.duration) throw std::runtime_error("resume: '" + h5_path + "' already reaches t = " +
+                                                           std::to_string(saved.time) + " s (duration " +
+                                                           std::to_string(t.duration) + " s)");
+    t0 = saved.time;
+    q0 = saved.q;
+    v0 = saved.v;
+    follower.epoch = t0;
+    follower.rate0 = saved.last.frame_rate;
+    follower.angle0 = saved.last.frame_angle;
+    log << "spinflate: resuming " << h5_path << " at t = " << t0 << " s (" << saved.frames << " frames, status '"
+        << saved.status << "')\n";
+  } else if (t.initial == scenario::TransientAnalysisSpec::Initial::Equilibrium) {
     integrators::StaticOptions so;
-    so.spin = t.spin;
+    so.spin = t.spin.at(0.0);
     so.pressure = t.pressure.at(0.0);
     const auto eq = integrators::static_equilibrium(sys, so);
     if (!eq.converged) throw std::runtime_error("initial static equilibrium: " + eq.message);
     q0 = eq.q;
   }
   Eigen::VectorXd y, yp;
-  dae.consistent_initial(0.0, q0, v0, y, yp);
+  dae.consistent_initial(t0, q0, v0, y, yp);
+  if (t.frame == Frame::CoRotating) {
+    // The frame starts with the hub's acceleration, so that it keeps up from the first step.
+    follower.acceleration += body_spin_acceleration(hub_body, y.head(n), y.segment(n, n), yp.segment(n, n));
+    dae.consistent_initial(t0, q0, v0, y, yp);
+  }
 
   integrators::IdaOptions io;
   io.rtol = t.rtol;
@@ -141,6 +155,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   io.max_order = t.max_order;
   io.max_step = t.max_step;
   io.max_steps = t.max_steps;
+  if (resume) io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
   // The loads' kinks (ramp starts and ends, steps) are where BDF's polynomial history is wrong:
   // the integrator is stopped there and started afresh from the state reached, with consistent
   // accelerations and multipliers for the loads after the kink (THEORY §4.3).
@@ -148,59 +163,122 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   auto add_breaks = [&](const scenario::ProfileSpec& p) {
     if (p.from == p.to) return;
     for (double b : {p.start, p.start + p.duration})
-      if (b > 0.0 && b < t.duration) breaks.push_back(b);
+      if (b > t0 && b < t.duration) breaks.push_back(b);
   };
   add_breaks(t.pressure);
+  if (t.frame == Frame::Rotating) add_breaks(t.spin);
   for (const auto& th : t.thrusters) add_breaks(th.force);
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
-  auto ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, 0.0, y, yp, io);
+  auto kink_margin = [](double b) { return 1e-9 * std::max(1.0, b); };
+  auto ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, t0, y, yp, io);
+  // IDAS must not step over the next kink (IDASetStopTime, set while its time is still before it).
+  auto arm_stop = [&]() {
+    for (double b : breaks)
+      if (b - kink_margin(b) > ida_ptr->t()) {
+        ida_ptr->set_stop_time(b - kink_margin(b));
+        return;
+      }
+  };
+  arm_stop();
   integrators::IdaStats earlier{};  // statistics of the integrators before the last restart
 
-  output::TransientWriter writer(h5_path, info, mesh, n, 10);
-  writer.set_attribute("formulation", t.formulation == scenario::TransientAnalysisSpec::Formulation::Index3 ? "index3" : "index2");
-  writer.set_attribute("frame", t.spin > 0.0 ? "rotating" : "inertial");
+  std::unique_ptr<output::TransientWriter> writer =
+      resume ? output::reopen_transient(h5_path, t0) : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10);
+  writer->set_attribute("formulation", t.formulation == scenario::TransientAnalysisSpec::Formulation::Index3 ? "index3" : "index2");
+  writer->set_attribute("frame", frame_name(t.frame));
+  writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
+                                                  : "rotating frame: kinetic of the relative velocities, strain minus "
+                                                    "centrifugal potential (the Jacobi integral)");
   const auto M = sys.mass_matrix();
   const auto Pc = model::rotating_frame_matrices(M).Pc;
-  const int hub = main_body(spec);
   const bool tty = isatty(STDERR_FILENO);
 
   TransientSummary sum;
   std::vector<double> times;
-  double Wp = 0.0, Wt = 0.0, Wd = 0.0, E0 = 0.0, prev_t = 0.0, prev_P = t.pressure.at(0.0), prev_V = 0.0;
-  double prev_power = 0.0, prev_diss = 0.0;
+  if (resume) {
+    // The XDMF lists every frame in the file.
+    times.assign(saved.times.begin(), saved.times.end() - 1);
+  }
+  double Wp = 0.0, Wt = 0.0, Wd = 0.0, E0 = 0.0, prev_t = 0.0, prev_P = 0.0, prev_V = 0.0;
+  double prev_power = 0.0, prev_diss = 0.0, angle = follower.angle0, prev_torque = 0.0, Ht = 0.0, H0 = 0.0;
+  bool first_frame = true;
+  // The works, the thrusters' angular impulse and the frame angle, integrated by the trapezoidal
+  // rule over sub-samples of the output interval (kSubsamples of them: the rule's error is then
+  // ~1e-2 of what it would be over outputs alone); Simpson for the angle (exact for a linear or
+  // a cubic frame rate).
+  auto accumulate = [&](double time, const Eigen::VectorXd& yy) {
+    const Eigen::VectorXd q = yy.head(n), v = yy.segment(n, n);
+    const double rate = dae.spin_at(time), P = t.pressure.at(time);
+    const Eigen::VectorXd Eq = spin_direction(q);
+    const Eigen::VectorXd w = inertial_energy ? Eigen::VectorXd(v + rate * Eq) : v;
+    const double V = sys.caps().empty() ? 0.0 : sys.enclosed_volume(q);
+    const Eigen::VectorXd Qt = dae.thrust_load(time, q);
+    double power = Qt.dot(w);
+    if (!inertial_energy) power += dae.frame_power(time, q, v);
+    const double diss = dae.damping_power(v, w);  // D acts on the relative velocities
+    // The thrusters' torque about Z is (Eq)ᵀ Q_t (a virtual rotation about Z); elastic,
+    // pressure and joint forces exert none on the free-spinning structure.
+    const double torque = Eq.dot(Qt);
+    if (!first_frame) {
+      const double dt = time - prev_t;
+      angle += dt / 6.0 * (dae.spin_at(prev_t) + 4.0 * dae.spin_at(0.5 * (prev_t + time)) + rate);
+      Ht += 0.5 * (torque + prev_torque) * dt;
+      Wp += 0.5 * (P + prev_P) * (V - prev_V);
+      Wt += 0.5 * (power + prev_power) * dt;
+      Wd += 0.5 * (diss + prev_diss) * dt;
+    }
+    prev_t = time;
+    prev_P = P;
+    prev_V = V;
+    prev_power = power;
+    prev_diss = diss;
+    prev_torque = torque;
+  };
   auto frame_at = [&](double time, const Eigen::VectorXd& yy) {
+    const bool start = first_frame;
+    accumulate(time, yy);
     output::TransientFrame f;
     f.time = time;
     f.q = yy.head(n);
     f.v = yy.segment(n, n);
     f.pressure = t.pressure.at(time);
-    f.kinetic = 0.5 * f.v.dot(M * f.v);
+    f.frame_rate = dae.spin_at(time);
+    f.frame_angle = t.frame == Frame::CoRotating ? follower.angle(time) : angle;
+    const Eigen::VectorXd Eq = spin_direction(f.q);
+    const Eigen::VectorXd w = inertial_energy ? Eigen::VectorXd(f.v + f.frame_rate * Eq) : f.v;
+    f.kinetic = 0.5 * w.dot(M * w);
     f.strain = model::elastic_energy(sys.tube(), f.q.head(sys.n_tube_coordinates()));
-    const double centrifugal = 0.5 * t.spin * t.spin * f.q.dot(Pc * f.q);  // −potential of the frame's spin
-    const double V = sys.caps().empty() ? 0.0 : sys.enclosed_volume(f.q);
-    const double power = dae.thrust_load(time, f.q).dot(f.v);
-    const double diss = dae.damping_power(f.v);  // vᵀDv ≥ 0
-    if (!times.empty()) {
-      Wp += 0.5 * (f.pressure + prev_P) * (V - prev_V);
-      Wt += 0.5 * (power + prev_power) * (time - prev_t);
-      Wd += 0.5 * (diss + prev_diss) * (time - prev_t);
+    const double centrifugal = inertial_energy ? 0.0 : 0.5 * f.frame_rate * f.frame_rate * f.q.dot(Pc * f.q);
+    // H_z = Σ m_ab (x_a × ẋ_b)_z = (Eq)ᵀ M w, w the inertial velocities.
+    f.angular_momentum = Eq.dot(M * (f.v + f.frame_rate * Eq));
+    const double E = f.kinetic + f.strain - centrifugal;
+    if (start) {
+      if (resume) {  // continue the accumulated works of the file
+        Wp = saved.last.pressure_work;
+        Wt = saved.last.external_work;
+        Wd = saved.last.dissipated;
+        E0 = E - saved.last.balance_error - Wp - Wt + Wd;
+        H0 = f.angular_momentum - saved.last.angular_momentum_error;
+      } else {
+        E0 = E;
+        H0 = f.angular_momentum;
+      }
     }
-    prev_t = time;
-    prev_P = f.pressure;
-    prev_V = V;
-    prev_power = power;
-    prev_diss = diss;
+    first_frame = false;
     f.pressure_work = Wp;
     f.external_work = Wt;
     f.dissipated = Wd;
-    const double E = f.kinetic + f.strain - centrifugal;
-    if (times.empty()) E0 = E;
     f.balance_error = E - E0 - Wp - Wt + Wd;
+    f.angular_momentum_error = f.angular_momentum - H0 - Ht;
     f.constraint_norm = sys.constraints().residual(f.q).norm();
     f.velocity_constraint_norm = (sys.constraint_jacobian(f.q) * f.v).norm();
-    f.spin_rate = t.spin + body_spin_rate(sys.bodies()[static_cast<size_t>(hub)], f.q, f.v);
+    f.spin_rate = f.frame_rate + body_spin_rate(hub_body, f.q, f.v);
     f.wrinkle_indicator = wrinkle_indicator(sys, f.q, t.wrinkle_threshold);
+    const auto ms = model::most_compressive_membrane_stress(sys.tube(), f.q.head(sys.n_tube_coordinates()), f.pressure,
+                                                            t.buckling_knockdown);
+    f.min_membrane_stress = ms.sigma_min;
+    f.buckling_ratio = ms.ratio;
     const auto st = ida_ptr->stats();
     f.step_size = st.last_step;
     f.order = st.last_order;
@@ -219,63 +297,144 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
   };
   ida_ptr->on_step = note_step;
-  output::TransientFrame last = frame_at(0.0, y);
-  writer.append(last);
-  times.push_back(0.0);
-  const int outputs = static_cast<int>(std::ceil(t.duration / t.output_interval - 1e-9));
-  for (int k = 1; k <= outputs; ++k) {
-    const double tout = std::min(k * t.output_interval, t.duration);
-    integrators::IdaStep step;
-    for (double b : breaks) {
-      if (b <= ida_ptr->t() || b > tout) continue;
-      // Up to just before the kink (a step in a load takes its new value at b itself).
-      const double eps = 1e-9 * std::max(1.0, b);
-      ida_ptr->set_stop_time(b - eps);
-      step = ida_ptr->advance_to(b - eps);
-      if (step.status == integrators::IdaStep::Status::Failed) break;
-      const auto st = ida_ptr->stats();
-      earlier.steps += st.steps;
-      earlier.residual_evals += st.residual_evals;
-      earlier.jacobian_evals += st.jacobian_evals;
-      earlier.nonlinear_iterations += st.nonlinear_iterations;
-      earlier.error_test_failures += st.error_test_failures;
-      Eigen::VectorXd yb, ypb;
-      // Restart at the kink itself: a profile takes its new value at b (ProfileSpec::at), so the
-      // accelerations and multipliers are those of the loads after it.
-      dae.consistent_initial(b, ida_ptr->y().head(n), ida_ptr->y().segment(n, n), yb, ypb);
-      integrators::IdaOptions restart = io;
-      restart.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
-      ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, b, yb, ypb, restart);
-      ida_ptr->on_step = note_step;
-      writer.add_event("restart_at_load_kink", b, 0.0);
+  int restarts = 0;
+  // A fresh integrator at time b from the positions and velocities q, v (consistent values for
+  // the loads and frame from b on).
+  auto restart_at = [&](double b, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    const auto st = ida_ptr->stats();
+    earlier.steps += st.steps;
+    earlier.residual_evals += st.residual_evals;
+    earlier.jacobian_evals += st.jacobian_evals;
+    earlier.nonlinear_iterations += st.nonlinear_iterations;
+    earlier.error_test_failures += st.error_test_failures;
+    earlier.residual_seconds += st.residual_seconds;
+    earlier.jacobian_seconds += st.jacobian_seconds;
+    earlier.factorization_seconds += st.factorization_seconds;
+    earlier.solve_seconds += st.solve_seconds;
+    Eigen::VectorXd yb, ypb;
+    dae.consistent_initial(b, q, v, yb, ypb);
+    integrators::IdaOptions restart = io;
+    restart.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
+    ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, b, yb, ypb, restart);
+    ida_ptr->on_step = note_step;
+    arm_stop();
+    ++restarts;
+  };
+  auto stopped = [&](const integrators::IdaStep& step) {
+    writer->finish("stopped: " + step.message);
+    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+    if (tty) log << "\n";
+    throw SolverStopped("the integrator stopped at t = " + std::to_string(ida_ptr->t()) + " s: " + step.message, ida_ptr->t());
+  };
+  // Integrates to tend; a wrinkle root on the way is recorded (the first one only) and passed.
+  auto advance = [&](double tend) {
+    for (;;) {
+      const integrators::IdaStep step = ida_ptr->advance_to(tend);
+      if (step.status == integrators::IdaStep::Status::Failed) stopped(step);
+      if (step.status == integrators::IdaStep::Status::Reached) return;
+      const Eigen::VectorXd& yr = ida_ptr->y();
+      if (sum.buckling_time < 0.0 && step.roots_found.size() > 1 && step.roots_found[1] > 0) {
+        sum.buckling_time = step.t;
+        sum.buckling_spin = dae.spin_at(step.t) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
+        writer->add_event("local_buckling", step.t, sum.buckling_spin);
+        log << (tty ? "\r" : "") << "spinflate: membrane stress reaches the local buckling stress at t = " << step.t
+            << " s, spin " << sum.buckling_spin << " rad/s" << (tty ? "\033[K\n" : "\n");
+      }
+      if (sum.wrinkle_time < 0.0 && !step.roots_found.empty() && step.roots_found[0] > 0) {
+        sum.wrinkle_time = step.t;
+        sum.wrinkle_spin = dae.spin_at(step.t) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
+        sum.wrinkle_pressure = t.pressure.at(step.t);
+        writer->add_event("wrinkle_onset", sum.wrinkle_time, sum.wrinkle_spin);
+        log << (tty ? "\r" : "") << "spinflate: wrinkle onset (IDAS root) at t = " << std::setprecision(6) << step.t
+            << " s, spin " << sum.wrinkle_spin << " rad/s, P " << sum.wrinkle_pressure << " Pa" << (tty ? "\033[K\n" : "\n");
+      }
     }
-    if (step.status != integrators::IdaStep::Status::Failed) step = ida_ptr->advance_to(tout);
-    if (step.status == integrators::IdaStep::Status::Failed) {
-      writer.finish("stopped: " + step.message);
-      if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
-      if (tty) log << "\n";
-      throw SolverStopped("the integrator stopped at t = " + std::to_string(ida_ptr->t()) + " s: " + step.message, ida_ptr->t());
+  };
+  auto modal_snapshot = [&](double time, const Eigen::VectorXd& yy, double spin) {
+    // About the computed state, in the frame spinning at the hub's rate: M, G, Pc do not change
+    // under a rotation about Z, so q serves in whichever frame it is written; λ = s λ̂.
+    const model::LoadState load{spin, t.pressure.at(time)};
+    const Eigen::VectorXd lambda = dae.constraint_scale() * yy.segment(2 * n, m);
+    const auto problem = modal::linearize(sys, yy.head(n), lambda, load, model::Linearization::Correct);
+    modal::ConstrainedEigenOptions eo;
+    eo.modes = t.modal_modes;
+    eo.max_zero_modes = 2;
+    try {
+      const auto r = modal::constrained_eigen(problem, eo);
+      writer->add_modal_snapshot(time, spin, r.frequency_hz(), r.r.real());
+    } catch (const std::runtime_error& e) {
+      log << "spinflate: modal snapshot at t = " << time << " s failed: " << e.what() << "\n";
+    }
+  };
+
+  output::TransientFrame last = frame_at(t0, y);
+  if (!resume) {
+    writer->append(last);
+    times.push_back(t0);
+    if (t.modal_every > 0) modal_snapshot(t0, y, last.spin_rate);
+  } else {
+    times.push_back(t0);
+  }
+  const int first = static_cast<int>(std::floor(t0 / t.output_interval + 1e-9)) + 1;
+  const int outputs = static_cast<int>(std::ceil(t.duration / t.output_interval - 1e-9));
+  int rebases = 0;
+  for (int k = first; k <= outputs; ++k) {
+    const double tout = std::min(k * t.output_interval, t.duration), tprev = ida_ptr->t();
+    for (int sub = 1; sub <= kSubsamples; ++sub) {
+      const double ts = sub == kSubsamples ? tout : tprev + (tout - tprev) * sub / kSubsamples;
+      for (double b : breaks) {
+        if (b <= ida_ptr->t() || b > ts) continue;
+        // Up to just before the kink (a step in a load takes its new value at b itself; the stop
+        // time there is armed, arm_stop), then a restart at the kink: the accelerations and
+        // multipliers are those after it.
+        advance(b - kink_margin(b));
+        accumulate(ida_ptr->t(), ida_ptr->y());
+        restart_at(b, ida_ptr->y().head(n), ida_ptr->y().segment(n, n));
+        writer->add_event("restart_at_load_kink", b, 0.0);
+      }
+      advance(ts);
+      if (sub < kSubsamples) accumulate(ida_ptr->t(), ida_ptr->y());
     }
     const output::TransientFrame f = frame_at(ida_ptr->t(), ida_ptr->y());
-    if (sum.wrinkle_time < 0.0 && f.wrinkle_indicator >= 1.0) {
-      // Linear interpolation of the indicator between the two outputs.
-      const double a = (1.0 - last.wrinkle_indicator) / std::max(f.wrinkle_indicator - last.wrinkle_indicator, 1e-300);
-      sum.wrinkle_time = last.time + a * (f.time - last.time);
-      sum.wrinkle_spin = last.spin_rate + a * (f.spin_rate - last.spin_rate);
-      sum.wrinkle_pressure = last.pressure + a * (f.pressure - last.pressure);
-      writer.add_event("wrinkle_onset", sum.wrinkle_time, sum.wrinkle_spin);
-    }
-    writer.append(f);
+    writer->append(f);
     times.push_back(f.time);
     sum.max_spin = std::max(sum.max_spin, std::abs(f.spin_rate));
     last = f;
+    if (t.modal_every > 0 && k % t.modal_every == 0) modal_snapshot(f.time, ida_ptr->y(), f.spin_rate);
+    if (t.stop_spin > 0.0 && std::abs(f.spin_rate) >= t.stop_spin) {
+      writer->add_event("stop_spin_reached", f.time, f.spin_rate);
+      log << (tty ? "\r" : "") << "spinflate: spin " << f.spin_rate << " rad/s passed stop_spin = " << t.stop_spin
+          << " rad/s at t = " << f.time << " s: the run ends here" << (tty ? "\033[K\n" : "\n");
+      break;
+    }
+    if (t.frame == Frame::CoRotating && k < outputs) {
+      // Re-base when the hub has drifted from the frame: the new frame turns with the hub and
+      // accelerates as it does; positions are unchanged (the frame angle is continuous), the
+      // relative velocities lose the hub's relative spin, v' = v − ω_rel E q, so the inertial
+      // velocities v + Ω E q are unchanged. Exact: only the integrator's step size gains.
+      const Eigen::VectorXd q = ida_ptr->y().head(n), v = ida_ptr->y().segment(n, n);
+      const double w_rel = body_spin_rate(hub_body, q, v);
+      if (std::abs(w_rel) > t.frame_tolerance) {
+        const double a_rel = body_spin_acceleration(hub_body, q, v, ida_ptr->yp().segment(n, n));
+        const double tb = ida_ptr->t();
+        CoRotatingFrame next;
+        next.epoch = tb;
+        next.angle0 = follower.angle(tb);
+        next.rate0 = follower.rate(tb) + w_rel;
+        next.acceleration = follower.acceleration + a_rel;
+        follower = next;
+        restart_at(tb, q, v - w_rel * spin_direction(q));
+        writer->add_event("frame_rebase", tb, next.rate0);
+        ++rebases;
+      }
+    }
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
-    const double done = f.time / t.duration;
+    const double done = (f.time - t0) / (t.duration - t0);
     const auto st = ida_ptr->stats();
     std::ostringstream line;
     line << "spinflate: t = " << std::fixed << std::setprecision(3) << f.time << " s (" << std::setprecision(1)
-         << 100.0 * done << " %), h = " << std::scientific << std::setprecision(2) << st.last_step << " s, order "
-         << st.last_order << ", spin " << std::fixed << std::setprecision(3) << f.spin_rate << " rad/s, P "
+         << 100.0 * f.time / t.duration << " %), h = " << std::scientific << std::setprecision(2) << st.last_step
+         << " s, order " << st.last_order << ", spin " << std::fixed << std::setprecision(3) << f.spin_rate << " rad/s, P "
          << std::setprecision(0) << f.pressure << " Pa, wrinkle " << std::setprecision(3) << f.wrinkle_indicator
          << ", ETA " << clock_text(done > 0 ? wall * (1.0 - done) / done : 0.0);
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
@@ -287,25 +446,63 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   st.jacobian_evals += earlier.jacobian_evals;
   st.nonlinear_iterations += earlier.nonlinear_iterations;
   st.error_test_failures += earlier.error_test_failures;
+  st.residual_seconds += earlier.residual_seconds;
+  st.jacobian_seconds += earlier.jacobian_seconds;
+  st.factorization_seconds += earlier.factorization_seconds;
+  st.solve_seconds += earlier.solve_seconds;
   sum.end_time = ida_ptr->t();
-  sum.frames = writer.frames();
+  sum.frames = writer->frames();
   sum.steps = st.steps;
-  writer.set_attribute("ida_statistics", "steps " + std::to_string(st.steps) + ", residuals " + std::to_string(st.residual_evals) +
-                                             ", jacobians " + std::to_string(st.jacobian_evals) + ", nonlinear iterations " +
-                                             std::to_string(st.nonlinear_iterations) + ", error test failures " +
-                                             std::to_string(st.error_test_failures));
-  writer.finish("complete");
-  if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+  sum.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
+  writer->set_attribute("ida_statistics", "steps " + std::to_string(st.steps) + ", residuals " + std::to_string(st.residual_evals) +
+                                              ", jacobians " + std::to_string(st.jacobian_evals) + ", nonlinear iterations " +
+                                              std::to_string(st.nonlinear_iterations) + ", error test failures " +
+                                              std::to_string(st.error_test_failures) + ", restarts " +
+                                              std::to_string(restarts) + " (frame re-bases " + std::to_string(rebases) + ")");
+  {
+    std::ostringstream timing;
+    timing << std::setprecision(4) << "total " << sum.seconds << " s, residual " << st.residual_seconds << " s, jacobian "
+           << st.jacobian_seconds << " s, factorization " << st.factorization_seconds << " s, solve " << st.solve_seconds
+           << " s";
+    writer->set_attribute("timing", timing.str());
+    sum.timing = timing.str();
+  }
   out << "transient: " << sum.frames << " frames to t = " << sum.end_time << " s, " << st.steps << " steps, "
-      << st.jacobian_evals << " Jacobians, " << std::fixed << std::setprecision(1)
-      << std::chrono::duration<double>(Clock::now() - t_start).count() << " s\n" << std::defaultfloat;
+      << st.jacobian_evals << " Jacobians, " << rebases << " frame re-bases, " << std::fixed << std::setprecision(1)
+      << sum.seconds << " s\n" << std::defaultfloat << std::setprecision(6);
+  out << "  time: " << sum.timing << "\n";
   out << "  final: spin " << last.spin_rate << " rad/s, P " << last.pressure << " Pa, |Phi| " << last.constraint_norm
-      << " m, energy balance error " << last.balance_error << " J\n";
+      << " m, energy balance error " << last.balance_error << " J (kinetic " << last.kinetic << " J)\n";
   if (sum.wrinkle_time >= 0.0)
     out << "  wrinkle onset at t = " << sum.wrinkle_time << " s, spin " << sum.wrinkle_spin << " rad/s, P "
         << sum.wrinkle_pressure << " Pa\n";
   else
     out << "  no wrinkling (indicator below 1 throughout; threshold " << t.wrinkle_threshold << " of the radius)\n";
+  if (sum.buckling_time >= 0.0)
+    out << "  local buckling stress reached at t = " << sum.buckling_time << " s, spin " << sum.buckling_spin << " rad/s\n";
+  else
+    out << "  membrane stress below the local buckling stress throughout (last: min principal " << last.min_membrane_stress
+        << " Pa, ratio " << last.buckling_ratio << ")\n";
+
+  if (t.cross_check_points > 0) {
+    const bool over_spin = !t.thrusters.empty() || t.spin.from != t.spin.to;
+    const double reached = over_spin ? sum.max_spin : last.pressure;
+    const double to = t.cross_check_to > 0.0 ? t.cross_check_to : reached;
+    const CrossCheck c = modal_cross_check(sys, t, to, t.cross_check_points, log);
+    const double onset = sum.wrinkle_time < 0.0 ? -1.0 : over_spin ? sum.wrinkle_spin : sum.wrinkle_pressure;
+    std::string text;
+    for (const auto& l : cross_check_lines(c, onset, reached)) {
+      out << l << "\n";
+      text += l + "\n";
+    }
+    writer->set_attribute("cross_check", text);
+    for (const auto& mth : c.methods)
+      writer->set_attribute("cross_check_" + mth.linearization,
+                            mth.found ? mth.kind + " at " + std::to_string(mth.value) : "none up to " + std::to_string(c.to));
+    out << "  (modal sweeps " << std::fixed << std::setprecision(1) << c.seconds << " s)\n" << std::defaultfloat;
+  }
+  writer->finish("complete");
+  if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
   return sum;
 }
 

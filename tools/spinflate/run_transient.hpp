@@ -10,6 +10,7 @@
 #include "core/model/system_model.hpp"
 #include "core/output/results.hpp"
 #include "core/scenario/scenario_spec.hpp"
+#include "tools/spinflate/transient_observers.hpp"
 
 namespace spinflate::app {
 
@@ -24,19 +25,19 @@ struct TransientSummary {
   double end_time = 0.0;
   int frames = 0;
   double wrinkle_time = -1.0, wrinkle_spin = 0.0, wrinkle_pressure = 0.0;  ///< first wrinkle (time < 0: none)
+  double buckling_time = -1.0, buckling_spin = 0.0;  ///< membrane stress at the local buckling stress (time < 0: never)
   double max_spin = 0.0;
   long steps = 0;
+  double seconds = 0.0;  ///< wall time of the integration
+  std::string timing;    ///< its split: residual, Jacobian, factorization, solve
 };
 
-/// Runs the transient, writing `h5_path` (and the .xmf beside it when `xdmf`).
+/// Runs the transient, writing `h5_path` (and the .xmf beside it when `xdmf`). `resume`: go on
+/// from the last frame saved in `h5_path` (a killed or stopped run), appending to it.
 TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, const scenario::TransientAnalysisSpec& t,
                                         const model::SystemModel& system, const output::RunInfo& info,
                                         const output::MeshData& mesh, const std::string& h5_path,
-                                        const std::string& xmf_path, std::ostream& out, std::ostream& log);
-
-/// Wrinkle indicator of a state (THEORY §6, criterion 3): the largest n ≥ 2 Fourier amplitude of a
-/// ring's radius about its centroid, over the rings, divided by the ring radius and by `threshold`
-/// (≥ 1: wrinkled / ovalized beyond the threshold).
-double wrinkle_indicator(const model::SystemModel& system, const Eigen::VectorXd& q, double threshold);
+                                        const std::string& xmf_path, std::ostream& out, std::ostream& log,
+                                        bool resume = false);
 
 }  // namespace spinflate::app
