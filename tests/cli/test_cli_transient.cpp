@@ -24,6 +24,10 @@
 #include <hdf5.h>
 
 #include "core/output/transient_writer.hpp"
+#include "core/scenario/scenario_loader.hpp"
+#include "modal/sweep/operating_point.hpp"
+#include "tools/spinflate/build_model.hpp"
+#include "tools/spinflate/transient_cross_check.hpp"
 
 namespace fs = std::filesystem;
 
@@ -345,4 +349,73 @@ TEST(CliTransient, CoRotatingAndInertialFramesAgree) {
   EXPECT_LT(std::abs(b.last.angular_momentum_error), 3e-5 * b.last.angular_momentum);
   const double dx = (inertial(a.q, a.last.frame_angle) - b.q).cwiseAbs().maxCoeff();
   EXPECT_LT(dx, 1e-5) << "inertial positions";
+}
+
+// Modal snapshots (issue #5 item 10): the eigenvalues stored about the computed state at t = 0
+// (the static equilibrium at 2000 Pa, at rest) are those of the modal module's own operating
+// point there (statics + linearization, computed here independently of the transient's
+// consistent multipliers λ = sλ̂); later snapshots follow the spin-up.
+TEST(CliTransient, ModalSnapshotsAboutTheComputedStatesMatchTheModalModule) {
+  const fs::path dir = temp_dir("snapshots");
+  const std::string mesh = " --set 'tube.mesh={axial: 10, circumferential: 6}'";
+  const auto r = run("run '" + kSpinup + "' -o s.h5" + mesh +
+                         " --set analyses.0.output_interval=1 --set analyses.0.cross_check.points=0"
+                         " --set analyses.0.duration=4 --set 'analyses.0.modal_snapshots={every: 2, modes: 6}'",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "s.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::vector<double> t = read_vector(f, "/transient/modes/time");
+  const std::vector<double> w = read_vector(f, "/transient/modes/spin_rate_rad_s");
+  const std::vector<double> hz = read_vector(f, "/transient/modes/frequency_hz");
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), 3u);  // t = 0, 2, 4 s
+  ASSERT_EQ(hz.size(), 18u);
+  EXPECT_NEAR(t[2], 4.0, 1e-9);
+  EXPECT_GT(w[2], w[1]);
+  const auto spec = spinflate::scenario::load_scenario_file(kSpinup, {"tube.mesh.axial=10", "tube.mesh.circumferential=6"});
+  const auto sys = spinflate::app::build_system(spec);
+  spinflate::modal::OperatingPointOptions po;
+  po.eigen.modes = 6;
+  po.eigen.max_zero_modes = 2;
+  const auto op = spinflate::modal::analyse_operating_point(sys, {0.0, 2000.0}, po);
+  ASSERT_TRUE(op.ok) << op.message;
+  const Eigen::VectorXd ref = op.eigen.frequency_hz();
+  for (int k = 0; k < 6; ++k) {
+    std::printf("[cli transient] snapshot mode %d: %.6f Hz (modal module %.6f Hz)\n", k, hz[static_cast<size_t>(k)], ref(k));
+    EXPECT_NEAR(hz[static_cast<size_t>(k)], ref(k), 1e-5 * std::abs(ref(k)) + 1e-6) << "mode " << k;
+  }
+}
+
+// The cross-check's lines (item 9) for the cases a user meets: an onset beside a critical point
+// (relative difference), no onset and no critical point (agreement), a critical point the run
+// passed without wrinkling, and roots unstable from the first value.
+TEST(CliTransient, CrossCheckLinesStateEachCase) {
+  spinflate::app::CrossCheck c;
+  c.over_spin = true;
+  c.fixed = 2000.0;
+  c.to = 25.0;
+  spinflate::app::CrossCheckMethod correct, seed;
+  correct.linearization = "correct";
+  seed.linearization = "seed";
+  seed.found = true;
+  seed.value = 20.0;
+  seed.kind = "zero_frequency";
+  seed.label = "in_plane_bending";
+  seed.at_start = {"in_plane_bending"};
+  c.methods = {correct, seed};
+  auto joined = [](const std::vector<std::string>& lines) {
+    std::string s;
+    for (const auto& l : lines) s += l + "\n";
+    return s;
+  };
+  const std::string onset = joined(spinflate::app::cross_check_lines(c, 21.0, 25.0));
+  EXPECT_NE(onset.find("wrinkling onset at 21 rad/s"), std::string::npos) << onset;
+  EXPECT_NE(onset.find("correct linearization: no critical point up to 25 rad/s"), std::string::npos) << onset;
+  EXPECT_NE(onset.find("zero_frequency at 20 rad/s (in_plane_bending); onset differs by +5.0 %"), std::string::npos) << onset;
+  EXPECT_NE(onset.find("unstable from 0 rad/s on"), std::string::npos) << onset;
+  const std::string none = joined(spinflate::app::cross_check_lines(c, -1.0, 25.0));
+  EXPECT_NE(none.find("no wrinkling up to 25 rad/s"), std::string::npos) << none;
+  EXPECT_NE(none.find("agrees with the time domain"), std::string::npos) << none;
+  EXPECT_NE(none.find("passed it without wrinkling"), std::string::npos) << none;
 }
