@@ -28,13 +28,17 @@ Options
   --dpi N               resolution of the PNGs (default 150).
   --title TEXT          title of the time-history figure.
 
-The time-history figure (-o): five panels over time t (s):
+The time-history figure (-o): five panels over time t (s), six with modal snapshots:
   * spin rate Ω (rad/s) of the main satellite;
   * applied pressure (kPa);
   * energies (J): kinetic, strain, pressure work, external work, dissipated (if non-zero),
     balance error (dashed);
   * constraint norms, log scale: |Φ| (m) and |Φ_q v| (m/s) (zeros are left out);
-  * wrinkle indicator with the threshold 1 (dashed; above it shaded: wrinkled).
+  * constraint norms also carry the relative angular-momentum balance error |H_z − H_z(0) −
+    ∫torque| / max H_z when stored;
+  * wrinkle indicator with the threshold 1 (dashed; above it shaded: wrinkled), and the
+    most compressive membrane stress over the local buckling stress (buckling_ratio);
+  * modal snapshots (/transient/modes): the lowest frequencies about the computed states.
   Events (/transient/events) are dotted vertical lines through all panels, labelled in the last.
 
 The snapshot figure (--snapshots): a top view (X–Y, the spin plane) and a side view (X–Z) of
@@ -137,7 +141,9 @@ class Transient:
             self.restarts = int(np.asarray(g.attrs.get("restarts", 0)).ravel()[0])
             self.series = {}
             for name in ["spin_rate_rad_s", "pressure_pa", "constraint_norm",
-                         "velocity_constraint_norm", "wrinkle_indicator", "step_size"]:
+                         "velocity_constraint_norm", "wrinkle_indicator", "step_size",
+                         "buckling_ratio", "angular_momentum_z", "angular_momentum_error",
+                         "frame_angle_rad"]:
                 self.series[name] = self._series(g, name)
             for name, *_ in ENERGY_STYLES:
                 self.series["energy/" + name] = self._series(g, "energy/" + name)
@@ -149,6 +155,10 @@ class Transient:
                           if "value" in g["events"] else np.full(len(times), np.nan))
                 n = min(len(names), len(times), len(values))
                 self.events = list(zip(names[:n], times[:n], values[:n]))
+            self.modes = None
+            if "modes" in g and all(k in g["modes"] for k in ("time", "frequency_hz")):
+                self.modes = (np.asarray(g["modes/time"][()], dtype=float),
+                              np.asarray(g["modes/frequency_hz"][()], dtype=float))
             mesh = f["mesh"] if "mesh" in f else None
             self.ref = (np.asarray(mesh["nodes"][()], dtype=float)
                         if mesh is not None and "nodes" in mesh else None)
@@ -183,7 +193,15 @@ class Transient:
                     q = np.asarray(ds[k], dtype=float)
                     n = len(self.ref)
                     out.append(q[:per_node * n].reshape(n, per_node)[:, :3])
-        return np.stack(out)
+        x = np.stack(out)
+        # Stored in the frame of the run (co-rotating or rotating runs): turned by the frame's
+        # angle about Z into the inertial frame.
+        a = self.series.get("frame_angle_rad")
+        if a is not None:
+            for i, k in enumerate(frames):
+                if k < len(a) and a[k] != 0.0:
+                    x[i] = rotate_z(x[i], a[k])
+        return x
 
 
 def add_events(axes, events, label_ax):
@@ -201,7 +219,9 @@ def draw_histories(tr, args, out):
     import matplotlib.pyplot as plt
 
     plt.rcParams.update({"font.size": 9})
-    fig, axes = plt.subplots(5, 1, figsize=(9.5, 12.5), sharex=True,
+    has_modes = tr.modes is not None and len(tr.modes[0]) > 0
+    rows = 6 if has_modes else 5
+    fig, axes = plt.subplots(rows, 1, figsize=(9.5, 2.5 * rows), sharex=True,
                              gridspec_kw=dict(hspace=0.12, left=0.1, right=0.8, top=0.94,
                                               bottom=0.05))
     t = tr.time
@@ -263,10 +283,35 @@ def draw_histories(tr, args, out):
         ax.fill_between(tw, 1.0, w, where=w >= 1.0, color=WRINKLE_COLOUR, alpha=0.25, lw=0,
                         label="wrinkled (≥ 1)")
         ax.set_ylim(0.0, max(1.25, 1.1 * float(np.nanmax(w))))
+    b = tr.series.get("buckling_ratio")
+    if b is not None and len(b):
+        ax.plot(t[:len(b)], b, color="#9467bd", lw=1.2, ls="--",
+                label="membrane stress / local\nbuckling stress")
+        top = max(ax.get_ylim()[1], 1.1 * float(np.nanmax(b)))
+        ax.set_ylim(0.0, top)
     ax.axhline(1.0, color=WRINKLE_COLOUR, lw=1.0, ls=(0, (5, 2)), label="threshold 1")
-    ax.set_ylabel("wrinkle indicator")
+    ax.set_ylabel("wrinkle / buckling")
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8)
-    ax.set_xlabel("time t (s)")
+    h_err = tr.series.get("angular_momentum_error")
+    h = tr.series.get("angular_momentum_z")
+    if h_err is not None and h is not None and np.any(h):
+        # relative angular momentum balance error beside the constraint norms
+        rel = np.abs(h_err) / max(float(np.nanmax(np.abs(h))), 1e-300)
+        mask = rel > 0
+        if mask.any():
+            axes[3].semilogy(t[:len(rel)][mask], rel[mask], color="#2ca02c", lw=1.1,
+                             label="|H_z error| / max H_z")
+            axes[3].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8)
+    if has_modes:
+        ax = axes[5]
+        tm, fm = tr.modes
+        for k in range(fm.shape[1]):
+            ax.plot(tm, fm[:, k], marker="o", ms=3, lw=1.0)
+        ax.axhline(0.0, color="0.5", lw=0.8)
+        ax.set_ylabel("modal snapshot\nfrequency (Hz)")
+        ax.text(1.01, 0.5, "about the computed\nstates (< 0: real\npair, −|r|/2π)",
+                transform=ax.transAxes, fontsize=8, va="center")
+    axes[-1].set_xlabel("time t (s)")
 
     add_events(axes, tr.events, axes[4])
     for a in axes:
