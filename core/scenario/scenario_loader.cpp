@@ -242,7 +242,7 @@ ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negati
 TransientAnalysisSpec read_transient(MapReader& map) {
   map.expect_keys({"type", "duration", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
                    "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps", "initial",
-                   "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check", "stop_spin"});
+                   "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check", "stop_spin", "gravity"});
   TransientAnalysisSpec t;
   t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
@@ -314,6 +314,10 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   if (const auto w = map.optional("wrinkle_threshold")) {
     t.wrinkle_threshold = w->as_double();
     if (!(t.wrinkle_threshold > 0.0 && t.wrinkle_threshold < 1.0)) w->fail("out of range", "a ratio in (0, 1)");
+  }
+  if (const auto g = map.optional("gravity")) {
+    t.gravity = g->as_vector3();
+    if (!t.gravity.allFinite()) g->fail("not finite", "3 numbers (m/s^2, inertial axes)");
   }
   if (const auto ss = map.optional("stop_spin")) t.stop_spin = read_non_negative(*ss, "a spin rate >= 0 (rad/s; 0: never)");
   if (const auto k = map.optional("buckling_knockdown")) {

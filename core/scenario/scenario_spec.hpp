@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -133,6 +134,16 @@ struct ProfileSpec {
     const double s = t <= start ? 0.0 : t >= start + duration ? 1.0 : (t - start) / duration;
     return from + (to - from) * (smooth ? s * s * (3.0 - 2.0 * s) : s);
   }
+  /// ∫_0^t at(τ) dτ (t ≥ 0).
+  double integral(double t) const {
+    double v = from * t;
+    if (t <= start) return v;
+    if (duration <= 0.0) return v + (to - from) * (t - start);
+    const double s = std::min((t - start) / duration, 1.0);
+    v += (to - from) * duration * (smooth ? s * s * s - 0.5 * s * s * s * s : 0.5 * s * s);
+    if (t > start + duration) v += (to - from) * (t - start - duration);
+    return v;
+  }
   /// d/dt at(t) (the right derivative at the kinks; a step has rate 0).
   double rate(double t) const {
     if (duration <= 0.0 || t < start || t >= start + duration) return 0.0;
@@ -176,6 +187,7 @@ struct TransientAnalysisSpec {
   enum class Initial { Rest, Equilibrium };
   Initial initial = Initial::Rest;  ///< rest: reference state at rest; equilibrium: statics at t = 0 loads
   double wrinkle_threshold = 0.01;  ///< ring n ≥ 2 Fourier amplitude / radius that counts as wrinkled
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s², inertial axes (none by default: in orbit)
   double stop_spin = 0.0;           ///< rad/s: the run ends at the first output past it (0: never)
   double buckling_knockdown = 1.0;  ///< factor on the classical local buckling stress of the wall
   /// Modal analysis about the computed states (every `modal_every` outputs; 0: none), in the frame

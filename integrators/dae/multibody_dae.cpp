@@ -1,5 +1,6 @@
 #include "integrators/dae/multibody_dae.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/linalg/klu_lu.hpp"
@@ -56,6 +57,17 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   D_ = opt_.rayleigh_mass * M_ + opt_.rayleigh_stiffness * K0;
   D_.prune(0.0);
   J0_ = sys.constraint_jacobian(Eigen::VectorXd::Zero(n_));
+  if (opt_.gravity.squaredNorm() > 0.0) {
+    // A uniform field: every tube node's r (its 9 coordinates are [r, r_x, r_y]) and every
+    // body's r_i, r_j (its 12 are [r_i, r_j, u, v]) move with it; gradients and directions do not.
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n_, 3);
+    for (int k = 0; k + 8 < sys.n_tube_coordinates(); k += 9) T.block<3, 3>(k, 0).setIdentity();
+    for (const auto& b : sys.bodies()) {
+      T.block<3, 3>(b.offset, 0).setIdentity();
+      T.block<3, 3>(b.offset + 3, 0).setIdentity();
+    }
+    Mg_ = M_ * T;
+  }
 
   // The pattern: the Jacobian with every structurally possible entry non-zero.
   Eigen::VectorXd y = Eigen::VectorXd::Ones(size_), yp = Eigen::VectorXd::Ones(size_);
@@ -92,6 +104,16 @@ Eigen::VectorXd MultibodyDae::thrust_load(double t, const Eigen::VectorXd& q) co
   return Q;
 }
 
+Eigen::VectorXd MultibodyDae::gravity_load(double t) const {
+  if (Mg_.size() == 0) return Eigen::VectorXd::Zero(n_);
+  const double a = opt_.frame_angle ? opt_.frame_angle(t) : 0.0;
+  // g in the frame's axes: turned by −θ about Z.
+  const double c = std::cos(a), s = std::sin(a);
+  const Eigen::Vector3d g(c * opt_.gravity.x() + s * opt_.gravity.y(), -s * opt_.gravity.x() + c * opt_.gravity.y(),
+                          opt_.gravity.z());
+  return Mg_ * g;
+}
+
 double MultibodyDae::frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
   const double a = spin_acceleration_at(t);
   if (a == 0.0) return 0.0;
@@ -104,6 +126,7 @@ void MultibodyDae::forces(double t, const Eigen::VectorXd& q, const Eigen::Vecto
   const double P = pressure_at(t);
   if (P != 0.0) f += sys_.pressure_load(q, P);
   if (!opt_.thrusters.empty()) f += thrust_load(t, q);
+  if (Mg_.size() > 0) f += gravity_load(t);
   const double w = spin_at(t), a = spin_acceleration_at(t);
   if (w != 0.0) f += (w * w) * (Pc_ * q) - (2.0 * w) * (G_ * v);
   if (a != 0.0) f -= a * (G_ * q);

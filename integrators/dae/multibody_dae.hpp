@@ -49,6 +49,11 @@ struct MultibodyDaeOptions {
   std::vector<Thruster> thrusters;
   double rayleigh_mass = 0.0;                 ///< α_M (1/s)
   double rayleigh_stiffness = 0.0;            ///< β_K (s)
+  /// Uniform gravity g (m/s², inertial axes); in a spinning frame it turns by −θ(t) about Z,
+  /// θ = frame_angle(t) (empty: 0). Q_g = M e_g with e_g the coordinates of the uniform field g
+  /// (g on every position, 0 on gradients and directions): ∫ρSᵀg dV for ANCF and NCF alike.
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  std::function<double(double t)> frame_angle;
   /// Event functions g(t, q) for IDAS root finding (e.g. wrinkle indicator − 1).
   std::vector<std::function<double(double t, const Eigen::VectorXd& q)>> events;
 };
@@ -103,6 +108,8 @@ class MultibodyDae : public DaeSystem {
   }
   /// Generalized thruster force at (t, q) (n).
   Eigen::VectorXd thrust_load(double t, const Eigen::VectorXd& q) const;
+  /// Generalized gravity force at t (n; zero without gravity).
+  Eigen::VectorXd gravity_load(double t) const;
 
  private:
   void forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const;
@@ -113,6 +120,7 @@ class MultibodyDae : public DaeSystem {
   int n_ = 0, m_ = 0, size_ = 0;
   double s_ = 1.0;
   SparseMatrix M_, G_, Pc_, D_;  // constant
+  Eigen::MatrixXd Mg_;           // [n, 3]: M times the coordinates of a unit uniform field along X, Y, Z
   SparseMatrix J0_;              // Φ_q(0): Φ_q(v) − Φ_q(0) = ∂(Φ_q v)/∂q for affine and quadratic Φ
   SparseMatrix pattern_;
   std::vector<Eigen::Triplet<double>> triplets_;  // reused buffer

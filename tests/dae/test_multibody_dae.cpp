@@ -149,3 +149,68 @@ TEST(MultibodyDae, RestInTheInertialFrameSolvesTheAcceleratingFrameEquations) {
     EXPECT_GT(r.segment(n, n).cwiseAbs().maxCoeff(), 0.1 * inertia) << "the Euler term matters here";
   }
 }
+
+// Gravity: the whole structure, free of supports, in free fall, q(t) = q0 + ½ g t² on every
+// position (gradients and directions unchanged), solves the equations exactly (F = 0, the joints
+// between the bodies and the tube are translation-invariant); so does the same motion seen from
+// a frame spinning at Ω, where g turns by −Ωt (q_r = Aᵀq, q̇_r = Aᵀq̇ − ΩEq_r,
+// q̈_r = Aᵀq̈ − 2ΩEAᵀq̇ + Ω²E²q_r). Without gravity the residual is M e_g.
+TEST(MultibodyDae, FreeFallUnderGravityInTheInertialAndASpinningFrame) {
+  const auto spec = spinflate::scenario::load_scenario_file(
+      SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml",
+      {"tube.mesh.axial=4", "tube.mesh.circumferential=6", "bodies.0.support={type: free}"});
+  const auto sys = spinflate::app::build_system(spec);
+  const int n = sys.n_coordinates();
+  const Eigen::Vector3d g(0.3, -0.2, 0.5);
+  const double t = 1.7, W = 0.7;
+  Eigen::VectorXd e_g = Eigen::VectorXd::Zero(n);  // the uniform field g in coordinates
+  for (int k = 0; k + 8 < sys.n_tube_coordinates(); k += 9) e_g.segment<3>(k) = g;
+  for (const auto& b : sys.bodies()) {
+    e_g.segment<3>(b.offset) = g;
+    e_g.segment<3>(b.offset + 3) = g;
+  }
+  const Eigen::VectorXd q = sys.reference_coordinates() + 0.5 * t * t * e_g, v = t * e_g, a = e_g;
+  const double inertia = (sys.mass_matrix() * a).cwiseAbs().maxCoeff();
+  for (Formulation f : {Formulation::Index3, Formulation::Index2}) {
+    in::MultibodyDaeOptions o;
+    o.formulation = f;
+    o.gravity = g;
+    in::MultibodyDae dae(sys, o);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(dae.size()), yp = Eigen::VectorXd::Zero(dae.size()), r;
+    y.head(n) = q;
+    y.segment(n, n) = v;
+    yp.head(n) = v;
+    yp.segment(n, n) = a;
+    dae.residual(t, y, yp, r);
+    EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-10 * inertia) << "inertial frame";
+    o.gravity.setZero();
+    in::MultibodyDae weightless(sys, o);
+    weightless.residual(t, y, yp, r);
+    EXPECT_GT(r.segment(n, n).cwiseAbs().maxCoeff(), 0.5 * inertia) << "gravity matters here";
+
+    // The same motion from the spinning frame.
+    Eigen::Matrix3d R, E;
+    const double th = W * t;
+    R << std::cos(th), std::sin(th), 0, -std::sin(th), std::cos(th), 0, 0, 0, 1;  // Aᵀ(θ)
+    E << 0, -1, 0, 1, 0, 0, 0, 0, 0;
+    Eigen::VectorXd qr(n), vr(n), ar(n);
+    for (int i = 0; i < n; i += 3) {
+      qr.segment<3>(i) = R * q.segment<3>(i);
+      const Eigen::Vector3d vin = R * v.segment<3>(i);
+      vr.segment<3>(i) = vin - W * (E * qr.segment<3>(i));
+      ar.segment<3>(i) = R * a.segment<3>(i) - 2.0 * W * (E * vin) + W * W * (E * E * qr.segment<3>(i));
+    }
+    in::MultibodyDaeOptions ro;
+    ro.formulation = f;
+    ro.gravity = g;
+    ro.spin = W;
+    ro.frame_angle = [W](double time) { return W * time; };
+    in::MultibodyDae rot(sys, ro);
+    y.head(n) = qr;
+    y.segment(n, n) = vr;
+    yp.head(n) = vr;
+    yp.segment(n, n) = ar;
+    rot.residual(t, y, yp, r);
+    EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-10 * inertia) << "spinning frame";
+  }
+}

@@ -48,11 +48,14 @@ integrators::MultibodyDaeOptions dae_options(const scenario::ScenarioSpec& spec,
     const scenario::ProfileSpec w = t.spin;
     o.spin_rate = [w](double time) { return w.at(time); };
     o.spin_acceleration = [w](double time) { return w.rate(time); };
+    o.frame_angle = [w](double time) { return w.integral(time); };
   } else if (t.frame == Frame::CoRotating) {
     const CoRotatingFrame* f = &follower;  // re-based by the driver between integrator runs
     o.spin_rate = [f](double time) { return f->rate(time); };
     o.spin_acceleration = [f](double) { return f->acceleration; };
+    o.frame_angle = [f](double time) { return f->angle(time); };
   }
+  o.gravity = t.gravity;
   const scenario::ProfileSpec p = t.pressure;
   o.pressure = [p](double time) { return p.at(time); };
   for (const auto& th : t.thrusters) {
@@ -214,7 +217,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const Eigen::VectorXd w = inertial_energy ? Eigen::VectorXd(v + rate * Eq) : v;
     const double V = sys.caps().empty() ? 0.0 : sys.enclosed_volume(q);
     const Eigen::VectorXd Qt = dae.thrust_load(time, q);
-    double power = Qt.dot(w);
+    double power = Qt.dot(w) + dae.gravity_load(time).dot(w);
     if (!inertial_energy) power += dae.frame_power(time, q, v);
     const double diss = dae.damping_power(v, w);  // D acts on the relative velocities
     // The thrusters' torque about Z is (Eq)ᵀ Q_t (a virtual rotation about Z); elastic,
