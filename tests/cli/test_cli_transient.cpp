@@ -1,7 +1,7 @@
 // The command-line contract of `type: transient` (tools/spinflate/run_transient.cpp) through the
 // binary: a short inflation completes and writes /transient at the output interval with an .xmf;
 // bad transient input exits 2 with one line naming the key; a run killed with SIGKILL leaves a
-// readable journal with status "running"; a run the integrator cannot continue exits 3 with the
+// readable journal with status "running", and --resume completes it; a run the integrator cannot continue exits 3 with the
 // frames before it kept.
 #include <gtest/gtest.h>
 
@@ -242,6 +242,21 @@ TEST(CliTransient, KilledRunLeavesReadableJournal) {
   EXPECT_GT(s.time, 0.0);
   EXPECT_TRUE(s.q.allFinite() && s.v.allFinite());
   EXPECT_NE(s.scenario_yaml.find("transient"), std::string::npos);
+
+  // ... and resumable: --resume goes on from the last flushed frame (here for 5 more frames).
+  char duration[64];
+  std::snprintf(duration, sizeof duration, "%.6f", s.time + 0.05);
+  const auto r = run("run '" + kInflation + "' -o k.h5" + kCoarse + " --set analyses.0.output_interval=0.01" +
+                         " --set analyses.0.duration=" + duration + " --resume",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto e = spinflate::output::read_last_frame(h5);
+  EXPECT_EQ(e.status, "complete");
+  EXPECT_EQ(e.frames, s.frames + 5);
+  EXPECT_NEAR(e.time, s.time + 0.05, 1e-9);
+  for (size_t k = 1; k < e.times.size(); ++k) EXPECT_GT(e.times[k], e.times[k - 1]);
+  EXPECT_TRUE(e.q.allFinite());
+  EXPECT_EQ(read_events(dir / "k.h5", "restart").size(), 1u);
 }
 
 // (d) A run the integrator cannot continue: exit 3, "stopped" on stderr, the frames before kept.
