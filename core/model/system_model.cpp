@@ -102,9 +102,10 @@ SparseMatrix SystemModel::mass_matrix() const {
   return M;
 }
 
-SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
-                                            bool constraint_hessian) const {
-  SparseMatrix Kt = make_matrix(tube_);
+void SystemModel::tangent_stiffness_parts(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
+                                          bool constraint_hessian, SparseMatrix& Kt,
+                                          std::vector<Eigen::Triplet<double>>& t) const {
+  if (Kt.rows() != tube_.n_coordinates() || Kt.nonZeros() == 0) Kt = make_matrix(tube_);
   Eigen::VectorXd F;
   assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), F, Kt);
   if (pressure != 0.0) {
@@ -116,10 +117,6 @@ SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eige
                                      tube_.gather(e, q), pressure, qe, ke);
       tube_.pattern().scatter(e, ke.data(), Kt);
     }
-  }
-  std::vector<Eigen::Triplet<double>> t;
-  append(Kt, 0, t);
-  if (pressure != 0.0) {
     body::NcfVector qc;
     body::NcfMatrix kc;
     for (const auto& c : caps_) {
@@ -135,6 +132,15 @@ SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eige
       throw std::invalid_argument("tangent_stiffness: lambda has the wrong size");
     constraints_.hessian_weighted(lambda, t);
   }
+}
+
+SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
+                                            bool constraint_hessian) const {
+  SparseMatrix Kt;
+  std::vector<Eigen::Triplet<double>> extra, t;
+  tangent_stiffness_parts(q, lambda, pressure, constraint_hessian, Kt, extra);
+  append(Kt, 0, t);
+  t.insert(t.end(), extra.begin(), extra.end());
   SparseMatrix K(n_, n_);
   K.setFromTriplets(t.begin(), t.end());
   return K;

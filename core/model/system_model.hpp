@@ -73,6 +73,13 @@ class SystemModel {
   /// −Ω²Pc is added by the caller (rotating_frame.hpp). `lambda` may be empty (all zero).
   SparseMatrix tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure = 0.0,
                                  bool constraint_hessian = true) const;
+  /// The same K_T in two parts, for callers that scatter into a fixed pattern: the tube's block
+  /// (n_tube × n_tube, always the pattern of make_matrix(tube())) in `tube`, and the rest (cap
+  /// pressure stiffness, Σλ∇²Φ) appended to `extra` as global triplets. tangent_stiffness is
+  /// their sum.
+  void tangent_stiffness_parts(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
+                               bool constraint_hessian, SparseMatrix& tube,
+                               std::vector<Eigen::Triplet<double>>& extra) const;
   /// Φ_q(q) (m × n).
   SparseMatrix constraint_jacobian(const Eigen::VectorXd& q) const;
 

@@ -1,5 +1,6 @@
 #include "integrators/dae/multibody_dae.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -151,29 +152,93 @@ void MultibodyDae::residual(double t, const Eigen::VectorXd& y, const Eigen::Vec
   }
 }
 
+// Where the Newton matrix's blocks go. Building the pattern (pattern_ empty), every block is
+// appended as triplets; afterwards values are added straight into J's value array through slot
+// maps cached per block (rebuilt only if a block's own pattern changes), so that no per-call
+// triplet list or sort of the ~5e5 stiffness entries is needed.
+class MultibodyDae::Sink {
+ public:
+  Sink(const SparseMatrix& pattern, double* values, Triplets* triplets)
+      : P_(pattern), values_(values), triplets_(triplets) {}
+
+  void add(const SparseMatrix& A, int r0, int c0, double scale, bool transpose, BlockMap& map) {
+    if (triplets_ != nullptr) {
+      ::spinflate::integrators::add(*triplets_, A, r0, c0, scale, transpose);
+      return;
+    }
+    if (!same_pattern(A, map)) {
+      map.outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
+      map.inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+      map.slot.resize(static_cast<size_t>(A.nonZeros()));
+      for (int c = 0; c < A.outerSize(); ++c)
+        for (int k = A.outerIndexPtr()[c]; k < A.outerIndexPtr()[c + 1]; ++k) {
+          const int r = A.innerIndexPtr()[k];
+          map.slot[static_cast<size_t>(k)] = transpose ? slot(r0 + c, c0 + r) : slot(r0 + r, c0 + c);
+        }
+    }
+    const double* v = A.valuePtr();
+    for (size_t k = 0; k < map.slot.size(); ++k) values_[map.slot[k]] += scale * v[k];
+  }
+
+  void add(const Triplets& t, int r0) {
+    for (const auto& e : t) {
+      if (triplets_ != nullptr) triplets_->emplace_back(r0 + e.row(), e.col(), e.value());
+      else values_[slot(r0 + e.row(), e.col())] += e.value();
+    }
+  }
+
+  void add_identity(int r0, int c0, int n, double value) {
+    for (int i = 0; i < n; ++i) {
+      if (triplets_ != nullptr) triplets_->emplace_back(r0 + i, c0 + i, value);
+      else values_[slot(r0 + i, c0 + i)] += value;
+    }
+  }
+
+ private:
+  static bool same_pattern(const SparseMatrix& A, const BlockMap& map) {
+    return !map.outer.empty() && map.outer.size() == static_cast<size_t>(A.outerSize() + 1) &&
+           map.inner.size() == static_cast<size_t>(A.nonZeros()) &&
+           std::equal(map.outer.begin(), map.outer.end(), A.outerIndexPtr()) &&
+           std::equal(map.inner.begin(), map.inner.end(), A.innerIndexPtr());
+  }
+  int slot(int r, int c) const {
+    const int* begin = P_.innerIndexPtr() + P_.outerIndexPtr()[c];
+    const int* end = P_.innerIndexPtr() + P_.outerIndexPtr()[c + 1];
+    const int* it = std::lower_bound(begin, end, r);
+    if (it == end || *it != r) throw std::logic_error("MultibodyDae: Jacobian entry outside the fixed pattern");
+    return static_cast<int>(it - P_.innerIndexPtr());
+  }
+  const SparseMatrix& P_;
+  double* values_;
+  Triplets* triplets_;
+};
+
 void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd&, SparseMatrix& Jout) {
   const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
+  const bool building = pattern_.nonZeros() == 0;
   const Eigen::VectorXd q = y.head(n_), v = y.segment(n_, n_), lh = y.segment(2 * n_, m_);
   const SparseMatrix J = sys_.constraint_jacobian(q);
-  Triplets& t3 = triplets_;
-  t3.clear();
+  Triplets& small = triplets_;
+  Triplets all;
+  if (!building) {
+    if (Jout.nonZeros() != pattern_.nonZeros() || Jout.rows() != size_) Jout = pattern_;
+    std::fill(Jout.valuePtr(), Jout.valuePtr() + Jout.nonZeros(), 0.0);
+  }
+  Sink sink(pattern_, building ? nullptr : Jout.valuePtr(), building ? &all : nullptr);
   // Row block 1: q̇ − v (+ Φ_qᵀμ).
-  add_identity(t3, 0, 0, n_, cj);
-  add_identity(t3, 0, n_, n_, -1.0);
+  sink.add_identity(0, 0, n_, cj);
+  sink.add_identity(0, n_, n_, -1.0);
   if (ggl) {
     const Eigen::VectorXd mu = y.segment(2 * n_ + m_, m_);
-    sys_.constraints().hessian_weighted(mu, t3);  // H(μ) into block (0, 0)
-    add(t3, J, 0, 2 * n_ + m_, 1.0, true);
+    small.clear();
+    sys_.constraints().hessian_weighted(mu, small);  // H(μ) into block (0, 0)
+    sink.add(small, 0);
+    sink.add(J, 0, 2 * n_ + m_, 1.0, true, maps_.Jt_mu);
   }
-  // Row block 2: K_T + sH(λ̂) − Ω²Pc − ∂Q_t/∂q | c_j M + D + 2ΩG | sΦ_qᵀ.
-  const SparseMatrix K = sys_.tangent_stiffness(q, s_ * lh, pressure_at(t), true);
-  add(t3, K, n_, 0, 1.0);
-  const double w = spin_at(t), a = spin_acceleration_at(t);
-  if (w != 0.0) {
-    add(t3, Pc_, n_, 0, -w * w);
-    add(t3, G_, n_, n_, 2.0 * w);
-  }
-  if (a != 0.0) add(t3, G_, n_, 0, a);
+  // Row block 2: K_T + sH(λ̂) + Ω̇G − Ω²Pc − ∂Q_t/∂q | c_j M + D + 2ΩG | sΦ_qᵀ.
+  small.clear();
+  sys_.tangent_stiffness_parts(q, s_ * lh, pressure_at(t), true, Kt_, small);
+  sink.add(Kt_, n_, 0, 1.0, false, maps_.K);
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
     // Q_t = F C(c)ᵀ D e  ⇒  −∂Q_t/∂e = −F C(c)ᵀ D (constant in e).
@@ -181,42 +246,30 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
                               direction_map(th.direction_coefficients);
     for (int j = 0; j < body::kNcfCoords; ++j)
       for (int i = 0; i < body::kNcfCoords; ++i)
-        if (k(i, j) != 0.0) t3.emplace_back(n_ + o + i, o + j, k(i, j));
+        if (k(i, j) != 0.0) small.emplace_back(o + i, o + j, k(i, j));
   }
-  add(t3, M_, n_, n_, cj);
-  if (D_.nonZeros() > 0) add(t3, D_, n_, n_, 1.0);
-  add(t3, J, n_, 2 * n_, s_, true);
+  sink.add(small, n_);
+  const double w = spin_at(t), a = spin_acceleration_at(t);
+  if (w != 0.0) {
+    sink.add(Pc_, n_, 0, -w * w, false, maps_.Pc);
+    sink.add(G_, n_, n_, 2.0 * w, false, maps_.G_v);
+  }
+  if (a != 0.0) sink.add(G_, n_, 0, a, false, maps_.G_q);
+  sink.add(M_, n_, n_, cj, false, maps_.M);
+  if (D_.nonZeros() > 0) sink.add(D_, n_, n_, 1.0, false, maps_.D);
+  sink.add(J, n_, 2 * n_, s_, true, maps_.Jt_lambda);
   // Constraint rows.
   if (ggl) {
     const SparseMatrix Jv = sys_.constraint_jacobian(v) - J0_;
-    add(t3, Jv, 2 * n_, 0, s_);
-    add(t3, J, 2 * n_, n_, s_);
-    add(t3, J, 2 * n_ + m_, 0, s_);
+    sink.add(Jv, 2 * n_, 0, s_, false, maps_.Jv);
+    sink.add(J, 2 * n_, n_, s_, false, maps_.J_v);
+    sink.add(J, 2 * n_ + m_, 0, s_, false, maps_.J_q);
   } else {
-    add(t3, J, 2 * n_, 0, s_);
+    sink.add(J, 2 * n_, 0, s_, false, maps_.J_q);
   }
-  SparseMatrix A(size_, size_);
-  A.setFromTriplets(t3.begin(), t3.end());
-  if (pattern_.nonZeros() == 0) {
-    Jout = A;  // building the pattern
-    return;
-  }
-  scatter(A, Jout);
-}
-
-// Values of A into J's fixed pattern (J's other entries zero); A's pattern must lie inside it.
-void MultibodyDae::scatter(const SparseMatrix& A, SparseMatrix& J) const {
-  if (J.nonZeros() != pattern_.nonZeros() || J.rows() != size_) J = pattern_;
-  std::fill(J.valuePtr(), J.valuePtr() + J.nonZeros(), 0.0);
-  for (int c = 0; c < size_; ++c) {
-    int k = J.outerIndexPtr()[c];
-    const int end = J.outerIndexPtr()[c + 1];
-    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
-      while (k < end && J.innerIndexPtr()[k] < it.row()) ++k;
-      if (k == end || J.innerIndexPtr()[k] != it.row())
-        throw std::logic_error("MultibodyDae: Jacobian entry outside the fixed pattern");
-      J.valuePtr()[k] += it.value();
-    }
+  if (building) {
+    Jout.resize(size_, size_);
+    Jout.setFromTriplets(all.begin(), all.end());
   }
 }
 

@@ -113,7 +113,14 @@ class MultibodyDae : public DaeSystem {
 
  private:
   void forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const;
-  void scatter(const SparseMatrix& A, SparseMatrix& J) const;
+  class Sink;
+  /// Where a block's non-zeros land in the Jacobian's value array, for the block's pattern.
+  struct BlockMap {
+    std::vector<int> outer, inner, slot;
+  };
+  struct BlockMaps {
+    BlockMap Jt_mu, K, Pc, G_v, G_q, M, D, Jt_lambda, Jv, J_v, J_q;
+  };
 
   const model::SystemModel& sys_;
   MultibodyDaeOptions opt_;
@@ -123,7 +130,9 @@ class MultibodyDae : public DaeSystem {
   Eigen::MatrixXd Mg_;           // [n, 3]: M times the coordinates of a unit uniform field along X, Y, Z
   SparseMatrix J0_;              // Φ_q(0): Φ_q(v) − Φ_q(0) = ∂(Φ_q v)/∂q for affine and quadratic Φ
   SparseMatrix pattern_;
-  std::vector<Eigen::Triplet<double>> triplets_;  // reused buffer
+  std::vector<Eigen::Triplet<double>> triplets_;  // reused buffer (small blocks)
+  SparseMatrix Kt_;                               // the tube's tangent, pattern fixed (reused)
+  BlockMaps maps_;
 };
 
 }  // namespace spinflate::integrators
