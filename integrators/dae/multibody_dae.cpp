@@ -330,8 +330,14 @@ Eigen::VectorXd MultibodyDae::absolute_tolerances(double position, double time_s
   a.head(n_).setConstant(position);
   // Index 3: v is an index-2 variable; a loose tolerance keeps it out of the error test in effect.
   a.segment(n_, n_).setConstant(position / time_scale * (ggl ? 1.0 : 1e3));
-  a.segment(2 * n_, m_).setConstant(position);  // λ̂ = λ/s has the unit of a length
-  if (ggl) a.segment(2 * n_ + m_, m_).setConstant(position / time_scale);
+  // λ̂ = λ/s has the unit of a length. The algebraic components still enter the Newton test, and
+  // their corrections carry round-off amplified by c_j (ida_integrator.hpp). μ below ~1e-9 stalls
+  // Newton at rtol 1e-10, so it has that floor. λ̂ at index 3 has none: a floor of 1e-7 (what
+  // steps of 1e-6 s need) costs the convergence at rtol 1e-10 (the free rigid body's error ratio
+  // per two decades falls from ~50 to 4.5); such steps stop cleanly instead
+  // (tests/dae/test_dae_extremes.cpp, test_rigid_body_dae.cpp).
+  a.segment(2 * n_, m_).setConstant(position);
+  if (ggl) a.segment(2 * n_ + m_, m_).setConstant(std::max(position / time_scale, 1e-9));
   return a;
 }
 
