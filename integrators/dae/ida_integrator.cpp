@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -42,6 +43,79 @@ std::string flag_name(int flag) {
 
 bool all_finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
+using Clock = std::chrono::steady_clock;
+
+/// Adds the wall time since construction to `total` (s) on destruction.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(Clock::now()) {}
+  ~ScopedTimer() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+
+/// Content of the timing SUNLinearSolver: a thin generic solver (SUNLinSolNewEmpty) whose ops
+/// forward to the KLU solver `inner` and time its setup (numeric factorization/refactorization)
+/// and solve. KLU's own content is left alone; the timer's content lives in IdaIntegrator::Impl,
+/// so the wrapper holds no memory of its own besides the ops table (freed by SUNLinSolFreeEmpty).
+struct TimedLinearSolver {
+  SUNLinearSolver inner = nullptr;
+  double setup_seconds = 0.0;
+  double solve_seconds = 0.0;
+};
+
+TimedLinearSolver& timed(SUNLinearSolver S) { return *static_cast<TimedLinearSolver*>(S->content); }
+
+SUNLinearSolver_Type timed_gettype(SUNLinearSolver S) { return SUNLinSolGetType(timed(S).inner); }
+SUNLinearSolver_ID timed_getid(SUNLinearSolver S) { return SUNLinSolGetID(timed(S).inner); }
+int timed_initialize(SUNLinearSolver S) { return SUNLinSolInitialize(timed(S).inner); }
+int timed_setup(SUNLinearSolver S, SUNMatrix A) {
+  TimedLinearSolver& c = timed(S);
+  ScopedTimer timer(c.setup_seconds);
+  return SUNLinSolSetup(c.inner, A);
+}
+int timed_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
+  TimedLinearSolver& c = timed(S);
+  ScopedTimer timer(c.solve_seconds);
+  return SUNLinSolSolve(c.inner, A, x, b, tol);
+}
+sunindextype timed_lastflag(SUNLinearSolver S) { return SUNLinSolLastFlag(timed(S).inner); }
+int timed_space(SUNLinearSolver S, long int* lenrw, long int* leniw) {
+  return SUNLinSolSpace(timed(S).inner, lenrw, leniw);
+}
+// Frees the wrapper only; the inner KLU solver is freed by its owner (IdaIntegrator::Impl).
+int timed_free(SUNLinearSolver S) {
+  if (S != nullptr) SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+
+/// The timing wrapper around `inner` (a direct, matrix-based solver such as KLU). Only the ops
+/// the inner solver has are installed: IDAS tests for the presence of setatimes,
+/// setpreconditioner etc. KLU has none of the iterative ones, and neither does the wrapper.
+SUNLinearSolver make_timed_linear_solver(SUNLinearSolver inner, TimedLinearSolver& content, SUNContext ctx) {
+  const SUNLinearSolver_Ops in = inner->ops;
+  if (in->gettype == nullptr || in->solve == nullptr || in->setatimes != nullptr || in->setpreconditioner != nullptr ||
+      in->setscalingvectors != nullptr || in->setzeroguess != nullptr || in->numiters != nullptr ||
+      in->resnorm != nullptr || in->resid != nullptr)
+    throw std::runtime_error("timing linear solver: the inner solver is not a plain direct solver");
+  SUNLinearSolver S = check_ptr(SUNLinSolNewEmpty(ctx), "SUNLinSolNewEmpty");
+  content.inner = inner;
+  S->content = &content;
+  S->ops->gettype = timed_gettype;
+  if (in->getid != nullptr) S->ops->getid = timed_getid;
+  if (in->initialize != nullptr) S->ops->initialize = timed_initialize;
+  if (in->setup != nullptr) S->ops->setup = timed_setup;
+  S->ops->solve = timed_solve;
+  if (in->lastflag != nullptr) S->ops->lastflag = timed_lastflag;
+  if (in->space != nullptr) S->ops->space = timed_space;
+  S->ops->free = timed_free;
+  return S;
+}
+
 }  // namespace
 
 struct IdaIntegrator::Impl {
@@ -54,8 +128,13 @@ struct IdaIntegrator::Impl {
   SUNContext ctx = nullptr;
   N_Vector nv_y = nullptr, nv_yp = nullptr, nv_id = nullptr, nv_atol = nullptr;
   SUNMatrix A = nullptr;
-  SUNLinearSolver LS = nullptr;
+  SUNLinearSolver LS_klu = nullptr;  // the KLU solver
+  SUNLinearSolver LS = nullptr;      // the timing wrapper around LS_klu, given to IDAS
   void* mem = nullptr;
+  TimedLinearSolver ls_timing;       // LS's content: LS_klu and the KLU setup/solve times
+
+  // Wall time (s) in the residual and Jacobian callbacks.
+  double residual_seconds = 0.0, jacobian_seconds = 0.0;
 
   // The returned state and work buffers for the callbacks (no allocation per call).
   Eigen::VectorXd y, yp;
@@ -87,6 +166,7 @@ struct IdaIntegrator::Impl {
   ~Impl() {
     if (mem != nullptr) IDAFree(&mem);
     if (LS != nullptr) SUNLinSolFree(LS);
+    if (LS_klu != nullptr) SUNLinSolFree(LS_klu);
     if (A != nullptr) SUNMatDestroy(A);
     for (N_Vector v : {nv_atol, nv_id, nv_yp, nv_y})
       if (v != nullptr) N_VDestroy(v);
@@ -170,6 +250,7 @@ struct IdaIntegrator::Impl {
 
 int IdaIntegrator::Impl::residual_fn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user_data) {
   auto* d = static_cast<Impl*>(user_data);
+  ScopedTimer timer(d->residual_seconds);
   try {
     d->wy = d->map(yy);
     d->wyp = d->map(yp);
@@ -204,6 +285,7 @@ int IdaIntegrator::Impl::residual_fn(sunrealtype t, N_Vector yy, N_Vector yp, N_
 int IdaIntegrator::Impl::jacobian_fn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector /*rr*/, SUNMatrix Jac,
                 void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
   auto* d = static_cast<Impl*>(user_data);
+  ScopedTimer timer(d->jacobian_seconds);
   try {
     d->wy = d->map(yy);
     d->wyp = d->map(yp);
@@ -336,7 +418,9 @@ IdaIntegrator::IdaIntegrator(DaeSystem& system, double t0, const Eigen::VectorXd
   d.A = check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, d.ctx), "SUNSparseMatrix");
   std::copy(d.pattern_outer.begin(), d.pattern_outer.end(), SUNSparseMatrix_IndexPointers(d.A));
   std::copy(d.pattern_inner.begin(), d.pattern_inner.end(), SUNSparseMatrix_IndexValues(d.A));
-  d.LS = check_ptr(SUNLinSol_KLU(d.nv_y, d.A, d.ctx), "SUNLinSol_KLU");
+  d.LS_klu = check_ptr(SUNLinSol_KLU(d.nv_y, d.A, d.ctx), "SUNLinSol_KLU");
+  // IDAS sees a thin wrapper that times KLU's setup (factorization) and solves (IdaStats).
+  d.LS = make_timed_linear_solver(d.LS_klu, d.ls_timing, d.ctx);
 
   d.mem = check_ptr(IDACreate(d.ctx), "IDACreate");
   check_flag(IDASetErrHandlerFn(d.mem, Impl::error_handler, &d), "IDASetErrHandlerFn");
@@ -498,6 +582,10 @@ IdaStats IdaIntegrator::stats() const {
   IDAGetLastOrder(d.mem, &s.last_order);
   IDAGetLastStep(d.mem, &s.last_step);
   IDAGetCurrentTime(d.mem, &s.current_time);
+  s.residual_seconds = d.residual_seconds;
+  s.jacobian_seconds = d.jacobian_seconds;
+  s.factorization_seconds = d.ls_timing.setup_seconds;
+  s.solve_seconds = d.ls_timing.solve_seconds;
   return s;
 }
 

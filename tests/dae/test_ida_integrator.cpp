@@ -6,6 +6,7 @@
 //  - root finding (x = 0 at a quarter period), failure reporting, and the Jacobian check.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -20,6 +21,7 @@ using spinflate::integrators::DaeSystem;
 using spinflate::integrators::IdaIntegrator;
 using spinflate::integrators::IdaOptions;
 using spinflate::integrators::IdaStep;
+using spinflate::integrators::IdaStats;
 using spinflate::integrators::jacobian_check;
 using spinflate::integrators::JacobianCheckWorst;
 using spinflate::integrators::SparseMatrix;
@@ -324,6 +326,27 @@ TEST(IdaIntegrator, OutputTimesDoNotChangeTheSolution) {
   // Asking again for the time already reached is a no-op; asking for an earlier one is an error.
   EXPECT_EQ(many.advance_to(5.0).status, Status::Reached);
   EXPECT_THROW(many.advance_to(4.0), std::invalid_argument);
+}
+
+TEST(IdaIntegrator, TimeSplitIsAccountedForAndBoundedByTheRun) {
+  // The KLU timing wrapper must forward setup/solve (the solution is the one KLU gives: the
+  // oscillator's error test above runs through it) and book their time; the four parts are
+  // disjoint, so they cannot add up to more than the run's own wall time. Not a speed test.
+  Oscillator osc(2.0 * kPi);
+  IdaOptions o;
+  o.atol = VectorXd::Constant(2, 1e-8);
+  const auto t0 = std::chrono::steady_clock::now();
+  IdaIntegrator ida(osc, 0.0, (VectorXd(2) << 1.0, 0.0).finished(),
+                    (VectorXd(2) << 0.0, -osc.omega() * osc.omega()).finished(), o);
+  ASSERT_EQ(ida.advance_to(20.0).status, Status::Reached);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const IdaStats s = ida.stats();
+  ASSERT_GT(s.jacobian_evals, 0);
+  EXPECT_GT(s.residual_seconds, 0.0);
+  EXPECT_GT(s.jacobian_seconds, 0.0);
+  EXPECT_GT(s.factorization_seconds, 0.0);
+  EXPECT_GT(s.solve_seconds, 0.0);
+  EXPECT_LE(s.residual_seconds + s.jacobian_seconds + s.factorization_seconds + s.solve_seconds, wall);
 }
 
 TEST(IdaIntegrator, RejectsBadInput) {
