@@ -274,7 +274,7 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
 }
 
 void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, const Eigen::VectorXd& v_in,
-                                      Eigen::VectorXd& y0, Eigen::VectorXd& yp0) const {
+                                      Eigen::VectorXd& y0, Eigen::VectorXd& yp0, double position_tolerance) const {
   if (q_in.size() != n_ || v_in.size() != n_) throw std::invalid_argument("consistent_initial: wrong sizes");
   linalg::KluLu lu;
   std::string why;
@@ -290,9 +290,11 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
     if (!lu.factor(A, why)) throw std::runtime_error("consistent initial values: the KKT matrix is singular: " + why);
   };
   const double ms = M_.diagonal().cwiseAbs().mean();
-  // 1. Positions onto Φ = 0 by M-orthogonal Newton corrections.
+  // 1. Positions onto Φ = 0 by M-orthogonal Newton corrections (none where the drift is within
+  //    the caller's tolerance: see the header).
   Eigen::VectorXd q = q_in;
-  for (int it = 0; it < 20; ++it) {
+  const bool project = !(sys_.constraints().residual(q).lpNorm<Eigen::Infinity>() <= position_tolerance);
+  for (int it = 0; project && it < 20; ++it) {
     const Eigen::VectorXd phi = sys_.constraints().residual(q);
     if (phi.norm() <= 1e-14 * (1.0 + q.norm())) break;
     kkt(q, ms);

@@ -80,9 +80,16 @@ class MultibodyDae : public DaeSystem {
 
   /// Consistent y0, ẏ0 from positions and velocities (THEORY §4.3): q projected onto Φ = 0, v
   /// M-orthogonally onto Φ_q v = 0, μ = 0, and [v̇; λ] from the KKT system with the acceleration
-  /// constraint. `lambda_guess` (size m, unscaled) is only used when q0 needs no projection.
+  /// constraint.
+  ///
+  /// `position_tolerance`: q is left as it is where max |Φ_i(q0)| is at most this (Φ in metres
+  /// for joints, dimensionless for the unit-vector rigidity conditions; the bodies are ~1 m).
+  /// A restart from an integrated state passes the integrator's own tolerance: projecting a
+  /// drift that is within it moves the constrained nodes against their elastic neighbours by
+  /// the drift (4e-6 m at index 2, rtol 1e-3), a kick into the stiffest membrane modes that the
+  /// error control then resolves with microsecond steps for thousands of steps.
   void consistent_initial(double t0, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, Eigen::VectorXd& y0,
-                          Eigen::VectorXd& yp0) const;
+                          Eigen::VectorXd& yp0, double position_tolerance = 0.0) const;
 
   /// Per-component absolute tolerances with physical scales: `position` (m) on q, `position`/T
   /// on v (index 3: ×1e3, THEORY §4.1: v out of the error test in effect), force scale on λ̂, μ.

@@ -20,6 +20,7 @@
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
 #include "modal/sweep/operating_point.hpp"
+#include "tools/spinflate/co_rotating_frame.hpp"
 #include "tools/spinflate/transient_cross_check.hpp"
 #include "tools/spinflate/transient_observers.hpp"
 
@@ -50,9 +51,9 @@ integrators::MultibodyDaeOptions dae_options(const scenario::ScenarioSpec& spec,
     o.spin_acceleration = [w](double time) { return w.rate(time); };
     o.frame_angle = [w](double time) { return w.integral(time); };
   } else if (t.frame == Frame::CoRotating) {
-    const CoRotatingFrame* f = &follower;  // re-based by the driver between integrator runs
+    const CoRotatingFrame* f = &follower;  // re-based by the driver (co_rotating_frame.hpp)
     o.spin_rate = [f](double time) { return f->rate(time); };
-    o.spin_acceleration = [f](double) { return f->acceleration; };
+    o.spin_acceleration = [f](double time) { return f->acceleration(time); };
     o.frame_angle = [f](double time) { return f->angle(time); };
   }
   o.gravity = t.gravity;
@@ -107,7 +108,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                         bool resume) {
   const auto t_start = Clock::now();
   CoRotatingFrame follower;
-  follower.rate0 = t.spin.at(0.0);
+  follower.start(0.0, t.spin.at(0.0), 0.0);
   integrators::MultibodyDae dae(sys, dae_options(spec, t, sys, follower));
   const int n = dae.n(), m = dae.m();
   const int hub = main_body(spec);
@@ -131,9 +132,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     t0 = saved.time;
     q0 = saved.q;
     v0 = saved.v;
-    follower.epoch = t0;
-    follower.rate0 = saved.last.frame_rate;
-    follower.angle0 = saved.last.frame_angle;
+    follower.start(t0, saved.last.frame_rate, saved.last.frame_angle);
     log << "spinflate: resuming " << h5_path << " at t = " << t0 << " s (" << saved.frames << " frames, status '"
         << saved.status << "')\n";
   } else if (t.initial == scenario::TransientAnalysisSpec::Initial::Equilibrium) {
@@ -144,12 +143,16 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     if (!eq.converged) throw std::runtime_error("initial static equilibrium: " + eq.message);
     q0 = eq.q;
   }
+  // A state the integrator computed (a restart, a resumed file) keeps a constraint drift within
+  // its tolerance: projecting it away would kick the stiff membrane modes (consistent_initial).
+  auto drift_tolerance = [&](const Eigen::VectorXd& q) { return t.atol_position + t.rtol * q.lpNorm<Eigen::Infinity>(); };
   Eigen::VectorXd y, yp;
-  dae.consistent_initial(t0, q0, v0, y, yp);
+  const double tol0 = resume ? drift_tolerance(q0) : 0.0;
+  dae.consistent_initial(t0, q0, v0, y, yp, tol0);
   if (t.frame == Frame::CoRotating) {
     // The frame starts with the hub's acceleration, so that it keeps up from the first step.
-    follower.acceleration += body_spin_acceleration(hub_body, y.head(n), y.segment(n, n), yp.segment(n, n));
-    dae.consistent_initial(t0, q0, v0, y, yp);
+    follower.add_acceleration(body_spin_acceleration(hub_body, y.head(n), y.segment(n, n), yp.segment(n, n)));
+    dae.consistent_initial(t0, q0, v0, y, yp, tol0);
   }
 
   integrators::IdaOptions io;
@@ -204,7 +207,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     times.assign(saved.times.begin(), saved.times.end() - 1);
   }
   double Wp = 0.0, Wt = 0.0, Wd = 0.0, E0 = 0.0, prev_t = 0.0, prev_P = 0.0, prev_V = 0.0;
-  double prev_power = 0.0, prev_diss = 0.0, angle = follower.angle0, prev_torque = 0.0, Ht = 0.0, H0 = 0.0;
+  double prev_power = 0.0, prev_diss = 0.0, angle = follower.angle(t0), prev_torque = 0.0, Ht = 0.0, H0 = 0.0;
   bool first_frame = true;
   // The works, the thrusters' angular impulse and the frame angle, integrated by the trapezoidal
   // rule over sub-samples of the output interval (kSubsamples of them: the rule's error is then
@@ -301,9 +304,21 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   };
   ida_ptr->on_step = note_step;
   int restarts = 0;
+  // The accelerations the KKT system gives at (time, q, v) for the frame and loads in force now.
+  auto kkt_accelerations = [&](double time, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    Eigen::VectorXd yb, ypb;
+    dae.consistent_initial(time, q, v, yb, ypb, drift_tolerance(q));
+    return Eigen::VectorXd(ypb.segment(n, n));
+  };
   // A fresh integrator at time b from the positions and velocities q, v (consistent values for
-  // the loads and frame from b on).
-  auto restart_at = [&](double b, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  // the loads and frame from b on). `smooth` = v̇ of the integrator − kkt_accelerations of the
+  // old frame and loads at the same state: added to the new KKT accelerations, the new v̇ is the
+  // integrator's own plus only what the change of frame or load adds. The KKT accelerations of
+  // an integrated state carry the force of its stiff membrane modes, off their quasi-static
+  // values within the tolerance; BDF at long steps damps it, but a start from those
+  // accelerations makes IDAS resolve it — at index 2 (velocities in the error test, rtol 1e-3)
+  // with steps of ~3 μs for thousands of steps after each re-base.
+  auto restart_at = [&](double b, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& smooth) {
     const auto st = ida_ptr->stats();
     earlier.steps += st.steps;
     earlier.residual_evals += st.residual_evals;
@@ -315,7 +330,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     earlier.factorization_seconds += st.factorization_seconds;
     earlier.solve_seconds += st.solve_seconds;
     Eigen::VectorXd yb, ypb;
-    dae.consistent_initial(b, q, v, yb, ypb);
+    dae.consistent_initial(b, q, v, yb, ypb, drift_tolerance(q));
+    ypb.segment(n, n) += smooth;
     integrators::IdaOptions restart = io;
     restart.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
     ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, b, yb, ypb, restart);
@@ -381,6 +397,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   const int first = static_cast<int>(std::floor(t0 / t.output_interval + 1e-9)) + 1;
   const int outputs = static_cast<int>(std::ceil(t.duration / t.output_interval - 1e-9));
   int rebases = 0;
+  // The blend's Ω̈ = 6 w / T² enters the relative accelerations (its jumps at both ends are
+  // kinks the error control must follow): T long against the steps (two output intervals, at
+  // least 2 s), and a re-base only once the previous blend is over. Measured (30×6, 8 s of spin-up, index 2, rtol 1e-6): T = 0.5 s,
+  // 5 694 steps; 2 s, 594; without re-bases, 568; restarts instead of blends, 14 110.
+  const double blend_time = std::max(2.0 * t.output_interval, 2.0);
+  double blend_end = -1.0;
   for (int k = first; k <= outputs; ++k) {
     const double tout = std::min(k * t.output_interval, t.duration), tprev = ida_ptr->t();
     for (int sub = 1; sub <= kSubsamples; ++sub) {
@@ -392,7 +414,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
         // multipliers are those after it.
         advance(b - kink_margin(b));
         accumulate(ida_ptr->t(), ida_ptr->y());
-        restart_at(b, ida_ptr->y().head(n), ida_ptr->y().segment(n, n));
+        const Eigen::VectorXd qb = ida_ptr->y().head(n), vb = ida_ptr->y().segment(n, n);
+        restart_at(b, qb, vb, ida_ptr->yp().segment(n, n) - kkt_accelerations(ida_ptr->t(), qb, vb));
         writer->add_event("restart_at_load_kink", b, 0.0);
       }
       advance(ts);
@@ -411,23 +434,19 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
       break;
     }
     if (t.frame == Frame::CoRotating && k < outputs) {
-      // Re-base when the hub has drifted from the frame: the new frame turns with the hub and
-      // accelerates as it does; positions are unchanged (the frame angle is continuous), the
-      // relative velocities lose the hub's relative spin, v' = v − ω_rel E q, so the inertial
-      // velocities v + Ω E q are unchanged. Exact: only the integrator's step size gains.
+      // Re-base when the hub has drifted from the frame: from IDAS's last step t_n on (its
+      // history stays in the old law), the frame blends the hub's relative spin in over half an
+      // output interval with Ω and Ω̇ continuous (co_rotating_frame.hpp), so the integrator goes
+      // on without a restart. Positions and the inertial motion are those of the same solution;
+      // only the split into frame and relative motion changes, smoothly.
       const Eigen::VectorXd q = ida_ptr->y().head(n), v = ida_ptr->y().segment(n, n);
       const double w_rel = body_spin_rate(hub_body, q, v);
-      if (std::abs(w_rel) > t.frame_tolerance) {
+      if (ida_ptr->t() >= blend_end && std::abs(w_rel) > t.frame_tolerance) {
         const double a_rel = body_spin_acceleration(hub_body, q, v, ida_ptr->yp().segment(n, n));
-        const double tb = ida_ptr->t();
-        CoRotatingFrame next;
-        next.epoch = tb;
-        next.angle0 = follower.angle(tb);
-        next.rate0 = follower.rate(tb) + w_rel;
-        next.acceleration = follower.acceleration + a_rel;
-        follower = next;
-        restart_at(tb, q, v - w_rel * spin_direction(q));
-        writer->add_event("frame_rebase", tb, next.rate0);
+        const double tb = std::max(ida_ptr->stats().current_time, ida_ptr->t());
+        follower.rebase(tb, w_rel + a_rel * (tb - ida_ptr->t()), a_rel, blend_time);
+        blend_end = tb + blend_time;
+        writer->add_event("frame_rebase", tb, follower.rate(blend_end));
         ++rebases;
       }
     }
@@ -460,8 +479,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   writer->set_attribute("ida_statistics", "steps " + std::to_string(st.steps) + ", residuals " + std::to_string(st.residual_evals) +
                                               ", jacobians " + std::to_string(st.jacobian_evals) + ", nonlinear iterations " +
                                               std::to_string(st.nonlinear_iterations) + ", error test failures " +
-                                              std::to_string(st.error_test_failures) + ", restarts " +
-                                              std::to_string(restarts) + " (frame re-bases " + std::to_string(rebases) + ")");
+                                              std::to_string(st.error_test_failures) + ", restarts at load kinks " +
+                                              std::to_string(restarts) + ", frame re-bases (no restart) " +
+                                              std::to_string(rebases));
   {
     std::ostringstream timing;
     timing << std::setprecision(4) << "total " << sum.seconds << " s, residual " << st.residual_seconds << " s, jacobian "

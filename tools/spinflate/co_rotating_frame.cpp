@@ -1,0 +1,81 @@
+#include "tools/spinflate/co_rotating_frame.hpp"
+
+#include <stdexcept>
+
+namespace spinflate::app {
+
+namespace {
+// Smoothstep S(x) = 3x² − 2x³ on [0, 1] and its derivative and integrals.
+double S(double x) { return x * x * (3.0 - 2.0 * x); }
+double dS(double x) { return 6.0 * x * (1.0 - x); }
+double int_S(double x) { return x * x * x * (1.0 - 0.5 * x); }                // ∫₀ˣ S
+double int_xS(double x) { return x * x * x * x * (0.75 - 0.4 * x); }          // ∫₀ˣ s S(s) ds
+}  // namespace
+
+double FrameLaw::rate(double t) const {
+  const double tau = t - epoch;
+  double c = 0.0;
+  if (blend_rate != 0.0 || blend_acceleration != 0.0) {
+    const double s = (blend_time <= 0.0 || tau >= blend_time) ? 1.0 : (tau <= 0.0 ? 0.0 : S(tau / blend_time));
+    c = (blend_rate + blend_acceleration * tau) * s;
+  }
+  return rate0 + acceleration * tau + c;
+}
+
+double FrameLaw::rate_derivative(double t) const {
+  const double tau = t - epoch;
+  double dc = 0.0;
+  if (blend_rate != 0.0 || blend_acceleration != 0.0) {
+    if (blend_time <= 0.0 || tau >= blend_time) {
+      dc = blend_acceleration;
+    } else if (tau > 0.0) {
+      const double x = tau / blend_time;
+      dc = blend_acceleration * S(x) + (blend_rate + blend_acceleration * tau) * dS(x) / blend_time;
+    }
+  }
+  return acceleration + dc;
+}
+
+double FrameLaw::angle(double t) const {
+  const double tau = t - epoch;
+  double C = 0.0;
+  if ((blend_rate != 0.0 || blend_acceleration != 0.0) && tau > 0.0) {
+    const double T = blend_time;
+    if (T <= 0.0) {
+      C = blend_rate * tau + 0.5 * blend_acceleration * tau * tau;
+    } else if (tau < T) {
+      const double x = tau / T;
+      C = blend_rate * T * int_S(x) + blend_acceleration * T * T * int_xS(x);
+    } else {
+      C = blend_rate * T * int_S(1.0) + blend_acceleration * T * T * int_xS(1.0) + blend_rate * (tau - T) +
+          0.5 * blend_acceleration * (tau * tau - T * T);
+    }
+  }
+  return angle0 + (rate0 + 0.5 * acceleration * tau) * tau + C;
+}
+
+void CoRotatingFrame::start(double t0, double rate0, double angle0, double acceleration) {
+  law_ = FrameLaw{};
+  law_.epoch = t0;
+  law_.rate0 = rate0;
+  law_.angle0 = angle0;
+  law_.acceleration = acceleration;
+  has_before_ = false;
+}
+
+void CoRotatingFrame::rebase(double tb, double w, double a, double blend_time) {
+  if (!(blend_time > 0.0)) throw std::invalid_argument("CoRotatingFrame::rebase: blend_time must be > 0");
+  FrameLaw next;
+  next.epoch = tb;
+  next.rate0 = rate(tb);
+  next.acceleration = acceleration(tb);
+  next.angle0 = angle(tb);
+  next.blend_rate = w;
+  next.blend_acceleration = a;
+  next.blend_time = blend_time;
+  before_ = pick(tb);
+  law_ = next;
+  has_before_ = true;
+}
+
+}  // namespace spinflate::app
