@@ -304,21 +304,19 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   };
   ida_ptr->on_step = note_step;
   int restarts = 0;
-  // The accelerations the KKT system gives at (time, q, v) for the frame and loads in force now.
-  auto kkt_accelerations = [&](double time, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  // A fresh integrator at the load kink b from the state reached just before it (consistent
+  // multipliers for the loads from b on). Its v̇ is the integrator's own plus only the jump the
+  // load change makes in the KKT accelerations at that state: the KKT accelerations of an
+  // integrated state carry the force of its stiff membrane modes, off their quasi-static values
+  // within the tolerance; BDF at long steps damps it, but a start from those accelerations makes
+  // IDAS resolve it — at index 2 (velocities in the error test, rtol 1e-3) with steps of ~3 μs
+  // for thousands of steps.
+  auto restart_at = [&](double b) {
+    const Eigen::VectorXd q = ida_ptr->y().head(n), v = ida_ptr->y().segment(n, n);
+    const double tol = drift_tolerance(q);
     Eigen::VectorXd yb, ypb;
-    dae.consistent_initial(time, q, v, yb, ypb, drift_tolerance(q));
-    return Eigen::VectorXd(ypb.segment(n, n));
-  };
-  // A fresh integrator at time b from the positions and velocities q, v (consistent values for
-  // the loads and frame from b on). `smooth` = v̇ of the integrator − kkt_accelerations of the
-  // old frame and loads at the same state: added to the new KKT accelerations, the new v̇ is the
-  // integrator's own plus only what the change of frame or load adds. The KKT accelerations of
-  // an integrated state carry the force of its stiff membrane modes, off their quasi-static
-  // values within the tolerance; BDF at long steps damps it, but a start from those
-  // accelerations makes IDAS resolve it — at index 2 (velocities in the error test, rtol 1e-3)
-  // with steps of ~3 μs for thousands of steps after each re-base.
-  auto restart_at = [&](double b, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& smooth) {
+    dae.consistent_initial(ida_ptr->t(), q, v, yb, ypb, tol);  // the loads before b
+    const Eigen::VectorXd smooth = ida_ptr->yp().segment(n, n) - ypb.segment(n, n);
     const auto st = ida_ptr->stats();
     earlier.steps += st.steps;
     earlier.residual_evals += st.residual_evals;
@@ -329,8 +327,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     earlier.jacobian_seconds += st.jacobian_seconds;
     earlier.factorization_seconds += st.factorization_seconds;
     earlier.solve_seconds += st.solve_seconds;
-    Eigen::VectorXd yb, ypb;
-    dae.consistent_initial(b, q, v, yb, ypb, drift_tolerance(q));
+    dae.consistent_initial(b, q, v, yb, ypb, tol);
     ypb.segment(n, n) += smooth;
     integrators::IdaOptions restart = io;
     restart.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
@@ -399,8 +396,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   int rebases = 0;
   // The blend's Ω̈ = 6 w / T² enters the relative accelerations (its jumps at both ends are
   // kinks the error control must follow): T long against the steps (two output intervals, at
-  // least 2 s), and a re-base only once the previous blend is over. Measured (30×6, 8 s of spin-up, index 2, rtol 1e-6): T = 0.5 s,
-  // 5 694 steps; 2 s, 594; without re-bases, 568; restarts instead of blends, 14 110.
+  // least 2 s), and a re-base only once the previous blend is over. Measured (30×6, 8 s of
+  // spin-up, index 2, rtol 1e-6): T = 0.5 s, 5 694 steps; 2 s, 594; without re-bases, 568;
+  // restarts instead of blends, 14 110.
   const double blend_time = std::max(2.0 * t.output_interval, 2.0);
   double blend_end = -1.0;
   for (int k = first; k <= outputs; ++k) {
@@ -410,12 +408,10 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
       for (double b : breaks) {
         if (b <= ida_ptr->t() || b > ts) continue;
         // Up to just before the kink (a step in a load takes its new value at b itself; the stop
-        // time there is armed, arm_stop), then a restart at the kink: the accelerations and
-        // multipliers are those after it.
+        // time there is armed, arm_stop), then a restart at the kink (restart_at).
         advance(b - kink_margin(b));
         accumulate(ida_ptr->t(), ida_ptr->y());
-        const Eigen::VectorXd qb = ida_ptr->y().head(n), vb = ida_ptr->y().segment(n, n);
-        restart_at(b, qb, vb, ida_ptr->yp().segment(n, n) - kkt_accelerations(ida_ptr->t(), qb, vb));
+        restart_at(b);
         writer->add_event("restart_at_load_kink", b, 0.0);
       }
       advance(ts);
@@ -435,8 +431,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     }
     if (t.frame == Frame::CoRotating && k < outputs) {
       // Re-base when the hub has drifted from the frame: from IDAS's last step t_n on (its
-      // history stays in the old law), the frame blends the hub's relative spin in over half an
-      // output interval with Ω and Ω̇ continuous (co_rotating_frame.hpp), so the integrator goes
+      // history stays in the old law), the frame blends the hub's relative spin in over
+      // blend_time with Ω and Ω̇ continuous (co_rotating_frame.hpp), so the integrator goes
       // on without a restart. Positions and the inertial motion are those of the same solution;
       // only the split into frame and relative motion changes, smoothly.
       const Eigen::VectorXd q = ida_ptr->y().head(n), v = ida_ptr->y().segment(n, n);
