@@ -25,10 +25,6 @@ void add(Triplets& t, const SparseMatrix& A, int row0, int col0, double scale, b
     }
 }
 
-void add_identity(Triplets& t, int row0, int col0, int n, double value) {
-  for (int i = 0; i < n; ++i) t.emplace_back(row0 + i, col0 + i, value);
-}
-
 // D(α) (3×12): the body direction α1 (r_j − r_i) + α2 u + α3 v as a map of e.
 body::NcfPointMap direction_map(const Eigen::Vector3d& a) {
   body::NcfPointMap D;
@@ -293,9 +289,9 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   // 1. Positions onto Φ = 0 by M-orthogonal Newton corrections (none where the drift is within
   //    the caller's tolerance: see the header).
   Eigen::VectorXd q = q_in;
-  const bool project = !(sys_.constraints().residual(q).lpNorm<Eigen::Infinity>() <= position_tolerance);
-  for (int it = 0; project && it < 20; ++it) {
+  for (int it = 0; it < 20; ++it) {
     const Eigen::VectorXd phi = sys_.constraints().residual(q);
+    if (it == 0 && phi.lpNorm<Eigen::Infinity>() <= position_tolerance) break;
     if (phi.norm() <= 1e-14 * (1.0 + q.norm())) break;
     kkt(q, ms);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n_ + m_);
