@@ -1,5 +1,6 @@
 #include "tools/spinflate/co_rotating_frame.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace spinflate::app {
@@ -12,44 +13,32 @@ double int_S(double x) { return x * x * x * (1.0 - 0.5 * x); }                //
 double int_xS(double x) { return x * x * x * x * (0.75 - 0.4 * x); }          // ∫₀ˣ s S(s) ds
 }  // namespace
 
+// The blend's argument x = τ/T clamped to [0, 1]; without a blend (T = 0, and then w = a = 0
+// by construction) x = 1 so that the formulas below reduce to the linear law.
+double FrameLaw::blend_x(double tau) const {
+  if (blend_time <= 0.0) return 1.0;
+  return std::clamp(tau / blend_time, 0.0, 1.0);
+}
+
 double FrameLaw::rate(double t) const {
   const double tau = t - epoch;
-  double c = 0.0;
-  if (blend_rate != 0.0 || blend_acceleration != 0.0) {
-    const double s = (blend_time <= 0.0 || tau >= blend_time) ? 1.0 : (tau <= 0.0 ? 0.0 : S(tau / blend_time));
-    c = (blend_rate + blend_acceleration * tau) * s;
-  }
-  return rate0 + acceleration * tau + c;
+  return rate0 + acceleration * tau + (blend_rate + blend_acceleration * tau) * S(blend_x(tau));
 }
 
 double FrameLaw::rate_derivative(double t) const {
-  const double tau = t - epoch;
-  double dc = 0.0;
-  if (blend_rate != 0.0 || blend_acceleration != 0.0) {
-    if (blend_time <= 0.0 || tau >= blend_time) {
-      dc = blend_acceleration;
-    } else if (tau > 0.0) {
-      const double x = tau / blend_time;
-      dc = blend_acceleration * S(x) + (blend_rate + blend_acceleration * tau) * dS(x) / blend_time;
-    }
-  }
-  return acceleration + dc;
+  const double tau = t - epoch, x = blend_x(tau);
+  // S' vanishes at x = 0 and 1, so the second term only acts inside the blend.
+  const double inside = blend_time > 0.0 ? (blend_rate + blend_acceleration * tau) * dS(x) / blend_time : 0.0;
+  return acceleration + (blend_acceleration * S(x) + inside);
 }
 
 double FrameLaw::angle(double t) const {
-  const double tau = t - epoch;
-  double C = 0.0;
-  if ((blend_rate != 0.0 || blend_acceleration != 0.0) && tau > 0.0) {
-    const double T = blend_time;
-    if (T <= 0.0) {
-      C = blend_rate * tau + 0.5 * blend_acceleration * tau * tau;
-    } else if (tau < T) {
-      const double x = tau / T;
-      C = blend_rate * T * int_S(x) + blend_acceleration * T * T * int_xS(x);
-    } else {
-      C = blend_rate * T * int_S(1.0) + blend_acceleration * T * T * int_xS(1.0) + blend_rate * (tau - T) +
-          0.5 * blend_acceleration * (tau * tau - T * T);
-    }
+  const double tau = t - epoch, T = blend_time;
+  double C = 0.0;  // ∫₀^τ (w + a s) S(s/T) ds: the blend, then the full offset beyond it
+  if (tau > 0.0) {
+    const double x = blend_x(tau);
+    C = blend_rate * T * int_S(x) + blend_acceleration * T * T * int_xS(x);
+    if (tau > T) C += blend_rate * (tau - T) + 0.5 * blend_acceleration * (tau * tau - T * T);
   }
   return angle0 + (rate0 + 0.5 * acceleration * tau) * tau + C;
 }

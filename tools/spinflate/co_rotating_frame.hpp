@@ -19,6 +19,9 @@ struct FrameLaw {
   double rate(double t) const;
   double rate_derivative(double t) const;
   double angle(double t) const;  ///< angle0 + ∫_epoch^t Ω
+
+ private:
+  double blend_x(double tau) const;
 };
 
 class CoRotatingFrame {
