@@ -304,7 +304,7 @@ def mesh_text(m):
     return f"{m[0]}×{m[1]}"
 
 
-def tables(runs, refs, setups, checks, args):
+def tables(runs, refs, setups, checks):
     lines = []
     lines.append("| run | mesh | form. | frame | rtol | steps | Jac. | CPU s | total s | spin err | max \\|Δr\\| m "
                  "| energy err / KE | \\|ΔL_z\\| / L_z | note |")
@@ -365,7 +365,7 @@ def tables(runs, refs, setups, checks, args):
     return "\n".join(lines) + "\n"
 
 
-def plot(runs, refs, path):
+def plot(runs, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -520,13 +520,13 @@ def main():
               f"OMP_NUM_THREADS={args.threads}, per-run limit {args.timeout:.0f} s; references: "
               f"{args.ref_formulation} at rtol {ref_rtol:g} on the same mesh (a looser one where that stopped, see the notes). CPU time of all runs "
               f"{total_cpu / 60:.1f} min.\n\n")
-    md = header + tables(runs, refs, setups, checks, args)
+    md = header + tables(runs, refs, setups, checks)
     print(md)
     if args.markdown:
         with open(args.markdown, "w") as f:
             f.write(md)
     if args.plot:
-        plot(runs, refs, args.plot)
+        plot(runs, args.plot)
 
 
 if __name__ == "__main__":
