@@ -87,6 +87,22 @@ struct IdaStats {
   /// Wall time (s) spent in the residual, the Jacobian, the KLU factorization (linear solver
   /// setup) and the KLU solves since the start; the rest of a run is IDAS's own work.
   double residual_seconds = 0.0, jacobian_seconds = 0.0, factorization_seconds = 0.0, solve_seconds = 0.0;
+
+  /// Adds the counters and times of another run (an integrator before a restart); the last
+  /// order, step and time are this run's and stay.
+  void add_counts(const IdaStats& o) {
+    steps += o.steps;
+    residual_evals += o.residual_evals;
+    jacobian_evals += o.jacobian_evals;
+    nonlinear_iterations += o.nonlinear_iterations;
+    nonlinear_failures += o.nonlinear_failures;
+    error_test_failures += o.error_test_failures;
+    root_evals += o.root_evals;
+    residual_seconds += o.residual_seconds;
+    jacobian_seconds += o.jacobian_seconds;
+    factorization_seconds += o.factorization_seconds;
+    solve_seconds += o.solve_seconds;
+  }
 };
 
 struct IdaStep {

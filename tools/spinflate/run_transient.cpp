@@ -317,16 +317,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     Eigen::VectorXd yb, ypb;
     dae.consistent_initial(ida_ptr->t(), q, v, yb, ypb, tol);  // the loads before b
     const Eigen::VectorXd smooth = ida_ptr->yp().segment(n, n) - ypb.segment(n, n);
-    const auto st = ida_ptr->stats();
-    earlier.steps += st.steps;
-    earlier.residual_evals += st.residual_evals;
-    earlier.jacobian_evals += st.jacobian_evals;
-    earlier.nonlinear_iterations += st.nonlinear_iterations;
-    earlier.error_test_failures += st.error_test_failures;
-    earlier.residual_seconds += st.residual_seconds;
-    earlier.jacobian_seconds += st.jacobian_seconds;
-    earlier.factorization_seconds += st.factorization_seconds;
-    earlier.solve_seconds += st.solve_seconds;
+    earlier.add_counts(ida_ptr->stats());
     dae.consistent_initial(b, q, v, yb, ypb, tol);
     ypb.segment(n, n) += smooth;
     integrators::IdaOptions restart = io;
@@ -459,15 +450,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   }
   if (tty) log << "\n";
   auto st = ida_ptr->stats();
-  st.steps += earlier.steps;
-  st.residual_evals += earlier.residual_evals;
-  st.jacobian_evals += earlier.jacobian_evals;
-  st.nonlinear_iterations += earlier.nonlinear_iterations;
-  st.error_test_failures += earlier.error_test_failures;
-  st.residual_seconds += earlier.residual_seconds;
-  st.jacobian_seconds += earlier.jacobian_seconds;
-  st.factorization_seconds += earlier.factorization_seconds;
-  st.solve_seconds += earlier.solve_seconds;
+  st.add_counts(earlier);
   sum.end_time = ida_ptr->t();
   sum.frames = writer->frames();
   sum.steps = st.steps;
