@@ -1,6 +1,6 @@
-// A single free NCF rigid body (THEORY §2: 12 natural coordinates, 6 rigidity constraints)
+// A single free NCF rigid body (docs/theory/ncf_bodies_and_constraints.md: 12 natural coordinates, 6 rigidity constraints)
 // spinning torque-free about its symmetry axis with a small wobble, integrated with IdaIntegrator
-// in both formulations (THEORY §4.1 index 3, §4.2 GGL index 2), against the closed-form motion.
+// in both formulations (docs/theory/dae_formulations.md §1 index 3, §2 GGL index 2), against the closed-form motion.
 //
 // Two DAEs carry the body:
 //  - MultibodyDae on a SystemModel whose tube is a dormant 1×3 ring far from the body, joined to
@@ -30,7 +30,7 @@
 // Angular momentum about the origin from the natural coordinates: with a body point
 // r = Σ_a c̃_a x_a (x_a the four 3-vectors r_i, r_j, u, v of e, c̃ = [1 − c1, c1, c2, c3]),
 //   H = ∫ r × ṙ dm = Σ_a Σ_b (∫ c̃_a c̃_b dm) x_a × ẋ_b = Σ_a Σ_b M̂_ab x_a × ẋ_b,            (E3)
-// M̂ the 4×4 scalar mass matrix (M = M̂ ⊗ I3, THEORY §2.2). The closed-form value is
+// M̂ the 4×4 scalar mass matrix (M = M̂ ⊗ I3, docs/theory/ncf_bodies_and_constraints.md §2.1). The closed-form value is
 // H = I ω + m Ḡ × V (constant for a free body), and T = ½ ω·Iω + ½ m |V|².
 #include <gtest/gtest.h>
 
@@ -169,7 +169,7 @@ double scaled_phi_dot(const body::NcfBodyFrame& ref, const body::NcfVector& e, c
 }
 
 // ---------------------------------------------------------------------------------------------
-// The body alone as a DAE (THEORY §4.1–4.2 in the inertial frame, no applied forces):
+// The body alone as a DAE (docs/theory/dae_formulations.md §1–2 in the inertial frame, no applied forces):
 //   index 3,  y = [q, v, λ]:     q̇ − v,  M v̇ + Φ_qᵀλ,  Φ(q)
 //   GGL,      y = [q, v, λ, μ]:  q̇ − v + Φ_qᵀμ,  M v̇ + Φ_qᵀλ,  Φ_q v,  Φ(q)
 // Φ is quadratic with Φ_q(q) linear in q, so ∂(Φ_q(q) v)/∂q = Φ_q(v) and ∂(Φ_qᵀλ)/∂q = H(λ)
@@ -232,7 +232,7 @@ class RigidBodyDae : public in::DaeSystem {
     id.head(24).setOnes();
     return id;
   }
-  /// Consistent y0, y'0 (THEORY §4.3) for q0 on Φ = 0 and v0 with Φ_q v0 = 0: μ = 0 and
+  /// Consistent y0, y'0 (docs/theory/dae_formulations.md §3) for q0 on Φ = 0 and v0 with Φ_q v0 = 0: μ = 0 and
   /// [M Φ_qᵀ; Φ_q 0][v̇; λ] = [0; −Φ_q(v0) v0].
   void initial(const body::NcfVector& q0, const body::NcfVector& v0, VectorXd& y0, VectorXd& yp0) const {
     const body::RigidityJacobian J = body::rigidity_jacobian(q0);
@@ -443,21 +443,50 @@ class TorqueFreePrecession : public ::testing::TestWithParam<PrecessionCase> {};
 
 // 10 s: 5.4 precession periods (2π/Ω_p = 1.83 s), 2.3 body-frame nutation periods (4.42 s).
 //
-// GGL index 2 at rtol 1e-4, 1e-6, 1e-8 with max_order 2 (the structural default): q, v, λ, μ all
-// error-controlled. Index 3 keeps v out of the error test (THEORY §4.1), so v, and with it H and
-// T, are not error-controlled; its q error is driven by the drift of the invariants (a momentum
-// error δH/H shifts the precession phase by ~Ω_p t δH/H). Measured at max_order 2 (body-only):
-// 2.1e-3 at rtol 1e-6 and 2.3e-3 at 1e-8 — no convergence in that decade pair; at max_order 5
-// the index-3 error converges, one ladder step later than GGL (ida_integrator.hpp: index 3 needs
-// a ~100× tighter rtol for the same accuracy): rtol 1e-6, 1e-8, 1e-10, max_order 5.
+// GGL index 2 (max_order 2, the structural default): q, v, λ, μ all error-controlled, so the
+// global error is tolerance-proportional. Index 3 keeps v out of the error test
+// (docs/theory/dae_formulations.md §1), so v, and with it H and T, are not error-controlled; its
+// q error is driven by the drift of the invariants (a momentum error δH/H shifts the precession
+// phase by ~Ω_p t δH/H) and is NOT monotone in rtol. Measured at max_order 5, rtol 1e-5 … 1e-11
+// (AVX2 host): the error falls ~0.7 decades per decade of rtol on average (least squares), but
+// single decades scatter by 10× either way (body-only: 7.9e-4 at 1e-7, 2.3e-3 at 1e-8; the
+// MultibodyDae carrier: 2.2e-4 → 1.1e-4 from 1e-8 to 1e-10, where an AVX-512 host saw > 10×).
+// A pairwise ratio at two rtols is therefore a sample of that scatter, not a property of the
+// method, and passes or fails with the host's round-off. What is a property is the trend: the
+// least-squares slope of log10(error) against log10(rtol) over a ladder wide enough that the
+// scatter averages out. Its standard error with 6 points, 0.5-decade scatter, is
+// 0.5/√Σ(x − x̄)² ≈ 0.12; the bounds (0.4 for index 3, 0.5 for GGL, whose scatter is smaller and
+// whose measured slopes are 0.68–0.72; index 3 measured 0.70–0.78) sit ≥ 1.5 standard errors
+// under the measured slopes.
+// The ladders stop at 1e-10 (index 3: past it the corrector's round-off, which grows like 1/h² in the
+// multiplier columns of its Newton matrix, approaches the error weights) and at
+// 1e-8 (GGL at max_order 2: ~7 000 steps there already).
+double convergence_slope(const std::vector<double>& rtols, const std::vector<double>& errors) {
+  double mx = 0, my = 0;
+  const double k = static_cast<double>(rtols.size());
+  for (size_t i = 0; i < rtols.size(); ++i) {
+    mx += std::log10(rtols[i]) / k;
+    my += std::log10(errors[i]) / k;
+  }
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < rtols.size(); ++i) {
+    const double dx = std::log10(rtols[i]) - mx;
+    sxy += dx * (std::log10(errors[i]) - my);
+    sxx += dx * dx;
+  }
+  return sxy / sxx;
+}
+
 TEST_P(TorqueFreePrecession, ConvergesToTheClosedFormAndConservesMomentum) {
   const auto [carrier, f] = GetParam();
   const bool ggl = f == Formulation::Index2;
   const SpinningBody sb;
   const double t_end = 10.0;
-  const std::vector<double> rtols = ggl ? std::vector<double>{1e-4, 1e-6, 1e-8} : std::vector<double>{1e-6, 1e-8, 1e-10};
+  const std::vector<double> rtols = ggl ? std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8}
+                                        : std::vector<double>{1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
   const int max_order = ggl ? 2 : 5;
   std::vector<RunResult> runs;
+  std::vector<double> errors, drifts;
   for (double rtol : rtols) {
     runs.push_back(run(sb, carrier, f, rtol, max_order, t_end));
     const RunResult& r = runs.back();
@@ -468,20 +497,19 @@ TEST_P(TorqueFreePrecession, ConvergesToTheClosedFormAndConservesMomentum) {
                 r.T_drift, r.phi, r.phi_dot, r.precession_rate, sb.Omega_p, r.precession_rate / sb.Omega_p - 1.0,
                 r.body_rate, sb.lambda_b, r.body_rate / sb.lambda_b - 1.0, r.steps, r.seconds);
     ASSERT_TRUE(r.ok) << "rtol " << rtol << ": " << r.message;
+    errors.push_back(r.state_error);
+    drifts.push_back(r.H_drift);
   }
-  std::printf("[precession] %s, %s: error ratios per two decades %.1f, %.1f; H drift ratios %.1f, %.1f\n",
-              name_of(carrier), name_of(f), runs[0].state_error / runs[1].state_error,
-              runs[1].state_error / runs[2].state_error, runs[0].H_drift / runs[1].H_drift,
-              runs[1].H_drift / runs[2].H_drift);
-  // Observed convergence to the closed form (E1): at least 10× per two decades of rtol (the
-  // BDF's tolerance proportionality promises ~100×).
-  EXPECT_GT(runs[0].state_error / runs[1].state_error, 10.0);
-  EXPECT_GT(runs[1].state_error / runs[2].state_error, 10.0);
+  const double slope = convergence_slope(rtols, errors), drift_slope = convergence_slope(rtols, drifts);
+  std::printf("[precession] %s, %s: error slope %.2f, H drift slope %.2f (decades per decade of rtol)\n",
+              name_of(carrier), name_of(f), slope, drift_slope);
+  // Observed convergence to the closed form (E1), as a trend over the ladder (see above).
+  EXPECT_GT(slope, ggl ? 0.5 : 0.4);
   // The two rates of the closed form, (E1) Ω_p and (E2) λ_b, at the tightest rtol: a wrong
   // inertia (e.g. the seed's uncorrected Eq. 16) would be off by O(10 %); the phase error at the
   // tightest rtol is ≲ 1e-5 rad over Ω_p t = 34 rad.
-  EXPECT_NEAR(runs[2].precession_rate, sb.Omega_p, 1e-4 * sb.Omega_p);
-  EXPECT_NEAR(runs[2].body_rate, sb.lambda_b, 1e-4 * sb.lambda_b);
+  EXPECT_NEAR(runs.back().precession_rate, sb.Omega_p, 1e-4 * sb.Omega_p);
+  EXPECT_NEAR(runs.back().body_rate, sb.lambda_b, 1e-4 * sb.lambda_b);
   for (size_t k = 0; k < runs.size(); ++k) {
     const double rtol = rtols[k];
     // Φ = 0 is an equation of both formulations, solved by Newton at every step: what is left is
@@ -502,10 +530,8 @@ TEST_P(TorqueFreePrecession, ConvergesToTheClosedFormAndConservesMomentum) {
       EXPECT_LT(runs[k].T_drift, 1e6 * rtol) << "rtol " << rtol;
     }
   }
-  if (ggl) {
-    EXPECT_GT(runs[0].H_drift / runs[1].H_drift, 10.0);
-    EXPECT_GT(runs[1].H_drift / runs[2].H_drift, 10.0);
-  }
+  // GGL conserves H in proportion to rtol (measured slopes 0.93–0.97); index 3 does not control it.
+  if (ggl) EXPECT_GT(drift_slope, 0.5);
 }
 
 INSTANTIATE_TEST_SUITE_P(RigidBodyDae, TorqueFreePrecession,

@@ -1,7 +1,7 @@
 // Spinning / inflated tube against closed-form theory and published rotating-beam results:
 //  (b) rotating cantilever, flapwise and chordwise first frequencies (Wright et al. 1982);
 //  (e) closed pressurized tube: membrane strains, and the symmetry of the closed-volume
-//      pressure stiffness on the constraint null space (THEORY §3.3);
+//      pressure stiffness on the constraint null space (docs/theory/follower_pressure_and_caps.md §3);
 //  (f) ring ovalization (n = 2) frequency rising with pressure (pressurized ring, (R1)–(R2)).
 // All references: closed_form_spin.hpp (checked against published numbers in
 // test_spin_references.cpp).
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -151,16 +152,41 @@ TEST(SpinTube, ClosedTubeMembraneStrains) {
 // manifold, where Q·Y = P Y(V)): X(Q·Y) − Y(Q·X) = P[X,Y]V = Q·[X,Y], and the left side is
 // Yᵀ(∂Q/∂q)X − Xᵀ(∂Q/∂q)Y + Q·[X,Y], so Nᵀ K_p N is symmetric at every point of the manifold.
 // This needs Q·t = P dV(t) for every tangent t, i.e. a watertight surface. The end rings are
-// pinned in position only (DESIGN §5), so the nodal gradients of the end-ring nodes are free; the
+// pinned in position only (docs/theory/model_facts.md §3), so the nodal gradients of the end-ring nodes are free; the
 // cubic edge between two pinned nodes then moves off the cap's boundary and the surface leaks.
-// Checked below on the tangent directions that keep the end-ring gradients fixed, and on the full
-// null space (DISABLED: fails, reported as a model defect).
+// Checked below on three families of tangents: all of them, those that hold the end-ring
+// gradients fixed, and those that also hold the tip body's attitude (it may only translate, so
+// the pinned ring nodes, their fixed gradients and the cap all translate together: watertight).
+//
+// Q·t is compared with P dV(t), dV(t) = d/ds V(q + s t) at s = 0 by finite differences. The
+// comparison must not depend on the host: the tangents are drawn by projecting random vectors
+// onto the null space (the orthogonal projector is unique, unlike a null-space basis, whose
+// columns a pivoted QR picks by round-off), and the finite-difference error is estimated, not
+// assumed. With D(h) the central difference, D(h) = dV + c h² + O(h⁴) + δ/h (δ the round-off
+// of V), Richardson's D_R = (4 D(h/2) − D(h))/3 removes the h² term, and
+//   |D_R − dV| ≲ |D_R − D(h/2)| (the h² term of D(h/2), which bounds D_R's O(h⁴) remainder)
+//              + 3 δ/h,   δ = 64 ε V (a few ε per term of a sum over ~10³ quadrature points,
+//                                      √N accumulation, with margin).
+// The "fd bound" is that estimate relative to |Q·t|: where the surface is watertight the mismatch
+// must lie below it; where it leaks, far above it.
+enum class Held { Nothing, RingGradients, RingGradientsAndTipAttitude };
+
 struct PressureSymmetry {
-  double skew = 0.0;   ///< ‖R − Rᵀ‖/‖R‖, R = NᵀK_pN
-  double work = 0.0;   ///< max |Q·t − P dV(t)| / |Q·t| over random t = N z
+  double skew = 0.0;      ///< ‖R − Rᵀ‖/‖R‖, R = NᵀK_pN on the chosen tangent space
+  double mismatch = 0.0;  ///< max over random tangents t of |Q·t − P D_R(t)| / |Q·t|
+  double fd_bound = 0.0;  ///< max over the same t of the finite-difference error estimate, relative
 };
 
-PressureSymmetry pressure_symmetry(bool caps, bool keep_ring_gradients_fixed, bool rigid_ring = false) {
+const char* name_of(Held held) {
+  switch (held) {
+    case Held::Nothing: return "nothing held      ";
+    case Held::RingGradients: return "ring gradients    ";
+    case Held::RingGradientsAndTipAttitude: return "gradients+attitude";
+  }
+  return "";
+}
+
+PressureSymmetry pressure_symmetry(bool caps, Held held, bool rigid_ring = false, bool at_reference = false) {
   cf::TubeCase tc;
   tc.axial = 6;
   tc.tip_body = true;
@@ -171,70 +197,99 @@ PressureSymmetry pressure_symmetry(bool caps, bool keep_ring_gradients_fixed, bo
   spinflate::integrators::StaticOptions so;
   so.pressure = P;
   so.tolerance = 1e-9;
-  const auto eq = spinflate::integrators::static_equilibrium(sys, so);
+  auto eq = spinflate::integrators::static_equilibrium(sys, so);
   EXPECT_TRUE(eq.converged) << eq.message;
+  if (at_reference) eq.q = sys.reference_coordinates();  // K_p below does not involve λ
   const Eigen::MatrixXd Kp = Eigen::MatrixXd(sys.tangent_stiffness(eq.q, eq.lambda, P, false)) -
                              Eigen::MatrixXd(sys.tangent_stiffness(eq.q, eq.lambda, 0.0, false));
   const int n = sys.n_coordinates();
-  // Coordinates kept: all, or all but the gradients (r_x, r_y) of the end-ring nodes.
-  std::vector<int> keep;
-  std::vector<bool> drop(n, false);
-  if (keep_ring_gradients_fixed)
+  // Linear conditions on t: the constraint Jacobian, plus t_c = 0 for every held coordinate c
+  // (the end-ring gradients r_x, r_y), plus, for a held attitude, δ(r_j − r_i) = δu = δv = 0 of
+  // the tip body (NCF e = [r_i, r_j, u, v]).
+  std::vector<Eigen::VectorXd> extra;
+  auto unit_row = [n](int c) {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+    r(c) = 1.0;
+    return r;
+  };
+  if (held != Held::Nothing)
     for (int ring : {0, tc.axial})
       for (int j = 0; j < tc.circumferential; ++j)
-        for (int c = 3; c < 9; ++c) drop[9 * sys.tube().mesh().node(ring, j) + c] = true;
-  for (int i = 0; i < n; ++i)
-    if (!drop[i]) keep.push_back(i);
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(keep.size()));
-  for (size_t k = 0; k < keep.size(); ++k) S(keep[k], static_cast<Eigen::Index>(k)) = 1.0;
-  const Eigen::MatrixXd PhiT = (Eigen::MatrixXd(sys.constraint_jacobian(eq.q)) * S).transpose();
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(PhiT);
+        for (int c = 3; c < 9; ++c) extra.push_back(unit_row(9 * sys.tube().mesh().node(ring, j) + c));
+  if (held == Held::RingGradientsAndTipAttitude) {
+    const int o = sys.bodies()[1].offset;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::VectorXd d = unit_row(o + 3 + c);
+      d(o + c) = -1.0;
+      extra.push_back(d);
+    }
+    for (int c = 6; c < 12; ++c) extra.push_back(unit_row(o + c));
+  }
+  const Eigen::MatrixXd J = Eigen::MatrixXd(sys.constraint_jacobian(eq.q));
+  Eigen::MatrixXd A(n, J.rows() + static_cast<Eigen::Index>(extra.size()));  // conditions as columns
+  A.leftCols(J.rows()) = J.transpose();
+  for (size_t k = 0; k < extra.size(); ++k) A.col(J.rows() + static_cast<Eigen::Index>(k)) = extra[k];
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
   const Eigen::MatrixXd Q = qr.householderQ();
-  const Eigen::MatrixXd N = S * Q.rightCols(PhiT.rows() - qr.rank());
-  const Eigen::MatrixXd R = N.transpose() * Kp * N;
+  const Eigen::MatrixXd range = Q.leftCols(qr.rank()), N = Q.rightCols(n - qr.rank());
+  const Eigen::MatrixXd R = N.transpose() * Kp * N;  // its skew norm is basis-invariant (N orthonormal)
   PressureSymmetry out;
   out.skew = (R - R.transpose()).norm() / R.norm();
   std::mt19937 gen(7);
   std::normal_distribution<double> g;
   const Eigen::VectorXd load = sys.pressure_load(eq.q, P);
+  const double V = std::abs(sys.enclosed_volume(eq.q)), eps = std::numeric_limits<double>::epsilon();
   for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd z(N.cols());
-    for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = g(gen);
-    const Eigen::VectorXd t = N * z;
-    const double h = 1e-4 / t.cwiseAbs().maxCoeff();
-    const double dV = (sys.enclosed_volume(eq.q + h * t) - sys.enclosed_volume(eq.q - h * t)) / (2 * h);
-    out.work = std::max(out.work, std::abs(load.dot(t) - P * dV) / std::abs(load.dot(t)));
+    Eigen::VectorXd w(n);
+    for (Eigen::Index i = 0; i < n; ++i) w(i) = g(gen);
+    const Eigen::VectorXd t = w - range * (range.transpose() * w);  // projected onto the null space
+    const double h = 1e-4 / t.cwiseAbs().maxCoeff();                  // 0.1 mm at the largest entry
+    auto central = [&](double step) {
+      return (sys.enclosed_volume(eq.q + step * t) - sys.enclosed_volume(eq.q - step * t)) / (2 * step);
+    };
+    const double d_h = central(h), d_h2 = central(h / 2), d_r = (4 * d_h2 - d_h) / 3;
+    const double qt = std::abs(load.dot(t));
+    out.mismatch = std::max(out.mismatch, std::abs(load.dot(t) - P * d_r) / qt);
+    out.fd_bound = std::max(out.fd_bound, P * (std::abs(d_r - d_h2) + 3 * 64 * eps * V / h) / qt);
   }
-  std::printf("[pressure stiffness] caps %d, end-ring gradients %s: |skew|/|K| %.3e, |Q.t - P dV.t| rel %.3e\n",
-              caps ? 1 : 0, keep_ring_gradients_fixed ? "fixed" : "free ", out.skew, out.work);
+  std::printf("[pressure stiffness] caps %d, rings %s, %s, %s: |skew|/|K| %.3e, |Q.t - P dV.t| rel %.3e (fd bound %.1e)\n",
+              caps ? 1 : 0, rigid_ring ? "rigid " : "pinned", name_of(held), at_reference ? "at q_ref" : "at q_eq ",
+              out.skew, out.mismatch, out.fd_bound);
   return out;
 }
 
-// What holds: on the tangent directions that keep the end-ring gradients fixed, Q·t = P dV(t) to
-// the finite-difference error (caps on), and not at all without caps; and the caps reduce the skew
-// part of NᵀK_pN by an order of magnitude. The exact symmetry does NOT hold even on that subspace
-// (‖skew‖/‖K‖ ≈ 1.9e-4): a fixed r_y does not keep the edge on a cap that turns with a free tip
-// body, so the identity Q·t = P dV(t) holds at the point but not in a neighbourhood, which the
-// symmetry argument needs. The statement is kept as the DISABLED test below.
+// Pinned rings (the seed's model). In the reference state the cubic edges between the end-ring
+// nodes lie in the cap planes and bound exactly the cap areas (mesh::end_ring_area integrates the
+// edge curve), so with the caps on and the ring gradients and the tip attitude held, the surface
+// stays closed along t and Q·t = P dV(t) within the finite-difference error (measured 2e-10 against
+// a bound of 3e-7); without the caps the missing cap work leaves O(1) on the same tangents. At the
+// inflated equilibrium the pinned rings' gradients have tilted out of the cap planes: the surface
+// leaks at the rings even before t moves it (measured 3e-5 on the held tangents, printed only),
+// and with free ring gradients the leak is percent-sized. The caps still reduce the skew part of
+// NᵀK_pN on the whole null space by an order of magnitude (2.4e-4 vs 2.5e-3, a property of the
+// matrices, not of a sampled tangent).
 TEST(SpinTube, ClosedVolumePressureLoadIsTheVolumeGradientWhereTheSurfaceIsClosed) {
-  const PressureSymmetry closed = pressure_symmetry(true, true);
-  EXPECT_LT(closed.work, 1e-5);
-  const PressureSymmetry open = pressure_symmetry(false, true);
-  EXPECT_GT(open.work, 1e-2);
-  const PressureSymmetry full_closed = pressure_symmetry(true, false), full_open = pressure_symmetry(false, false);
+  const PressureSymmetry closed = pressure_symmetry(true, Held::RingGradientsAndTipAttitude, false, true);
+  EXPECT_LE(closed.mismatch, closed.fd_bound);
+  pressure_symmetry(true, Held::RingGradientsAndTipAttitude);  // at the equilibrium: printed only
+  EXPECT_LT(closed.skew, 1e-8);  // round-off scale: the pressure is conservative on this subspace
+  const PressureSymmetry open = pressure_symmetry(false, Held::RingGradientsAndTipAttitude, false, true);
+  EXPECT_GT(open.mismatch, 1e3 * open.fd_bound);
+  const PressureSymmetry full_closed = pressure_symmetry(true, Held::Nothing);
+  const PressureSymmetry full_open = pressure_symmetry(false, Held::Nothing);
+  EXPECT_GT(full_closed.mismatch, 1e3 * full_closed.fd_bound);
   EXPECT_LT(full_closed.skew, 0.2 * full_open.skew);
 }
 
-// The statement on the whole constraint null space. With pinned rings (the seed's model,
-// DESIGN §5) it does not hold: the end-ring gradients are free, Q·t ≠ P dV(t) (≈ 5 % on random
-// tangents) and ‖skew‖/‖K_p‖ ≈ 2.4e-4 at 2 kPa. With `tube.ends.ring: rigid` the ring tangents
-// turn with the bodies, the end rings keep their shape, wall and caps enclose the gas exactly,
-// and the pressure is conservative: Q = P ∇V and NᵀK_pN symmetric on the whole null space.
+// The statement on the whole constraint null space. With pinned rings (the seed's model,
+// docs/theory/model_facts.md §3) it does not hold (above). With `tube.ends.ring: rigid` the ring
+// tangents turn with the bodies, the end rings keep their shape, wall and caps enclose the gas
+// exactly, and the pressure is conservative: Q = P ∇V and NᵀK_pN symmetric on the whole null space.
 TEST(SpinTube, ClosedVolumePressureStiffnessIsSymmetricWithRigidEndRings) {
-  const PressureSymmetry full = pressure_symmetry(true, false, true);
+  const PressureSymmetry full = pressure_symmetry(true, Held::Nothing, true);
   EXPECT_LT(full.skew, 1e-8);
-  EXPECT_LT(full.work, 1e-6);
-  const PressureSymmetry pinned = pressure_symmetry(true, false, false);
+  EXPECT_LE(full.mismatch, full.fd_bound);
+  const PressureSymmetry pinned = pressure_symmetry(true, Held::Nothing, false);
   EXPECT_GT(pinned.skew, 1e-5);  // the leak the rigid rings remove
 }
 
