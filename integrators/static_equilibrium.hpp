@@ -1,6 +1,6 @@
-// Relative equilibrium in the frame spinning about Z at Ω, inflated to P (seed Eq. 26, THEORY §3.2):
+// Relative equilibrium in the frame spinning about Z at Ω, inflated to P (seed Eq. 26, docs/theory/rotating_frame_and_linearization.md §2):
 //   R(q, λ) = F(q) − Q(q; P) − Ω² Pc q + Φ_qᵀ λ = 0,   Φ(q) = 0,
-// solved by Newton on the scaled KKT system (THEORY §3.4)
+// solved by Newton on the scaled KKT system (docs/theory/rotating_frame_and_linearization.md §4.2)
 //   [K_T  sΦ_qᵀ; sΦ_q  0] [Δq; Δλ̂] = −[R; sΦ],   λ = s λ̂,   K_T = F_q − Q_q − Ω² Pc + Σ λ_k ∇²Φ_k,
 // with continuation along the straight path in (Ω², P) from a start state (the reference, or a
 // converged neighbour: warm start) to the target, with adaptive steps. KLU factors the KKT matrix;

@@ -8,7 +8,7 @@
 # Run:   spinflate run scenarios/coupled_tube.yaml
 # Plot:  /usr/bin/python3 tools/plot_modes.py coupled_tube.h5 -o coupled_tube_modes.png
 #
-# SI units (m, kg, s, Pa; rad). Facts the seed leaves out (DESIGN.md §5): wall 1.0 mm; satellites
+# SI units (m, kg, s, Pa; rad). Facts the seed leaves out (docs/theory/model_facts.md §1–3): wall 1.0 mm; satellites
 # are uniform solids of the stated shapes and masses; the tube root sits at the centre of a side
 # face of the prism (apothem 0.35·√3/2 = 0.303109 m from the spin axis), the tip at the centre of
 # a cube face (cube centre 0.2 m beyond); every node of each end ring is pinned to the body.

@@ -10,13 +10,13 @@
 # Finer: spinflate run scenarios/free_tube.yaml --set tube.mesh.circumferential=16
 #
 # Units are SI throughout (m, kg, s, Pa); angles in rad. The wall thickness is not given in the
-# seed; 1.0 mm puts the ovalization mode near the seed's 19 Hz (DESIGN.md §5).
+# seed; 1.0 mm puts the ovalization mode near the seed's 19 Hz (docs/theory/model_facts.md §1).
 scenario: free_tube
 description: "Free-free tube, seed Tables 1-2: L = 3 m, R = 0.05 m, E = 0.2 GPa, 60x6 reduced ANCF shells"
 tube:
   length: 3.0            # m
   radius: 0.05           # m, mid-surface
-  thickness: 1.0e-3      # m (DESIGN.md §5)
+  thickness: 1.0e-3      # m (docs/theory/model_facts.md §1)
   origin: [0.0, 0.0, 0.0]
   axis: [1.0, 0.0, 0.0]
   material:

@@ -5,7 +5,7 @@
 # Run:   spinflate run scenarios/inflation.yaml
 # Plot:  /usr/bin/python3 tools/plot_transient.py inflation.h5
 #
-# SI units (m, kg, s, Pa; rad, rad/s). Structure as in spin_sweep.yaml (DESIGN.md §5 facts).
+# SI units (m, kg, s, Pa; rad, rad/s). Structure as in spin_sweep.yaml (docs/theory/model_facts.md §1–3).
 scenario: inflation
 description: "Inflation ramp 0 -> 2000 Pa over 20 s, then 10 s at rest; IDAS index 2"
 bodies:

@@ -8,7 +8,7 @@
 # Run:   spinflate run scenarios/overpressure.yaml        (a few minutes on 2 cores)
 # Plot:  /usr/bin/python3 tools/plot_transient.py overpressure.h5 --snapshots 0 120 240
 #
-# SI units (m, kg, s, Pa; rad, rad/s). Structure as in spinup.yaml (DESIGN.md §5 facts).
+# SI units (m, kg, s, Pa; rad, rad/s). Structure as in spinup.yaml (docs/theory/model_facts.md §1–3).
 scenario: overpressure
 description: "Seed Fig. 11, dynamically: spinning at 0.5 rad/s, pressure ramped 2000 -> 2.5e5 Pa"
 bodies:

@@ -2,7 +2,7 @@
 # at 0.5 rad/s about Z, inflated from 0 to 2.5e5 Pa; frequencies in the frame that spins with it.
 #
 # The seed's claims (Fig. 11): the in-plane bending and torsion-breathing modes switch at 1.95e5 Pa;
-# the 1st out-of-plane bending frequency reaches zero at 2.2e5 Pa. DESIGN.md §5: the correct
+# the 1st out-of-plane bending frequency reaches zero at 2.2e5 Pa. docs/theory/model_facts.md §4: the correct
 # linearization (the default) finds no critical pressure up to 2.5e5 Pa; the seed's Eq. 28 as written
 # (no constraint-Hessian term) reproduces the zero near 2.2e5 Pa:
 #

@@ -3,7 +3,7 @@
 #
 # The seed's claims (Fig. 7): 1st in-plane and 1st out-of-plane bending switch near 3 rad/s;
 # out-of-plane bending and torsion-breathing meet near 6.9 rad/s; the 1st in-plane bending
-# frequency rises, then falls to zero at 20.2 rad/s. DESIGN.md §5: with the correct linearization
+# frequency rises, then falls to zero at 20.2 rad/s. docs/theory/model_facts.md §4: with the correct linearization
 # (the default) no frequency reaches zero up to 25 rad/s; `linearization: seed` (Eq. 28 as written,
 # no constraint-Hessian term) is one --set away:
 #
@@ -13,7 +13,7 @@
 # Plot:  /usr/bin/python3 tools/plot_campbell.py spin_sweep.h5 --seed-claims --compare spin_sweep_seed.h5
 #        /usr/bin/python3 tools/plot_campbell.py spin_sweep.h5 --shapes-at 10
 #
-# SI units (m, kg, s, Pa; rad, rad/s). Facts the seed leaves out (DESIGN.md §5): wall 1.0 mm;
+# SI units (m, kg, s, Pa; rad, rad/s). Facts the seed leaves out (docs/theory/model_facts.md §1–3): wall 1.0 mm;
 # satellite inertias are the §3.1 values (not uniform solids); the main satellite turns freely
 # about Z on a revolute joint (a driven hub: `support: {type: fixed}`, fixed in the spinning frame);
 # every node of each end ring is pinned to the body; the pressure also acts on the body faces

@@ -7,7 +7,7 @@
 # Run:   spinflate run scenarios/spinup.yaml          (about 3 min on 2 cores; --resume after a kill)
 # Plot:  /usr/bin/python3 tools/plot_transient.py spinup.h5 --snapshots 100 200 300
 #
-# SI units (m, kg, s, Pa; N; rad, rad/s). Structure as in spin_sweep.yaml (DESIGN.md §5 facts). The
+# SI units (m, kg, s, Pa; N; rad, rad/s). Structure as in spin_sweep.yaml (docs/theory/model_facts.md §1–3). The
 # seed does not give its thrust; 2 N at the sub-satellite (3.5 m from the axis, about 79 kg·m² about
 # Z) gives about 0.09 rad/s² at first, less as the tube stretches: 25 rad/s after about 340 s.
 scenario: spinup

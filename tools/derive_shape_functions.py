@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Expands the 12 shape functions of the reduced ANCF shell (THEORY.md §1.2) into monomials
+"""Expands the 12 shape functions of the reduced ANCF shell (docs/theory/shell_element.md §12.1) into monomials
 xi^p eta^q and prints the C++ coefficient table used by core/shell/shape_functions.hpp.
 
 Run: python3 tools/derive_shape_functions.py  (needs sympy)
@@ -8,7 +8,7 @@ Each S_k = f_k * sum_c coef * xi^p * eta^q, with f_k = 1, a or b (slopes carry p
 import sympy as sp
 
 xi, eta = sp.symbols("xi eta")
-# (function, factor) with factor 0: 1, 1: a, 2: b   — THEORY.md §1.2, nodes (0,0),(1,0),(1,1),(0,1)
+# (function, factor) with factor 0: 1, 1: a, 2: b   — docs/theory/shell_element.md §12.1, nodes (0,0),(1,0),(1,1),(0,1)
 S = [
     (-(xi - 1) * (eta - 1) * (2 * eta**2 - eta + 2 * xi**2 - xi - 1), 0),
     (-xi * (xi - 1) ** 2 * (eta - 1), 1),

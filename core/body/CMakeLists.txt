@@ -1,4 +1,4 @@
-# spinflate_body: rigid bodies in natural coordinates (THEORY §2) and satellite mass properties.
+# spinflate_body: rigid bodies in natural coordinates (docs/theory/ncf_bodies_and_constraints.md) and satellite mass properties.
 add_library(spinflate_body
   ncf_body.cpp
   rigid_shapes.cpp

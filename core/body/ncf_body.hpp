@@ -2,7 +2,7 @@
 //
 // Sources: seed Eqs. (12)–(16), after García de Jalón & Bayo, "Kinematic and Dynamic Simulation
 // of Multibody Systems" (1994), ch. 3, and García de Jalón, Multibody Syst. Dyn. 18:15–33 (2007);
-// the corrected formulation is THEORY.md §2 (equations (N1)–(N9) below are numbered here).
+// the corrected formulation is docs/theory/ncf_bodies_and_constraints.md (equations (N1)–(N9) below are numbered here).
 //
 // Layout: four 3-vectors in the order [r_i, r_j, u, v], so every 12×12 matrix that treats the
 // three Cartesian components alike is m̂ ⊗ I3 with a 4×4 scalar m̂ (as for the ANCF shell).
@@ -19,22 +19,22 @@
 // and its current position is
 //   r = r_i + c1 d + c2 u + c3 v = C(c) e,  C(c) = [(1−c1)I, c1 I, c2 I, c3 I]   (seed 13)  (N2)
 //
-// Mass matrix (constant), THEORY §2.2: M = M̂ ⊗ I3, M̂ = ∫ c̃ c̃ᵀ dm, c̃ = [1−c1, c1, c2, c3]ᵀ.
+// Mass matrix (constant), docs/theory/ncf_bodies_and_constraints.md §2.1: M = M̂ ⊗ I3, M̂ = ∫ c̃ c̃ᵀ dm, c̃ = [1−c1, c1, c2, c3]ᵀ.
 // With J̄ = ∫(p̄−r̄_i)(p̄−r̄_i)ᵀ dm, a = m X⁻¹(p̄_G − r̄_i), Z = X⁻¹ J̄ X⁻ᵀ:
 //   M̂ = [[m − 2a1 + Z11, a1 − Z11, a2 − Z12, a3 − Z13], [·, Z11, Z12, Z13], [·, ·, Z22, Z23],
 //        [·, ·, ·, Z33]]                                                                     (N3)
 // and, from the central inertia tensor I = ∫(|ρ|²𝟙 − ρρᵀ)dm (ρ = p̄ − p̄_G),
 //   J̄ = ½ tr(I) 𝟙 − I + m (p̄_G − r̄_i)(p̄_G − r̄_i)ᵀ.                                         (N4)
 // For r_i at the centroid and X = diag(L, 1, 1) this is the seed's Eq. (15) with the corrected
-// Eq. (16): J = ½[[−1,1,1],[1,−1,1],[1,1,−1]] [I_ξ, I_η, I_ζ]ᵀ (THEORY §0 item 6).
+// Eq. (16): J = ½[[−1,1,1],[1,−1,1],[1,1,−1]] [I_ξ, I_η, I_ζ]ᵀ (docs/theory/corrections_to_seed.md §2.6).
 //
-// Rigidity constraints (six, quadratic), THEORY §2.3, against the reference values so that
+// Rigidity constraints (six, quadratic), docs/theory/ncf_bodies_and_constraints.md §3, against the reference values so that
 // non-unit, non-orthogonal reference vectors are allowed:
 //   Φ = [d·d − d̄·d̄, u·u − ū·ū, v·v − v̄·v̄, d·u − d̄·ū, d·v − d̄·v̄, u·v − ū·v̄]           (N5)
 // Their Hessians are constant: Σ λ_k ∇²Φ_k = Ĥ(λ) ⊗ I3 with (order r_i, r_j, u, v)
 //   Ĥ = [[2λ1, −2λ1, −λ4, −λ5], [·, 2λ1, λ4, λ5], [·, ·, 2λ2, λ6], [·, ·, ·, 2λ3]].          (N6)
 //
-// Loads, THEORY §2.4. A force f at body point c: Q = C(c)ᵀ f.                                (N7)
+// Loads, docs/theory/ncf_bodies_and_constraints.md §5. A force f at body point c: Q = C(c)ᵀ f.                                (N7)
 // A torque τ (global components) is applied as forces on the basis vectors b1 = d, b2 = u,
 // b3 = v. With the dual basis b^k (b^k·b_l = δ_kl, i.e. the columns of B⁻ᵀ, B = [d, u, v]) every
 // rigid virtual rotation δb_k = δθ × b_k satisfies δθ = ½ Σ_k b^k × δb_k, hence

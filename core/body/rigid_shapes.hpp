@@ -1,4 +1,4 @@
-// Mass properties of the satellites (DESIGN.md §5): uniform solids of the stated shapes, or an
+// Mass properties of the satellites (docs/theory/model_facts.md §2): uniform solids of the stated shapes, or an
 // explicitly given inertia tensor (the seed's §3.1 values).
 //
 // Central inertia tensors in the body axes (uniform density, A = axes, I = A I_body Aᵀ):

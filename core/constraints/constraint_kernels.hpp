@@ -3,7 +3,7 @@
 // with fixed-size Eigen types and no allocation. Kernels know nothing of the global system;
 // ConstraintSet (constraint_set.hpp) stacks them and scatters into sparse matrices.
 //
-// Coordinates of an NCF body (THEORY §2.1): e = [r_i, r_j, u, v], 12 numbers from its offset;
+// Coordinates of an NCF body (docs/theory/ncf_bodies_and_constraints.md §1): e = [r_i, r_j, u, v], 12 numbers from its offset;
 // a body point with coefficients c sits at r = C(c) e, C = [(1−c1)I, c1 I, c2 I, c3 I] (seed Eq. 13).
 // Of the kernels here only the rigidity constraints are nonlinear (quadratic, constant Hessians);
 // the joints are linear in q, so their Hessians vanish.
@@ -33,7 +33,7 @@ struct AffineKernel {
   void hessian_weighted(const Eigen::Matrix<double, Eq, 1>&, Eigen::Matrix<double, Nx, Nx>& H) const { H.setZero(); }
 };
 
-/// A shell node's position joined to a body point ("pinned" tube end, DESIGN §5):
+/// A shell node's position joined to a body point ("pinned" tube end, docs/theory/ncf_bodies_and_constraints.md §4.2):
 /// Φ = r_node − C(c) e_body (3 equations; local x = [r_node (3), e_body (12)]).
 struct NodeToBody : AffineKernel<3, 15> {
   NodeToBody(int node_r_offset, int body_offset, const Eigen::Vector3d& c);
@@ -66,7 +66,7 @@ struct BodyRevolute : AffineKernel<5, 12> {
                const Eigen::Vector3d& c_axis, const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis);
 };
 
-/// The six rigidity conditions of an NCF body against its reference placement (THEORY §2.3,
+/// The six rigidity conditions of an NCF body against its reference placement (docs/theory/ncf_bodies_and_constraints.md §3,
 /// equations (N5)–(N6) of core/body/ncf_body.hpp, whose functions this kernel wraps).
 struct BodyRigidity {
   static constexpr int kEquations = 6;

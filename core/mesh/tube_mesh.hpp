@@ -1,4 +1,4 @@
-// Structured mesh of a closed circular cylinder in reduced ANCF shell elements (THEORY §1.6).
+// Structured mesh of a closed circular cylinder in reduced ANCF shell elements (docs/theory/shell_element.md §1, §12.6).
 //
 // Node (i, j), i = 0..axial along the axis, j = 0..circumferential−1 around, has index
 // i·circumferential + j; the seam is closed by sharing the j = 0 column (no duplicate nodes).
@@ -15,7 +15,7 @@
 
 namespace spinflate::mesh {
 
-/// How long the nodal circumferential gradient r_y is (THEORY §1.4). ArcLength: the unit tangent,
+/// How long the nodal circumferential gradient r_y is (docs/theory/shell_element.md §12.4). ArcLength: the unit tangent,
 /// so the reference metric is exact at the nodes; Tangent4: 4 tan(θ_e/4)/θ_e × the unit tangent,
 /// which makes the cubic edge hug the circle (radial error 3.1e-3 R → 2.4e-5 R at 6 around).
 enum class TangentScaling { ArcLength, Tangent4 };

@@ -1,8 +1,8 @@
-// Wrinkle / local-buckling stress criterion for the tube wall (THEORY.md §6, criterion 1, and the
-// paragraph "Important for the seed's parameters").
+// Wrinkle / local-buckling stress criterion for the tube wall (docs/theory/wrinkling_criteria.md §1.1, and
+// §2 there, "The seed's wall is a shell").
 //
 // Membrane stress. At a stiffness quadrature point the element's membrane strain is the
-// Green–Lagrange strain of THEORY §1.3 mapped to the local orthonormal frame (t1, t2) of the
+// Green–Lagrange strain of docs/theory/shell_element.md §2 mapped to the local orthonormal frame (t1, t2) of the
 // *reference* surface, ε = T E = [ε11, ε22, 2ε12] (shell_resultants().strain). The energy of
 // ancf_reduced_shell.hpp is St. Venant–Kirchhoff with the plane-stress matrix E^ε, so the
 // energy-conjugate membrane stress is the second Piola–Kirchhoff stress
@@ -16,7 +16,7 @@
 //
 // Local buckling stress of an axially compressed thin cylinder, classical value (Timoshenko & Gere,
 // "Theory of Elastic Stability", 2nd ed. 1961, ch. 11; NASA SP-8007 (1968), isotropic cylinders
-// in axial compression; THEORY §6):
+// in axial compression; docs/theory/wrinkling_criteria.md §2):
 //   σ_cl = E c / (R sqrt(3(1−ν²)))   (= 0.605 E c/R for ν = 0.3)                              (W3)
 //   σ_buckling = knockdown · σ_cl                                                             (W4)
 // knockdown = 1: the perfect shell. knockdown < 1: an imperfection knock-down; the NASA SP-8007

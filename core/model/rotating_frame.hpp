@@ -1,4 +1,4 @@
-// Constant matrices of the frame that spins about Z at Ω (seed Eqs. 19–25, THEORY §3.1).
+// Constant matrices of the frame that spins about Z at Ω (seed Eqs. 19–25, docs/theory/rotating_frame_and_linearization.md §1).
 //
 // With q = A q_r, A = I ⊗ A0(Ωt), and a mass matrix M = m̂ ⊗ I3 in 3-vector order (true for the
 // ANCF shell and for NCF bodies), AᵀMA = M and

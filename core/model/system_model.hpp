@@ -28,18 +28,18 @@ struct BodyModel {
 };
 
 /// The operating point of the spinning, inflated structure: the frame turns about Z at Ω and the
-/// tube is inflated to P (seed §3; THEORY §3.1–3.3).
+/// tube is inflated to P (seed §3; docs/theory/rotating_frame_and_linearization.md §1–3).
 struct LoadState {
   double spin = 0.0;      ///< Ω (rad/s)
   double pressure = 0.0;  ///< P (Pa), gauge pressure inside the tube
 };
 
-/// Which stiffness the linearization uses (DESIGN §5). Correct: K_T = F_q − Q_q − Ω²Pc + Σλ∇²Φ
-/// (THEORY §3.3). Seed: the seed's Eq. (28) as written, without the constraint-Hessian term.
+/// Which stiffness the linearization uses (docs/theory/model_facts.md §4.2). Correct: K_T = F_q − Q_q − Ω²Pc + Σλ∇²Φ
+/// (docs/theory/rotating_frame_and_linearization.md §3). Seed: the seed's Eq. (28) as written, without the constraint-Hessian term.
 enum class Linearization { Correct, Seed };
 
 /// A pressurized flat face of a body: the part of the face inside a tube end ring, which closes
-/// the gas volume (THEORY §2.4, §3.3).
+/// the gas volume (docs/theory/follower_pressure_and_caps.md §2–3).
 struct CapModel {
   std::string name;  ///< e.g. "tube.ends.root on hub"
   int body = 0;      ///< index into bodies()
@@ -69,7 +69,7 @@ class SystemModel {
   Eigen::VectorXd pressure_load(const Eigen::VectorXd& q, double pressure) const;
   /// Gas volume enclosed by the tube wall and the caps (m³; meaningful when both ends are capped).
   double enclosed_volume(const Eigen::VectorXd& q) const;
-  /// K_T = F_q − P Q̂_q (+ Σ λ_k ∇²Φ_k when constraint_hessian), THEORY §3.3; the centrifugal
+  /// K_T = F_q − P Q̂_q (+ Σ λ_k ∇²Φ_k when constraint_hessian), docs/theory/rotating_frame_and_linearization.md §3.1; the centrifugal
   /// −Ω²Pc is added by the caller (rotating_frame.hpp). `lambda` may be empty (all zero).
   SparseMatrix tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure = 0.0,
                                  bool constraint_hessian = true) const;

@@ -1,4 +1,4 @@
-// Writes analysis results into the HDF5 layout of DESIGN.md §4 (docs/output_format.md).
+// Writes analysis results into the HDF5 layout of docs/output_format.md.
 //
 // Files are written atomically: everything goes to "<path>.partial", which is closed and then
 // renamed to <path>. A failed run leaves no file that looks complete (the partial is removed).

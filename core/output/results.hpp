@@ -1,5 +1,5 @@
 // Plain result containers handed from the analyses to the writers (HDF5, XDMF).
-// SI units throughout; see DESIGN.md §4 for the file layout these map onto.
+// SI units throughout; see docs/output_format.md for the file layout these map onto.
 #pragma once
 
 #include <Eigen/Core>

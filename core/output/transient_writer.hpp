@@ -1,5 +1,5 @@
 // Transient (time-integration) results, written frame by frame while the integrator runs, into
-// the /transient group of DESIGN.md §4. Unlike the modal and sweep writers this file is NOT
+// the /transient group of docs/output_format.md. Unlike the modal and sweep writers this file is NOT
 // written atomically: it is the run's journal. It is created at the start with
 // /transient@status = "running", every `flush_every` frames it is flushed (H5Fflush), and
 // finish() sets the final status. A run that is killed leaves a readable file holding every

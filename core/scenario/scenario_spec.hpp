@@ -30,13 +30,13 @@ struct TubeMeshSpec {
 };
 
 /// What a tube end is joined to: a body name, or empty for a free end. A joined end has every
-/// node of its ring pinned (position only) to the body point it touches (DESIGN §5).
+/// node of its ring pinned (position only) to the body point it touches (docs/theory/model_facts.md §3).
 struct TubeEndsSpec {
   std::string root;  ///< body at the ring of the tube origin
   std::string tip;   ///< body at the ring at origin + length·axis
-  /// pinned: ring node positions only (DESIGN §5, the seed's model); rigid: also each ring node's
+  /// pinned: ring node positions only (docs/theory/model_facts.md §3, the seed's model); rigid: also each ring node's
   /// circumferential gradient r_y turns with the body, so the end ring keeps its shape and the
-  /// wall and the caps close the gas volume exactly (conservative pressure, THEORY §3.3).
+  /// wall and the caps close the gas volume exactly (conservative pressure, docs/theory/follower_pressure_and_caps.md §3).
   enum class Ring { Pinned, Rigid };
   Ring ring = Ring::Pinned;
 };
@@ -52,7 +52,7 @@ struct TubeSpec {
   TubeMeshSpec mesh;
   TubeEndsSpec ends;
   /// Inflation pressure also acts on the end bodies' faces inside the end rings (the caps that
-  /// close the gas volume, THEORY §3.3). Only ends joined to a body have a cap. false: wall only
+  /// close the gas volume, docs/theory/follower_pressure_and_caps.md §2). Only ends joined to a body have a cap. false: wall only
   /// (an open tube: the wall pressure then compresses the tube like a follower end load).
   bool caps = true;
 };
@@ -65,7 +65,7 @@ struct SupportSpec {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< revolute: a point on the axis (m)
 };
 
-/// A rigid satellite, modelled in natural coordinates (THEORY §2).
+/// A rigid satellite, modelled in natural coordinates (docs/theory/ncf_bodies_and_constraints.md).
 struct BodySpec {
   std::string name;
   enum class Shape { HexagonalPrism, Box };
@@ -86,7 +86,7 @@ struct ElementSpec {
   int quadrature = 3;  ///< Gauss points per direction, in [3, 8] (2 is rank-deficient: hourglass modes)
 };
 
-/// Stiffness of the linearization (DESIGN §5): correct = K_T with Σλ∇²Φ (THEORY §3.3); seed =
+/// Stiffness of the linearization (docs/theory/model_facts.md §4.2): correct = K_T with Σλ∇²Φ (docs/theory/rotating_frame_and_linearization.md §3); seed =
 /// the seed's Eq. (28) as written, without the constraint-Hessian term (to compare with its figures).
 enum class LinearizationSpec { Correct, Seed };
 
@@ -97,7 +97,7 @@ struct ModalAnalysisSpec {
   enum class Solver { Krylov, Dense, NullSpace };
   int modes = 10;                 ///< number of elastic modes wanted, >= 1
   /// Spin Ω (rad/s) of the frame turning about Z: the modes are those of the relative
-  /// equilibrium at Ω, with gyroscopic and centrifugal terms (THEORY §3). 0: no spin.
+  /// equilibrium at Ω, with gyroscopic and centrifugal terms (docs/theory/rotating_frame_and_linearization.md). 0: no spin.
   double spin = 0.0;
   /// Inflation pressure P (Pa, gauge): follower load on the tube wall and the caps.
   double pressure = 0.0;
@@ -162,7 +162,7 @@ struct ThrusterSpec {
   ProfileSpec force;                                      ///< N
 };
 
-/// `type: transient` — the nonlinear DAE integrated with IDAS + KLU (THEORY §4).
+/// `type: transient` — the nonlinear DAE integrated with IDAS + KLU (docs/theory/dae_formulations.md).
 struct TransientAnalysisSpec {
   double duration = 0.0;          ///< s, > 0
   double output_interval = 0.0;   ///< s, > 0

@@ -54,7 +54,7 @@ ShellElementReference make_shell_reference(const ElementVector& e0, double a, do
                                     std::to_string(gp.xi) + ", " + std::to_string(gp.eta) + ")");
       }
       const Eigen::Vector3d nhat = n / dA;
-      // Local orthonormal frame and the Jacobian J = [t1 t2]ᵀ[R_ξ R_η] (THEORY §1.4).
+      // Local orthonormal frame and the Jacobian J = [t1 t2]ᵀ[R_ξ R_η] (docs/theory/shell_element.md §5).
       const Eigen::Vector3d t1 = r_xi.normalized();
       const Eigen::Vector3d t2 = nhat.cross(t1);
       Eigen::Matrix2d J;

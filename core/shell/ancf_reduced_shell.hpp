@@ -2,7 +2,7 @@
 //
 // Sources: seed §1.2, Eqs. (1)–(11), after Liu, Tian & Hu, Nonlinear Dyn. 70:1903–1918 (2012)
 // (seed ref. [15]) and Dmitrochenko & Pogorelov, Multibody Syst. Dyn. 10:17–43 (2003) (ref. [29]);
-// the corrected formulation is THEORY.md §1, the derivation of force and tangent is in
+// the corrections to the seed are docs/theory/corrections_to_seed.md §2.1–2.4, the derivation of force and tangent is in
 // docs/theory/shell_element.md (equations (S1)–(S14) cited below).
 //
 // Node order and layout: see shape_functions.hpp. e = [e_1; e_2; e_3; e_4], e_k = [r_k; r_k,x; r_k,y].
@@ -12,7 +12,7 @@
 //   bending   K = [r_ξξ·n̂ − R_ξξ·N̂, r_ηη·n̂ − R_ηη·N̂, 2(r_ξη·n̂ − R_ξη·N̂)]          (S2)
 // with the *unit* normal n̂ = r_ξ×r_η/‖r_ξ×r_η‖ (the seed's Eq. 7 omits the normalization) and
 // both mapped to a local orthonormal frame of the reference surface by the 3×3 matrix T of
-// THEORY §1.4, computed at every quadrature point (the seed's constant "4H" is its special
+// docs/theory/shell_element.md §5, computed at every quadrature point (the seed's constant "4H" is its special
 // case for a flat rectangle on [−1, 1]²). Strains are measured against the element's own
 // interpolated reference R = S e0, so the reference is exactly strain-free.
 //
@@ -59,7 +59,7 @@ Eigen::Matrix3d plane_stress_matrix(const ShellMaterial& m);
 /// Everything a quadrature point needs that depends only on the reference configuration.
 struct ShellGaussPoint {
   ShapeSet s;                ///< shape functions and derivatives at (ξ_g, η_g)
-  Eigen::Matrix3d T;         ///< covariant → local orthonormal Voigt map (THEORY §1.4)
+  Eigen::Matrix3d T;         ///< covariant → local orthonormal Voigt map (docs/theory/shell_element.md §5)
   Eigen::Matrix3d Cm;        ///< c TᵀE^εT w dA: U_m = ½ EᵀCm E                    (S4)
   Eigen::Matrix3d Cb;        ///< (c³/12) TᵀE^εT w dA: U_b = ½ KᵀCb K              (S4)
   Eigen::Vector3d metric0;   ///< [R_ξ·R_ξ, R_η·R_η, R_ξ·R_η]

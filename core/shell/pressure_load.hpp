@@ -1,4 +1,4 @@
-// Follower pressure on the reduced ANCF shell and on a flat rigid end cap (THEORY.md §3.3, §2.4).
+// Follower pressure on the reduced ANCF shell and on a flat rigid end cap (docs/theory/follower_pressure_and_caps.md).
 //
 // Shell element (seed Eq. 18, corrected). With N = r_ξ × r_η (unnormalized: ‖N‖ dξdη is the
 // current area element) and r = Σ_j S_j e_j (e as twelve 3-vectors, shape_functions.hpp):
@@ -17,7 +17,7 @@
 // Polynomial degrees per direction: r ≤ 3, N ≤ 5, S·N ≤ 8, r·N ≤ 8, S S_η r_ξ ≤ 8. A rule with
 // n ≥ 5 points per direction is therefore exact for (P1)–(P4); kDefaultPressureQuadrature = 5.
 //
-// Rigid end cap (an NCF body face, THEORY §2.4): a flat face of area A_c, centroid c̄ and
+// Rigid end cap (an NCF body face, docs/theory/follower_pressure_and_caps.md §2): a flat face of area A_c, centroid c̄ and
 // reference outward unit normal n̄. With d = r_j − r_i and the body frame X = [d̄, ū, v̄],
 // n̄ = α1 d̄ + α2 ū + α3 v̄ (α = X⁻¹ n̄), and the current normal is the same combination
 //   n(e) = α1 d + α2 u + α3 v = G e,  G = [−α1 I, α1 I, α2 I, α3 I]  (3×12, constant)          (P5)

@@ -1,4 +1,4 @@
-// Shape functions of the 4-node reduced ANCF shell (THEORY.md §1.2, seed Eq. 1, ref. [29]).
+// Shape functions of the 4-node reduced ANCF shell (docs/theory/shell_element.md §12.1, seed Eq. 1, ref. [29]).
 //
 //   η
 //   1  4 ─────── 3        node k carries e_k = [r_k, r_k,x, r_k,y] (9 numbers)

@@ -1,5 +1,5 @@
 # spinflate_dae: DAE time integration with SUNDIALS IDAS and the KLU sparse direct solver
-# (THEORY §4): the DaeSystem interface, IdaIntegrator and the Jacobian check.
+# (docs/theory/dae_formulations.md): the DaeSystem interface, IdaIntegrator and the Jacobian check.
 add_library(spinflate_dae ida_integrator.cpp)
 target_include_directories(spinflate_dae PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spinflate_dae

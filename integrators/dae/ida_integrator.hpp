@@ -1,19 +1,19 @@
 // Time integration of a DAE F(t, y, y') = 0 with SUNDIALS IDAS (variable-order, variable-step BDF)
-// and the sparse direct solver KLU (THEORY §4). The physics talks to the integrator through one
+// and the sparse direct solver KLU (docs/theory/dae_formulations.md). The physics talks to the integrator through one
 // interface, DaeSystem: the residual, a fixed CSC Jacobian pattern and the Newton matrix
-// J = ∂F/∂y + cj ∂F/∂y' (IDA's α = cj; THEORY §4.4: with SUNMATRIX_SPARSE the Jacobian must be
+// J = ∂F/∂y + cj ∂F/∂y' (IDA's α = cj; docs/theory/dae_formulations.md §4: with SUNMATRIX_SPARSE the Jacobian must be
 // supplied, IDAS computes no difference quotients). The integrator never computes initial
-// conditions: y0, y'0 must be consistent (THEORY §4.3; IDACalcIC is never called, which is what
-// makes it legitimate to mark index-2 variables algebraic, §4.1).
+// conditions: y0, y'0 must be consistent (docs/theory/dae_formulations.md §3; IDACalcIC is never called, which is what
+// makes it legitimate to mark index-2 variables algebraic, §1.2).
 //
-// Multibody formulations (THEORY §4.1, §4.2), y = [q; v; λ] or [q; v; λ; μ]; what the pendulum
+// Multibody formulations (docs/theory/dae_formulations.md §1, §2), y = [q; v; λ] or [q; v; λ; μ]; what the pendulum
 // tests (tests/dae/test_ida_integrator.cpp) showed:
 //  - stabilized index 2 (GGL): differential_mask 1 for q, v and 0 for λ, μ; suppress_algebraic =
 //    true; atol in physical units for every component. Period error 9e-7 (θ0 = 0.01) and 5e-7
 //    (θ0 = 2) at rtol 1e-8, energy drift ≤ 3e-6 m g L, |Φ|, |Φ_q v| at the tolerance level.
 //  - index 3: mask 1 for q, v and 0 for λ; suppress_algebraic = true takes λ out of the error
-//    test. v is an index-2 variable and must be kept out of it too: give v a loose atol (THEORY
-//    §4.1; 1e3 × its scale works; an atol at the tolerance level ends in IDA_CONV_FAIL with h →
+//    test. v is an index-2 variable and must be kept out of it too: give v a loose atol (docs/theory/dae_formulations.md
+//    §1.2; 1e3 × its scale works; an atol at the tolerance level ends in IDA_CONV_FAIL with h →
 //    1e-13 within a period). Marking v algebraic (mask 0) gives the same results, and is
 //    legitimate here since IDACalcIC is never called. Costs: v and hence the energy are not error
 //    controlled (energy drift ~2e5 rtol), Φ_q v drifts (~1e4 rtol), and twice the steps of GGL
@@ -26,7 +26,7 @@
 //    the accelerations are large and the atol on v tight; at such h the noise above makes Newton
 //    fail at t0 (IDA_CONV_FAIL, h → 1e-14). Pass initial_step (the tests use 1e-5 s for a 1.8 s
 //    pendulum).
-// Scaling of the constraint rows and multipliers (THEORY §3.4) is the DaeSystem's business.
+// Scaling of the constraint rows and multipliers (docs/theory/rotating_frame_and_linearization.md §4.2) is the DaeSystem's business.
 //
 // Not thread-safe: one IdaIntegrator per thread; it holds its own SUNContext, no global state.
 #pragma once
@@ -114,7 +114,7 @@ struct IdaStep {
 
 class IdaIntegrator {
  public:
-  /// y0, yp0 must be consistent (F(t0, y0, yp0) ≈ 0); the caller computes them (THEORY §4.3).
+  /// y0, yp0 must be consistent (F(t0, y0, yp0) ≈ 0); the caller computes them (docs/theory/dae_formulations.md §3).
   /// Throws std::invalid_argument for sizes or options out of range, std::runtime_error (naming
   /// the SUNDIALS function and its return code) if SUNDIALS cannot be set up. `system` must
   /// outlive the integrator.

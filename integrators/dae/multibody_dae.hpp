@@ -1,4 +1,4 @@
-// The rigid–flexible structure as a DAE for IDAS (THEORY §4.1–4.2), in the inertial frame or in a
+// The rigid–flexible structure as a DAE for IDAS (docs/theory/dae_formulations.md §1–2), in the inertial frame or in a
 // frame spinning about Z at a rate Ω(t) (constant, prescribed, or re-based by the caller to follow
 // the hub: the co-rotating frame of run_transient):
 //
@@ -8,8 +8,8 @@
 //   index 2 (GGL), y = [q, v, λ̂, μ]: F1 = q̇ − v + Φ_qᵀ μ,  F2 as above,  F3 = s Φ_q v,  F4 = s Φ(q)
 //
 // λ = s λ̂ with s = mean|diag K| at the reference (the scaling of the statics and the eigensolver,
-// THEORY §3.4), which keeps the constraint rows and columns of the Newton matrix the size of the
-// stiffness ones. Ω̇Gq is the Euler term of a frame that accelerates (THEORY §3.1: AᵀMÄ =
+// docs/theory/rotating_frame_and_linearization.md §4.2), which keeps the constraint rows and columns of the Newton matrix the size of the
+// stiffness ones. Ω̇Gq is the Euler term of a frame that accelerates (docs/theory/rotating_frame_and_linearization.md §1.2: AᵀMÄ =
 // Ω̇ m̂⊗E − Ω² m̂⊗P). Q_p: follower pressure P(t) on the wall and caps; Q_t: thrusters, body-fixed
 // forces at body points; D = α_M M + β_K K_0 Rayleigh damping (K_0 the tangent at the reference).
 // All our constraints are affine or quadratic in q, so ∂(Φ_q v)/∂q = Φ_q(v) − Φ_q(0) exactly.
@@ -78,7 +78,7 @@ class MultibodyDae : public DaeSystem {
   const MultibodyDaeOptions& options() const { return opt_; }
   const model::SystemModel& system() const { return sys_; }
 
-  /// Consistent y0, ẏ0 from positions and velocities (THEORY §4.3): q projected onto Φ = 0, v
+  /// Consistent y0, ẏ0 from positions and velocities (docs/theory/dae_formulations.md §3): q projected onto Φ = 0, v
   /// M-orthogonally onto Φ_q v = 0, μ = 0, and [v̇; λ] from the KKT system with the acceleration
   /// constraint.
   ///
@@ -92,7 +92,7 @@ class MultibodyDae : public DaeSystem {
                           Eigen::VectorXd& yp0, double position_tolerance = 0.0) const;
 
   /// Per-component absolute tolerances with physical scales: `position` (m) on q, `position`/T
-  /// on v (index 3: ×1e3, THEORY §4.1: v out of the error test in effect), force scale on λ̂, μ.
+  /// on v (index 3: ×1e3, docs/theory/dae_formulations.md §1.2: v out of the error test in effect), force scale on λ̂, μ.
   Eigen::VectorXd absolute_tolerances(double position, double time_scale) const;
 
   double pressure_at(double t) const { return opt_.pressure ? opt_.pressure(t) : 0.0; }

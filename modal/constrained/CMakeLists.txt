@@ -1,5 +1,5 @@
 # spinflate_constrained_eigen: eigenvalues of the linearised constrained, gyroscopic system
-# (augmented Lagrange form with scaled multipliers; THEORY §3.4). Kept apart from spinflate_modal
+# (augmented Lagrange form with scaled multipliers; docs/theory/rotating_frame_and_linearization.md §4.2). Kept apart from spinflate_modal
 # so it depends on linear algebra only.
 add_library(spinflate_constrained_eigen
   constrained_eigen.cpp

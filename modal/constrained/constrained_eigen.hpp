@@ -1,5 +1,5 @@
 // Eigenvalues of a linearised constrained (index-3), possibly gyroscopic and non-symmetric system
-// (THEORY §3.3–§3.5, seed Eq. 27–34 with the corrections of THEORY §0 items 7, 9, 10):
+// (docs/theory/rotating_frame_and_linearization.md §3–5, seed Eq. 27–34 with the corrections of docs/theory/corrections_to_seed.md §2.7, §2.9, §2.10):
 //
 //   M δq̈ + C δq̇ + K δq + Φ_qᵀ δλ = 0,   Φ_q δq = 0,
 //
@@ -8,7 +8,7 @@
 //   (r² M̄ + r C̄ + K̄) V = 0,  M̄ = diag(M, 0), C̄ = diag(C, 0), K̄ = [[K, sΦ_qᵀ], [sΦ_q, 0]], V = [v; λ̂].
 //
 // s scales the constraint rows and the multipliers so that the KKT blocks have comparable size
-// (Yang et al. 2012; THEORY §3.4 item 1); eigenvalues do not depend on s.
+// (Yang et al. 2012; docs/theory/rotating_frame_and_linearization.md §4.2); eigenvalues do not depend on s.
 //
 // Solvers (all return the same thing; the dense ones are references for small models):
 //  * Krylov — the seed's frequency shift: shift-invert Arnoldi (Spectra GenEigsRealShiftSolver)

@@ -1,4 +1,4 @@
-// Detection and location of critical points between two points of a sweep line (THEORY §3.5).
+// Detection and location of critical points between two points of a sweep line (docs/theory/tracking_and_critical_points.md §5).
 //
 // Per tracked mode j and point p the driver records
 //   f_j(p)  frequency in Hz; a real root (Im r = 0) is stored as −|r|/2π (never as 0 Hz),

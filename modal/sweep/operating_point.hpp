@@ -1,5 +1,5 @@
 // One operating point of the spinning, inflated structure: relative equilibrium at (Ω, P), the
-// linearization about it and its eigenvalues (seed Eqs. 26–34; THEORY §3.2–3.5):
+// linearization about it and its eigenvalues (seed Eqs. 26–34; docs/theory/rotating_frame_and_linearization.md §2–5):
 //   M δq̈ + 2ΩG δq̇ + K δq + Φ_qᵀ δλ = 0,  Φ_q δq = 0,
 //   K = F_q − Q_q − Ω²Pc + Σλ∇²Φ  (Linearization::Correct)  or without Σλ∇²Φ (Linearization::Seed).
 #pragma once

@@ -1,5 +1,5 @@
 // Parameter sweeps of the spinning, inflated structure: Campbell diagrams over Ω or P, mode
-// tracking, crossing / veering / switch events and critical points (THEORY §3.5, §5).
+// tracking, crossing / veering / switch events and critical points (docs/theory/tracking_and_critical_points.md).
 //
 // Each line of a sweep varies one parameter (Ω or P) with the other fixed; several lines (a grid)
 // run in parallel threads, each line continuing its equilibrium from point to point (warm start).

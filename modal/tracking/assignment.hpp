@@ -2,7 +2,7 @@
 // assignment problem), by the Hungarian method of Kuhn (1955) and Munkres (1957) in its
 // shortest-augmenting-path form with dual potentials, O(rows² · cols) for rows ≤ cols.
 //
-// Used to match tracked modes (rows) to the current roots (columns) by MAC (THEORY §5). A greedy
+// Used to match tracked modes (rows) to the current roots (columns) by MAC (docs/theory/tracking_and_critical_points.md §2). A greedy
 // match (take the largest entry, strike its row and column, repeat) is not optimal: for
 // w = [[0.9, 0.8], [0.8, 0.1]] it picks 0.9 + 0.1 = 1.0, the optimum is 0.8 + 0.8 = 1.6.
 #pragma once

@@ -1,4 +1,4 @@
-// Events between two tracked frequency curves of a sweep (THEORY §5): crossing, veering, switch.
+// Events between two tracked frequency curves of a sweep (docs/theory/tracking_and_critical_points.md §3): crossing, veering, switch.
 #pragma once
 
 #include <Eigen/Core>

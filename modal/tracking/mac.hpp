@@ -1,4 +1,4 @@
-// Modal Assurance Criterion between two sets of (complex) mode shapes (THEORY §5; Allemang &
+// Modal Assurance Criterion between two sets of (complex) mode shapes (docs/theory/tracking_and_critical_points.md §1; Allemang &
 // Brown, 1st IMAC, 1982):
 //
 //   MAC(i, j) = |a_iᴴ M b_j|² / ((a_iᴴ M a_i)(b_jᴴ M b_j)),

@@ -1,4 +1,4 @@
-// One step of mode tracking along a sweep (THEORY §5): match the tracked modes of the previous
+// One step of mode tracking along a sweep (docs/theory/tracking_and_critical_points.md §2): match the tracked modes of the previous
 // point to the roots computed at the current point.
 //
 // The score of track i and candidate j is

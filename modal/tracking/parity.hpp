@@ -1,4 +1,4 @@
-// Symmetry of a mode shape under the reflection z → −z about the spin plane (THEORY §5).
+// Symmetry of a mode shape under the reflection z → −z about the spin plane (docs/theory/tracking_and_critical_points.md §3.4).
 //
 // Every coordinate of the model is a 3-vector (ANCF r, r_x, r_y per node; NCF r_i, r_j, u, v per
 // body), so the reflection P flips the sign of every third entry. When the structure is

@@ -2,7 +2,7 @@
 // Invariants first (rigid kinetic energy, rigidity of rigid placements, body-point map, virtual
 // work of loads), then derivatives against central differences, then golden numbers with their
 // sources: quadrature over the solids (independent of Eqs. N3–N4 and R1–R2), the seed's
-// sub-satellite J of THEORY §2.2, and the constraint-Hessian spectrum of THEORY §3.3.
+// sub-satellite J of docs/theory/ncf_bodies_and_constraints.md §2.4, and the constraint-Hessian spectrum of docs/theory/rotating_frame_and_linearization.md §3.3.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -198,7 +198,7 @@ TEST(NcfBody, BoxInertiaMatchesQuadrature) {
 }
 
 TEST(NcfBody, HexagonalPrismInertiaMatchesQuadrature) {
-  // DESIGN §5: the main satellite is a 20 kg prism of side 0.35 m; the height is a test value.
+  // docs/theory/model_facts.md §2: the main satellite is a 20 kg prism of side 0.35 m; the height is a test value.
   const double m = 20.0, s = 0.35, h = 0.3;
   const Vector3d centroid(0.0, 0.0, 0.05);
   const bd::RigidInertia in = bd::hexagonal_prism_inertia(m, s, h, centroid, tilted_axes());
@@ -372,7 +372,7 @@ TEST(NcfBody, TorqueDoesTheWorkOfTheTorqueInRigidMotions) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// (e) Seed sub-satellite (THEORY §2.2): I = diag(6.9, 6.9, 11.8) kg·m², m = 5 kg, r_i at the
+// (e) Seed sub-satellite (docs/theory/ncf_bodies_and_constraints.md §2.4): I = diag(6.9, 6.9, 11.8) kg·m², m = 5 kg, r_i at the
 // centroid and X = diag(L, 1, 1) give J = (5.9, 5.9, 1.0) kg·m² (corrected seed Eq. 16), i.e.
 // M̂ = [[m + J1/L², −J1/L², 0, 0], [·, J1/L², 0, 0], [·, ·, J2, 0], [·, ·, ·, J3]] (seed Eq. 15).
 
@@ -399,7 +399,7 @@ TEST(NcfBody, SeedHubSecondMoments) {
   EXPECT_NEAR(mh(3, 3), 0.135, 1e-14);
 }
 
-// THEORY §3.3: the sub-satellite pinned at its centroid, spinning about its 3-axis at Ω = 2 rad/s,
+// docs/theory/rotating_frame_and_linearization.md §3.3: the sub-satellite pinned at its centroid, spinning about its 3-axis at Ω = 2 rad/s,
 // seen in the rotating frame (L = 0.2 m). The equilibrium multipliers are [295, 11.8, 0, …]; with
 // Σλ∇²Φ the spectrum is ±iΩ√((I3−I1)(I3−I2)/(I1I2)) = ±1.42029i (nutation), ±2i and 0, 0;
 // without it (seed Eq. 28 as written) a spurious real pair ±2 appears.

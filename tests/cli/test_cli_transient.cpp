@@ -260,8 +260,8 @@ TEST(CliTransient, KilledRunLeavesReadableJournal) {
 }
 
 // (d) A run the integrator cannot continue: exit 3, "stopped" on stderr, the frames before kept.
-// Trigger: a pressure step 0 → 2000 Pa at t = 0.01 s (the integrator is restarted there, THEORY
-// §4.3) with the work bounded by max_steps: the ringing after the step needs more steps per
+// Trigger: a pressure step 0 → 2000 Pa at t = 0.01 s (the integrator is restarted there, docs/theory/dae_formulations.md
+// §3) with the work bounded by max_steps: the ringing after the step needs more steps per
 // output than allowed, so IDAS stops with IDA_TOO_MUCH_WORK. (No physical instability was found
 // that stops the integrator quickly: the open cantilever at 9× its Beck flutter pressure and a
 // 0.2 mm wall at 1 MPa both go on with h ~ 1e-6 s for minutes.)

@@ -27,7 +27,7 @@ namespace st = spinflate::testing;
 
 namespace {
 
-constexpr double kE = 2.0e8, kNu = 0.3, kT = 1.0e-3, kR = 0.05;  // seed wall (THEORY §0 #12, §6)
+constexpr double kE = 2.0e8, kNu = 0.3, kT = 1.0e-3, kR = 0.05;  // seed wall (docs/theory/corrections_to_seed.md §2.12, docs/theory/wrinkling_criteria.md §2)
 constexpr double kPlane = kE / (1.0 - kNu * kNu);                  // E/(1−ν²)
 
 ms::TubeGeometry tube_geometry(ms::TangentScaling scaling = ms::TangentScaling::Tangent4) {
@@ -248,7 +248,7 @@ TEST(MembraneStress, RigidRotationLeavesTheStressUnchanged) {
   EXPECT_LT((y.position - (m.mesh().origin + Q * (p.position - m.mesh().origin) + shift)).norm(), 1e-12);
 }
 
-// THEORY §6: σ_cl ≈ 0.605 E t/R = 2.42 MPa for the seed's wall.
+// docs/theory/wrinkling_criteria.md §2: σ_cl ≈ 0.605 E t/R = 2.42 MPa for the seed's wall.
 TEST(LocalBucklingStress, SeedWall) {
   const double s = md::local_buckling_stress(kE, kNu, kT, kR, 2000.0, 1.0);
   EXPECT_NEAR(s, 2.42e6, 0.01 * 2.42e6);

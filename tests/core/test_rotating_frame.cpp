@@ -74,7 +74,7 @@ TEST(RotatingFrame, RejectsMassNotOfKroneckerForm) {
 }
 
 // Centrifugal and gyroscopic matrices against finite differences of the inertial equations
-// (THEORY §3.1). A smooth relative motion q_r(t) is carried into inertial space by q = A(θ) q_r,
+// (docs/theory/rotating_frame_and_linearization.md §1). A smooth relative motion q_r(t) is carried into inertial space by q = A(θ) q_r,
 // A = I ⊗ A0(θ) (every 3-vector — positions and both gradients — turned about Z). The inertial
 // inertia force M q̈ is differentiated numerically from q(t) alone (no rotating-frame algebra), and
 // pulled back with Aᵀ. Kinematics (θ̇ = Ω(t), θ̈ = Ω̇) give

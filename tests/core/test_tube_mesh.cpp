@@ -76,7 +76,7 @@ TEST(TubeMesh, PositionsContinuousAcrossEdgesAndSeam) {
 }
 
 // The element normal r_ξ × r_η points outward everywhere (the follower pressure relies on it),
-// and the cubic edge stays close to the circle (THEORY §1.4 table: 3.1e-3 R at 6 around for
+// and the cubic edge stays close to the circle (docs/theory/shell_element.md §12.4 table: 3.1e-3 R at 6 around for
 // arc-length tangents, 2.4e-5 R with the 4 tan(θ/4) scaling).
 TEST(TubeMesh, OutwardNormalAndArcError) {
   for (auto scaling : {ms::TangentScaling::ArcLength, ms::TangentScaling::Tangent4}) {

@@ -304,7 +304,7 @@ TEST(DaeExtremes, IndexThreeWithATinyForcedStepStillIntegrates) {
 namespace {
 
 // (c) A pressure step from rest, 0.. t_end, rtol 1e-5, atol_position 1e-7 m. `at_zero`: P = 2000 Pa
-// already at t = 0, so the consistent initial values (THEORY §4.3) carry the load; otherwise
+// already at t = 0, so the consistent initial values (docs/theory/dae_formulations.md §3) carry the load; otherwise
 // P(0) = 0 and P = 2000 Pa for t > 0: y'0 (v̇0 = 0) is not consistent with the residual the first
 // step sees, and a formulation whose v is in the error test (GGL) cannot take that step at any h
 // above the round-off floor. Each run reaches t_end or stops cleanly; where it reaches t_end, the

@@ -1,7 +1,7 @@
-// IdaIntegrator (IDAS + KLU, THEORY §4) on problems with closed-form answers:
+// IdaIntegrator (IDAS + KLU, docs/theory/dae_formulations.md) on problems with closed-form answers:
 //  - the linear oscillator x' = v, v' = −ω²x (exact: cos), for convergence in rtol;
-//  - the planar pendulum in Cartesian coordinates, index 3 (THEORY §4.1) and stabilized index 2
-//    (GGL, §4.2), against the exact period 4√(L/g) K(sin(θ0/2)) (K by the arithmetic-geometric
+//  - the planar pendulum in Cartesian coordinates, index 3 (docs/theory/dae_formulations.md §1) and stabilized index 2
+//    (GGL, §2), against the exact period 4√(L/g) K(sin(θ0/2)) (K by the arithmetic-geometric
 //    mean) and the linear period 2π√(L/g), with energy and constraint drift;
 //  - root finding (x = 0 at a quarter period), failure reporting, and the Jacobian check.
 #include <gtest/gtest.h>
@@ -86,9 +86,9 @@ class FailingOscillator : public Oscillator {
 // ---------------------------------------------------------------------------------------------
 // Planar pendulum: point mass m on a massless rod of length L, gravity g along −z, q = (x, z),
 // v = (u, w), Φ = x² + z² − L², Φ_q = 2 (x, z).
-//  index 3 (THEORY §4.1), y = [x, z, u, w, λ]:
+//  index 3 (docs/theory/dae_formulations.md §1), y = [x, z, u, w, λ]:
 //    x' − u, z' − w, m u' + 2xλ, m w' + m g + 2zλ, Φ
-//  GGL index 2 (THEORY §4.2), y = [x, z, u, w, λ, μ]:
+//  GGL index 2 (docs/theory/dae_formulations.md §2), y = [x, z, u, w, λ, μ]:
 //    x' − u + 2xμ, z' − w + 2zμ, m u' + 2xλ, m w' + m g + 2zλ, Φ_q v = 2(xu + zw), Φ
 // Root function: x (the bob passes below the pivot).
 struct PendulumParameters {
@@ -158,7 +158,7 @@ class Pendulum : public DaeSystem {
   int n_roots() const override { return 1; }
   void roots(double, const VectorXd& y, const VectorXd&, Eigen::Ref<VectorXd> g) override { g[0] = y[0]; }
 
-  /// Consistent state at rest at angle θ0 from the downward vertical (THEORY §4.3 by hand):
+  /// Consistent state at rest at angle θ0 from the downward vertical (docs/theory/dae_formulations.md §3 by hand):
   /// x = L sin θ0, z = −L cos θ0, v = 0; Φ_q a = 0 with m a = −Φ_qᵀλ − m g e_z gives
   /// λ = m g cos θ0 / (2L), a = −g sin θ0 (cos θ0, sin θ0); μ = 0.
   void initial_state(double theta0, VectorXd& y, VectorXd& yp) const {
@@ -175,7 +175,7 @@ class Pendulum : public DaeSystem {
   }
   double phi(const VectorXd& y) const { return y[0] * y[0] + y[1] * y[1] - p_.L * p_.L; }
   double phi_dot(const VectorXd& y) const { return 2.0 * (y[0] * y[2] + y[1] * y[3]); }
-  /// Options per THEORY §4.1 / §4.2, in physical units (length L, velocity √(gL), force m g).
+  /// Options per docs/theory/dae_formulations.md §1 / §2, in physical units (length L, velocity √(gL), force m g).
   /// All runs pass initial_step: IDAS's own first step, scaled by ‖y'0‖ in the error weights, is
   /// ~1e-9 here at rtol 1e-8 (accelerations ~g, velocity atol ~1e-8), and at such h the Newton
   /// corrections of the multipliers are round-off noise amplified by cj (μ: ε cj, λ at index 3:
@@ -190,7 +190,7 @@ class Pendulum : public DaeSystem {
       o.atol[4] = rtol * p_.m * p_.g;
       o.atol[5] = rtol * p_.L;
     } else {
-      // v is an index-2 variable: a loose atol keeps it out of the error test (THEORY §4.1).
+      // v is an index-2 variable: a loose atol keeps it out of the error test (docs/theory/dae_formulations.md §1.2).
       // With atol = rtol √(gL) on v both runs fail with IDA_CONV_FAIL, h → 1e-13 (rtol 1e-10:
       // at t = 0.015 for θ0 = 2, at t = 1.14 for θ0 = 0.01).
       o.atol.segment(2, 2).setConstant(1e3 * std::sqrt(p_.g * p_.L));

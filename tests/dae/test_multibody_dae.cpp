@@ -105,7 +105,7 @@ TEST(MultibodyDae, JacobianMatchesFiniteDifferencesInAnAcceleratingFrame) {
 }
 
 // The structure at rest in the inertial frame, seen from a frame turning at Ω(t) = Ω0 + a t
-// (angle θ = Ω0 t + a t²/2): q_r = Aᵀ(θ) q0, q̇_r = −Ω E q_r, q̈_r = −Ω̇ E q_r − Ω² P q_r (THEORY §3.1).
+// (angle θ = Ω0 t + a t²/2): q_r = Aᵀ(θ) q0, q̇_r = −Ω E q_r, q̈_r = −Ω̇ E q_r − Ω² P q_r (docs/theory/rotating_frame_and_linearization.md §1.1).
 // It solves the rotating-frame equations exactly (λ = 0, F = 0 by objectivity); without the Euler
 // term Ω̇Gq it does not.
 TEST(MultibodyDae, RestInTheInertialFrameSolvesTheAcceleratingFrameEquations) {

@@ -153,7 +153,7 @@ TEST(ScenarioLoad, ShippedFreeTube) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present yet";
   const ScenarioSpec s = load_scenario_file(path);
   EXPECT_EQ(s.name, "free_tube");
-  EXPECT_DOUBLE_EQ(s.tube.thickness, 1.0e-3);  // DESIGN.md §5
+  EXPECT_DOUBLE_EQ(s.tube.thickness, 1.0e-3);  // docs/theory/model_facts.md §1
   EXPECT_FALSE(s.analyses.empty());
 }
 

@@ -86,7 +86,7 @@ TEST(ConstrainedModes, CompoundPendulumOnARevoluteJoint) {
   EXPECT_NEAR(t.dot(Eigen::MatrixXd(p.K) * t), m * g * d, 1e-12 * m * g * d);
 }
 
-// THEORY §3.3: the seed's sub-satellite (5 kg, I = diag(6.9, 6.9, 11.8)) pinned at its centre of
+// docs/theory/rotating_frame_and_linearization.md §3.3: the seed's sub-satellite (5 kg, I = diag(6.9, 6.9, 11.8)) pinned at its centre of
 // mass and spinning about its axis 3 at Ω = 2 rad/s, in the rotating frame:
 // M q̈ + 2Ω(m̂⊗E) q̇ + (−Ω²(m̂⊗P) + Σλ∇²Φ) q + Φ_qᵀλ = 0. Nutation Ω(I3 − I1)/I1 = 1.42029 rad/s and
 // the tilt of the axis at Ω; without the Hessian term a spurious divergence appears.
@@ -106,7 +106,7 @@ TEST(ConstrainedModes, SpinningBodyNeedsTheConstraintHessian) {
   set.jacobian(q0, J);
   const Eigen::VectorXd lambda = multipliers(Eigen::MatrixXd(J), Omega * Omega * Pm * q0);
   ASSERT_LT((Eigen::MatrixXd(J).transpose() * lambda - Omega * Omega * Pm * q0).norm(), 1e-10);
-  EXPECT_NEAR(lambda(0), 295.0, 0.5);  // THEORY §3.3: λ = [295, 11.8, 0, ...]
+  EXPECT_NEAR(lambda(0), 295.0, 0.5);  // docs/theory/rotating_frame_and_linearization.md §3.3: λ = [295, 11.8, 0, ...]
   EXPECT_NEAR(lambda(1), 11.8, 1e-9);
 
   md::ConstrainedProblem p;

@@ -14,7 +14,7 @@ namespace md = spinflate::modal;
 using spinflate::model::ShellModel;
 
 namespace {
-constexpr double kL = 3.0, kR = 0.05, kC = 1e-3, kE = 2e8, kNu = 0.3, kRho = 1600;  // seed §1.1, DESIGN §5
+constexpr double kL = 3.0, kR = 0.05, kC = 1e-3, kE = 2e8, kNu = 0.3, kRho = 1600;  // seed §1.1, docs/theory/model_facts.md §1
 const double kTwoPi = 2 * std::acos(-1.0);
 
 struct Solved {
@@ -88,7 +88,7 @@ TEST(FreeTube, BendingPairsMatchTimoshenko) {
 // The axially uniform n = 2 ovalization against the thin-ring formula (18.28 Hz at c = 1 mm).
 TEST(FreeTube, OvalizationMatchesRingFormula) {
   const double f_ring = spinflate::testing::ring_mode_omega(kE, kNu, kRho, kC, kR, 2) / kTwoPi;
-  EXPECT_NEAR(f_ring, 18.28, 0.01);  // THEORY.md §0 item 12
+  EXPECT_NEAR(f_ring, 18.28, 0.01);  // docs/theory/corrections_to_seed.md §2.12
   const auto s = solve(20, 32, 4, 5);
   std::printf("[ring] n = 2: ring formula %.4f Hz, shell 20x32 %.4f Hz\n", f_ring, s.result.frequency_hz()(4));
   EXPECT_NEAR(s.result.frequency_hz()(4) / f_ring, 1.0, 5e-3);

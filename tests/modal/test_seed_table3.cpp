@@ -1,5 +1,5 @@
 // Seed Table 3 (§2.2): the first ten frequencies of hub + tube + sub-satellite, hub revolute
-// about Z, no load. DESIGN §5: uniform-solid satellites, pinned end rings, wall 1.0 mm.
+// about Z, no load. docs/theory/model_facts.md §1–3: uniform-solid satellites, pinned end rings, wall 1.0 mm.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-# Closed-form and published-result checks of the spinning, inflated structure (THEORY §2–§3, §6).
+# Closed-form and published-result checks of the spinning, inflated structure (docs/theory/ncf_bodies_and_constraints.md, docs/theory/rotating_frame_and_linearization.md, docs/theory/follower_pressure_and_caps.md, docs/theory/wrinkling_criteria.md).
 # Unit tests (fast, every build):
 spinflate_test(test_spin_rigid_body SOURCES test_spinning_rigid_body.cpp LIBS spinflate_modal)
 spinflate_test(test_spin_references SOURCES test_spin_references.cpp LIBS Eigen3::Eigen)

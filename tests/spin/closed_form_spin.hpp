@@ -33,7 +33,7 @@ constexpr double kPi = 3.14159265358979323846;
 // — the nutation as seen in the body (= rotating) frame: for I3 the largest or the smallest,
 // s = ±iΩ√((I3−I1)(I3−I2)/(I1I2)); for I3 intermediate, s = ±Ω√((I3−I1)(I2−I3)/(I1I2)) is real
 // (the tennis-racket / Dzhanibekov instability). θ3 gives s = 0 twice (free spin angle).
-// Seed sub-satellite (THEORY §3.3): I = (6.9, 6.9, 11.8), Ω = 2 ⇒ s = ±2·4.9/6.9 i = ±1.42029i.
+// Seed sub-satellite (docs/theory/rotating_frame_and_linearization.md §3.3): I = (6.9, 6.9, 11.8), Ω = 2 ⇒ s = ±2·4.9/6.9 i = ±1.42029i.
 inline std::complex<double> euler_nutation_root(double I1, double I2, double I3, double spin) {
   const double s2 = spin * spin * (I2 - I3) * (I3 - I1) / (I1 * I2);
   return s2 >= 0.0 ? std::complex<double>(std::sqrt(s2), 0.0) : std::complex<double>(0.0, std::sqrt(-s2));

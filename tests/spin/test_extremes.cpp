@@ -96,7 +96,7 @@ struct Residuals {
   double load = 0.0;        // ‖Q‖ + ‖Ω²Pc q‖ (N)
 };
 
-// The equilibrium residual recomputed from the model (THEORY §3.2), not taken from the solver.
+// The equilibrium residual recomputed from the model (docs/theory/rotating_frame_and_linearization.md §2), not taken from the solver.
 Residuals recompute(const SystemModel& sys, const Eigen::VectorXd& q, const Eigen::VectorXd& lambda,
                     const LoadState& load) {
   const auto rf = spinflate::model::rotating_frame_matrices(sys.mass_matrix());
@@ -160,7 +160,7 @@ bool check_outcome(const char* name, const SystemModel& sys, const md::Operating
 
 // Reference for the sub-satellite's radial (X) displacement: the tube as a straight, uniformly
 // stretched membrane cylinder of the model's own material law (Green–Lagrange membrane strains,
-// linear plane-stress Saint-Venant–Kirchhoff, reference thickness t0; THEORY §1.3), solved here
+// linear plane-stress Saint-Venant–Kirchhoff, reference thickness t0; docs/theory/shell_element.md §2–3), solved here
 // section by section. At reference axial coordinate X ∈ [0, L] with stretches λx, λθ:
 //   E_x = (λx² − 1)/2, E_θ = (λθ² − 1)/2,  S_x = Ē(E_x + νE_θ), S_θ = Ē(E_θ + νE_x),  Ē = E/(1 − ν²);
 //   hoop (half-cylinder slice):      t0 λθ S_θ = P (Rλθ) λx            ⇒  t0 S_θ = P R λx;
@@ -260,7 +260,7 @@ md::OperatingPoint run_point(const char* name, const SystemModel& sys, const Loa
   return p;
 }
 
-// The hub turns freely about Z (THEORY §3.1): exactly one zero root, that free rotation.
+// The hub turns freely about Z (docs/theory/rotating_frame_and_linearization.md §1.4): exactly one zero root, that free rotation.
 void expect_free_rotation(const md::OperatingPoint& p) {
   if (p.ok) {
     EXPECT_EQ(p.eigen.zero_r.size(), 1) << "the seed structure has one zero mode (the hub's rotation about Z)";

@@ -133,7 +133,7 @@ TEST(SpinCritical, CriticalSpeedOfSpinningCantileverWithTipMassIsZeroFrequency) 
 // Cantilever (root held, tip free): Beck's column, EI w'''' + F w'' + ρA ẅ = 0, w''(L) = w'''(L) = 0,
 // F = PπR². It has no static (divergence) solution for any F (closed_form_spin.hpp) and loses
 // stability by flutter at FL²/EI = 20.05 (Beck 1952), i.e. P_F = 20.05 EI/(πR²L²).
-// DESIGN §5 says the open tube "acts as a column compressed by P·πR² and buckles at a few kPa":
+// An earlier version of docs/theory/model_facts.md §4.3 said the open tube "acts as a column compressed by P·πR² and buckles at a few kPa":
 // for the 3 m tube the Euler (dead-load) cantilever value π²EI/(4L²πR²) = 2.74 kPa, but the load
 // follows the tangent, so the cantilever does not buckle; it flutters, at 8× that (22.3 kPa).
 // L = 5 m here (P_F ≈ 8.0 kPa) keeps the hoop strain at P_F at 20.05(R/L)² = 0.2 %, so the growth
@@ -176,7 +176,7 @@ TEST(SpinCritical, OpenCantileverTubeFluttersLikeBecksColumn) {
 // state far from the ends: hoop σ_θ = PR/t; axial motion prevented, ε_x = (σ_x − νσ_θ)/E = 0 ⇒
 // σ_x = νPR/t, N_wall = 2πRt σ_x = 2πνPR², and
 //   N_eff = N_wall − PπR² = −(1 − 2ν) PπR²  ⇒  P_div = 4π²EI / ((1 − 2ν) πR² L²).
-// (DESIGN §5's "column compressed by P·πR²" misses the Poisson tension: with ν = 0.3 the
+// (The earlier "column compressed by P·πR²" of docs/theory/model_facts.md §4.3 misses the Poisson tension: with ν = 0.3 the
 // compression is 0.4·PπR².) The check is made for ν = 0 (N_wall = 0, the pure follower-pressure
 // part) and ν = 0.3. L = 5 m: P_div = 15.8 kPa (ν = 0), 39.5 kPa (ν = 0.3), hoop strains 0.4 % /
 // 0.9 %; the closed form neglects the growth of R under pressure (P_div ∝ EI/A_i ∝ R) and the

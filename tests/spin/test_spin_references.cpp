@@ -55,7 +55,7 @@ TEST(SpinReferences, PressurizedRing) {
   const double E = 2e8, nu = 0.3, rho = 1600, t = 1e-3, R = 0.05;
   const double D = E * t * t * t / (12 * (1 - nu * nu));
   const double w0 = std::sqrt(cf::ring_mode_omega2(E, nu, rho, t, R, 2, 0.0));
-  EXPECT_NEAR(w0 / (2 * cf::kPi), 18.28, 0.01);  // THEORY §0 item 12: 18.28 Hz × (t / 1 mm)
+  EXPECT_NEAR(w0 / (2 * cf::kPi), 18.28, 0.01);  // docs/theory/corrections_to_seed.md §2.12: 18.28 Hz × (t / 1 mm)
   EXPECT_NEAR(cf::ring_mode_omega2(E, nu, rho, t, R, 2, -3 * D / (R * R * R)), 0.0, 1e-9 * w0 * w0);
   EXPECT_NEAR(cf::ring_mode_omega2(E, nu, rho, t, R, 3, -8 * D / (R * R * R)), 0.0, 1e-9 * w0 * w0);
 }

@@ -3,7 +3,7 @@
 //
 // One NCF body (r_i at the centroid, pinned there by NodeToGround on coordinates 0..2, plus its six
 // rigidity conditions) in the frame rotating at Ω about Z. The reference placement is a relative
-// equilibrium when Z is a principal axis. The linearization is THEORY §3.3:
+// equilibrium when Z is a principal axis. The linearization is docs/theory/rotating_frame_and_linearization.md §3:
 //   M δq̈ + 2ΩG δq̇ + K δq + Φ_qᵀ δλ = 0,  Φ_q δq = 0,  K = −Ω²Pc + Σλ_k∇²Φ_k,
 // with λ from the equilibrium Φ_qᵀλ = Ω²Pc q (least squares, residual checked). Reference: Euler's
 // equations linearized about a principal axis, closed_form_spin.hpp (E1).
@@ -34,7 +34,7 @@ struct SpinningBody {
 };
 
 // Body of mass m with central inertia diag(Ix, Iy, Iz) (global = body axes), spin Ω about Z.
-// d = r_j − r_i has length L along X (L = 0.2 m as in THEORY §3.3: half the 0.4 m cube edge).
+// d = r_j − r_i has length L along X (L = 0.2 m as in docs/theory/rotating_frame_and_linearization.md §3.3: half the 0.4 m cube edge).
 SpinningBody spinning_body(const Eigen::Vector3d& I, double spin, bool constraint_hessian, double L = 0.2) {
   using namespace spinflate;
   body::NcfBodyFrame frame;
@@ -101,20 +101,20 @@ double max_real_part(const Eigen::VectorXcd& r) {
 
 const char* name(Solver s) { return s == Solver::Krylov ? "Krylov" : s == Solver::DenseQZ ? "DenseQZ" : "NullSpace"; }
 
-// The worked case of THEORY §3.3: seed sub-satellite, I = diag(6.9, 6.9, 11.8), Ω = 2 rad/s.
+// The worked case of docs/theory/rotating_frame_and_linearization.md §3.3: seed sub-satellite, I = diag(6.9, 6.9, 11.8), Ω = 2 rad/s.
 // Closed form (E1): ±iΩ√((I3−I1)(I3−I2)/(I1I2)) = ±2·4.9/6.9 i = ±1.420290i and the tilt ±iΩ.
 TEST(SpinningRigidBody, SeedSubSatelliteNutationAndTilt) {
   const Eigen::Vector3d I(6.9, 6.9, 11.8);
   const double spin = 2.0;
   const SpinningBody b = spinning_body(I, spin, true);
   EXPECT_LT(b.equilibrium_residual, 1e-12);
-  // λ of Φ1 = d·d − L² and Φ2 = u·u − 1 (THEORY §3.3 quotes 295 and 11.8): from the r_j and u rows of
+  // λ of Φ1 = d·d − L² and Φ2 = u·u − 1 (docs/theory/rotating_frame_and_linearization.md §3.3 quotes 295 and 11.8): from the r_j and u rows of
   // the equilibrium, 2λ1 d = Ω² J_x/L² d and 2λ2 u = Ω² J_y u, J = central second moments
   // (J_x = ½(I_y + I_z − I_x) = 5.9), so λ1 = Ω²J_x/(2L²) = 295, λ2 = Ω²J_y/2 = 11.8.
   EXPECT_NEAR(b.lambda(0), 295.0, 1e-9);
   EXPECT_NEAR(b.lambda(1), 11.8, 1e-12);
   const Complex nut = cf::euler_nutation_root(I(0), I(1), I(2), spin);
-  EXPECT_NEAR(nut.imag(), 1.420290, 1e-6);  // closed form vs THEORY §3.3's quoted value
+  EXPECT_NEAR(nut.imag(), 1.420290, 1e-6);  // closed form vs docs/theory/rotating_frame_and_linearization.md §3.3's quoted value
   for (Solver s : {Solver::DenseQZ, Solver::Krylov}) {
     SCOPED_TRACE(name(s));
     const md::ConstrainedEigenResult e = solve(b.problem, s);
@@ -127,7 +127,7 @@ TEST(SpinningRigidBody, SeedSubSatelliteNutationAndTilt) {
   }
 }
 
-// Without Σλ∇²Φ (seed Eq. 28 as written) the same body shows a spurious instability. THEORY §3.3
+// Without Σλ∇²Φ (seed Eq. 28 as written) the same body shows a spurious instability. docs/theory/rotating_frame_and_linearization.md §3.3
 // (an independent computation) gives ±2 (real) and ±0.704 ± 0.290i; the closed form has none of
 // them. The test asserts what matters (a root with Re r > 0, and no root at the nutation
 // frequency) and the quoted values loosely.
@@ -143,7 +143,7 @@ TEST(SpinningRigidBody, SeedLinearizationWithoutConstraintHessianIsWrong) {
     EXPECT_GT(max_real_part(e.r), 0.1 * spin) << "spurious growth expected without the Hessian term";
     const Eigen::Index k = closest(e.r, nut);
     EXPECT_GT(std::abs(e.r(k) - nut), 0.02 * std::abs(nut)) << "the seed linearization must miss the nutation";
-    // THEORY §3.3's numbers.
+    // docs/theory/rotating_frame_and_linearization.md §3.3's numbers.
     const Eigen::Index kr = closest(e.r, Complex(2.0, 0.0));
     EXPECT_NEAR(e.r(kr).real(), 2.0, 0.01);
     EXPECT_LT(e.frequency_hz()(kr), 0.0) << "a real root reports a negative frequency";

@@ -1,4 +1,4 @@
-// Mode tracking (THEORY §5): MAC, the Hungarian assignment, one tracking step, z-parity and the
+// Mode tracking (docs/theory/tracking_and_critical_points.md): MAC, the Hungarian assignment, one tracking step, z-parity and the
 // crossing / veering / switch classifier. References are independent of the code under test:
 // brute force over all assignments, hand-computed MACs, and a 2-DOF model whose eigenvalues are
 // known in closed form (K = [[1 + p, c], [c, 3 − p]], M = I: λ = 2 ± √((p − 1)² + c²)).

@@ -10,7 +10,7 @@ namespace spinflate::app {
 
 namespace {
 
-// The NCF coordinates of a body (THEORY §2.1, seed Fig. 4): r_i at the centroid, r_j on the body
+// The NCF coordinates of a body (docs/theory/ncf_bodies_and_constraints.md §1, seed Fig. 4): r_i at the centroid, r_j on the body
 // x axis at the face (half the extent: L of the order of the body, which keeps Φ_q well scaled),
 // u, v the body y and z axes.
 body::NcfBodyFrame ncf_frame(const scenario::BodySpec& b) {
@@ -143,7 +143,7 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
   join(spec.tube.ends.tip, mesh.axial, "tip");
 
   // Caps: the part of each end body's face inside the ring closes the gas volume; its outward
-  // normal (out of the gas) is −axis at the root and +axis at the tip (THEORY §2.4, §3.3).
+  // normal (out of the gas) is −axis at the root and +axis at the tip (docs/theory/follower_pressure_and_caps.md §2).
   std::vector<model::CapModel> caps;
   auto cap = [&](const std::string& body_name, int ring, const std::string& end) {
     if (body_name.empty() || !spec.tube.caps) return;

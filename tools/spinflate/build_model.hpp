@@ -1,4 +1,4 @@
-// Scenario → model: builds only what the scenario names (DESIGN §1): a lone tube becomes a
+// Scenario → model: builds only what the scenario names (docs/theory/model_facts.md §5.1): a lone tube becomes a
 // ShellModel; bodies and tube ends make a SystemModel with the joints and rigidity conditions.
 #pragma once
 

@@ -60,7 +60,7 @@ void print_table(const output::ModalData& d, std::ostream& out) {
   }
 }
 
-// Lone tube: K φ = ω² M φ, no multipliers (DESIGN §1: the cheapest formulation that answers).
+// Lone tube: K φ = ω² M φ, no multipliers (docs/theory/model_facts.md §5.1: the cheapest formulation that answers).
 void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellModel& model, int k,
                     RunSummary& s, std::ostream& log) {
   const auto t0 = Clock::now();
@@ -106,7 +106,7 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellMod
 }
 
 // Rigid–flexible system: relative equilibrium at (Ω, P), then the augmented (q, λ) pencil of the
-// linearization about it with the seed's frequency shift (Eq. 26–34, THEORY §3.2–3.4).
+// linearization about it with the seed's frequency shift (Eq. 26–34, docs/theory/rotating_frame_and_linearization.md §2–4).
 void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemModel& sys, int k, RunSummary& s,
                       std::ostream& log) {
   const auto t0 = Clock::now();

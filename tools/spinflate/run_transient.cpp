@@ -79,7 +79,7 @@ integrators::MultibodyDaeOptions dae_options(const scenario::ScenarioSpec& spec,
   o.rayleigh_stiffness = t.rayleigh_stiffness;
   const double threshold = t.wrinkle_threshold;
   o.events.push_back([&sys, threshold](double, const Eigen::VectorXd& q) { return wrinkle_indicator(sys, q, threshold) - 1.0; });
-  // The shell's own criterion (THEORY §6): the most compressive membrane stress reaching the
+  // The shell's own criterion (docs/theory/wrinkling_criteria.md §2): the most compressive membrane stress reaching the
   // local buckling stress of the wall.
   const double knockdown = t.buckling_knockdown;
   o.events.push_back([&sys, p, knockdown](double time, const Eigen::VectorXd& q) {
@@ -164,7 +164,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   if (resume) io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
   // The loads' kinks (ramp starts and ends, steps) are where BDF's polynomial history is wrong:
   // the integrator is stopped there and started afresh from the state reached, with consistent
-  // accelerations and multipliers for the loads after the kink (THEORY §4.3).
+  // accelerations and multipliers for the loads after the kink (docs/theory/dae_formulations.md §3).
   std::vector<double> breaks;
   auto add_breaks = [&](const scenario::ProfileSpec& p) {
     if (p.from == p.to) return;

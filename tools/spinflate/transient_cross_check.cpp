@@ -46,7 +46,7 @@ CrossCheck modal_cross_check(const model::SystemModel& sys, const scenario::Tran
     const double eps = 1e-9 * std::max(1.0, std::abs(to - c.from));
     for (const auto& p : r.critical) {
       // A root unstable from the first value on is no change of stability along the sweep (the
-      // seed linearization's spurious real pair, DESIGN §5): listed apart.
+      // seed linearization's spurious real pair, docs/theory/model_facts.md §4.2): listed apart.
       if (p.parameter <= c.from + eps) m.at_start.push_back(p.label);
       else later.push_back(p);
     }

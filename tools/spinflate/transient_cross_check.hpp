@@ -1,6 +1,6 @@
 // The dynamic check of the modal critical point (issue #5 item 9, seed §3.1): the same structure
 // swept over spin (a thruster spin-up) or pressure (a pressure ramp) with both linearizations
-// (DESIGN §5), and the first critical point of each beside the onset seen in the time domain.
+// (docs/theory/model_facts.md §4), and the first critical point of each beside the onset seen in the time domain.
 #pragma once
 
 #include <ostream>

@@ -1,5 +1,5 @@
 // What a transient run observes in a state, besides the state itself: the main satellite's spin
-// and the wrinkle indicator of the tube's cross-sections (THEORY §6, criterion 3).
+// and the wrinkle indicator of the tube's cross-sections (docs/theory/wrinkling_criteria.md §1.3).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,13 +15,13 @@ double body_spin_rate(const model::BodyModel& body, const Eigen::VectorXd& q, co
 double body_spin_acceleration(const model::BodyModel& body, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                               const Eigen::VectorXd& a);
 
-/// Wrinkle indicator of a state (THEORY §6, criterion 3): the largest n ≥ 2 Fourier amplitude of a
+/// Wrinkle indicator of a state (docs/theory/wrinkling_criteria.md §1.3): the largest n ≥ 2 Fourier amplitude of a
 /// ring's radius about its centroid, over the rings, divided by the ring radius and by `threshold`
 /// (≥ 1: wrinkled / ovalized beyond the threshold).
 double wrinkle_indicator(const model::SystemModel& system, const Eigen::VectorXd& q, double threshold);
 
 /// E q: every 3-vector of q turned by +90° about Z with its z part dropped (E = skew(e_z)). A
-/// frame turning at Ω sees the inertial velocity v + Ω E q (THEORY §3.1).
+/// frame turning at Ω sees the inertial velocity v + Ω E q (docs/theory/rotating_frame_and_linearization.md §1.1).
 Eigen::VectorXd spin_direction(const Eigen::VectorXd& q);
 
 }  // namespace spinflate::app

@@ -86,7 +86,7 @@ output::MeshData mesh_data(const model::SystemModel& sys, int k) {
     for (const auto& f : b.faces) m.vis_quads.row(cell++) << offset + f[0], offset + f[1], offset + f[2], offset + f[3];
     offset += static_cast<int>(b.vertices.size());
   }
-  // Shapes carry the body coordinates after the nodes (DESIGN §4); the writers allow that.
+  // Shapes carry the body coordinates after the nodes (docs/output_format.md, /modal/shape); the writers allow that.
   return m;
 }
 
