@@ -58,6 +58,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(integrators)
 add_subdirectory(modal)
+add_subdirectory(study)
 add_subdirectory(tools)
 
 if(SPINFLATE_BUILD_TESTS)

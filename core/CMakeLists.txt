@@ -13,6 +13,7 @@ add_library(spinflate_core
   model/system_model.cpp
   model/rotating_frame.cpp
   model/membrane_stress.cpp
+  model/observables.cpp
   constraints/constraint_kernels.cpp
   constraints/constraint_set.cpp
 )

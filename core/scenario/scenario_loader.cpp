@@ -343,22 +343,16 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   return t;
 }
 
-// Analyses are tagged maps: `type` picks the struct member and the set of allowed keys.
+// Analyses are tagged maps: `type` picks the alternative and the set of allowed keys.
 AnalysisSpec read_analysis(const ValueReader& item) {
   MapReader map = item.as_map();
-  AnalysisSpec a;
   const ValueReader type = map.required("type");
-  a.type = type.as_string();
-  if (a.type == "modal") {
-    a.modal = read_modal(map);
-  } else if (a.type == "sweep") {
-    a.sweep = read_sweep(map);
-  } else if (a.type == "transient") {
-    a.transient = read_transient(map);
-  } else {
-    type.fail("unknown analysis type", "modal, sweep, transient");
-  }
-  return a;
+  const std::string name = type.as_string();
+  if (name == "modal") return read_modal(map);
+  if (name == "sweep") return read_sweep(map);
+  if (name == "transient") return read_transient(map);
+  type.fail("unknown analysis type", "modal, sweep, transient");
+  return {};  // not reached: fail throws
 }
 
 std::vector<AnalysisSpec> read_analyses(const ValueReader& list) {

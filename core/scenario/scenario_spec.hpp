@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace spinflate::scenario {
@@ -200,13 +201,14 @@ struct TransientAnalysisSpec {
   double cross_check_to = 0.0;    ///< end of the swept range (rad/s or Pa); 0: the run's final value
 };
 
-/// One entry of `analyses:`. `type` names which member is meaningful.
-struct AnalysisSpec {
-  std::string type;  ///< "modal", "sweep" or "transient"
-  ModalAnalysisSpec modal;
-  SweepAnalysisSpec sweep;
-  TransientAnalysisSpec transient;
-};
+/// One entry of `analyses:`: its `type:` picks the alternative.
+using AnalysisSpec = std::variant<ModalAnalysisSpec, SweepAnalysisSpec, TransientAnalysisSpec>;
+
+/// The `type:` word of an analysis, for messages and output: "modal", "sweep" or "transient".
+inline const char* analysis_type(const AnalysisSpec& a) {
+  static constexpr const char* kNames[] = {"modal", "sweep", "transient"};
+  return kNames[a.index()];
+}
 
 /// Where and how results are written.
 struct OutputSpec {

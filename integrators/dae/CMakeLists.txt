@@ -1,6 +1,6 @@
 # spinflate_dae: DAE time integration with SUNDIALS IDAS and the KLU sparse direct solver
 # (docs/theory/dae_formulations.md): the DaeSystem interface, IdaIntegrator and the Jacobian check.
-add_library(spinflate_dae ida_integrator.cpp)
+add_library(spinflate_dae ida_integrator.cpp co_rotating_frame.cpp)
 target_include_directories(spinflate_dae PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spinflate_dae
   PUBLIC Eigen3::Eigen SUNDIALS::idas SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial

@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_spinflate bench_shell.cpp bench_constrained.cpp bench_spin.cpp bench_dae.cpp)
-target_link_libraries(bench_spinflate PRIVATE spinflate_modal spinflate_sweep spinflate_multibody_dae spinflate_app benchmark::benchmark spinflate_warnings)
+target_link_libraries(bench_spinflate PRIVATE spinflate_modal spinflate_sweep spinflate_multibody_dae spinflate_study benchmark::benchmark spinflate_warnings)
 target_include_directories(bench_spinflate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_spinflate PRIVATE SPINFLATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,14 +5,14 @@
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
 #include "support/structure_scenario.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace {
 void run(benchmark::State& state, int axial, int circ, int modes, double alpha_factor) {
   const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("{type: revolute, axis: [0, 0, 1]}", axial, circ), "bench.yaml");
   int n = 0, applications = 0;
   for (auto _ : state) {
-    const auto sys = spinflate::app::build_system(spec);  // includes reference data and assembly
+    const auto sys = spinflate::study::build_system(spec);  // includes reference data and assembly
     spinflate::modal::ConstrainedProblem p;
     p.M = sys.mass_matrix();
     p.K = sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());

@@ -5,7 +5,7 @@
 
 #include "core/scenario/scenario_loader.hpp"
 #include "integrators/dae/multibody_dae.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace {
 
@@ -16,7 +16,7 @@ struct DaeFixture {
   in::MultibodyDae dae;
   Eigen::VectorXd y, yp;
   static spinflate::model::SystemModel make(int axial) {
-    return spinflate::app::build_system(spinflate::scenario::load_scenario_file(
+    return spinflate::study::build_system(spinflate::scenario::load_scenario_file(
         SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml", {"tube.mesh.axial=" + std::to_string(axial)}));
   }
   static in::MultibodyDaeOptions options(const spinflate::model::SystemModel& s, bool index3) {

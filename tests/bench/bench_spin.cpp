@@ -7,7 +7,7 @@
 #include "core/shell/pressure_load.hpp"
 #include "modal/sweep/operating_point.hpp"
 #include "modal/sweep/sweep.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ BENCHMARK(BM_PressureElementLoadStiffness)->Arg(3)->Arg(5)->ArgName("order");
 
 // Equilibrium at (Ω, 2000 Pa) from the reference (cold) and from the neighbour at Ω − 1 (warm).
 void BM_Statics(benchmark::State& state) {
-  const auto sys = spinflate::app::build_system(seed_structure(60, 6));
+  const auto sys = spinflate::study::build_system(seed_structure(60, 6));
   const spinflate::integrators::StaticSolver solver(sys);
   spinflate::integrators::StaticOptions so;
   const double spin = static_cast<double>(state.range(0));
@@ -63,7 +63,7 @@ BENCHMARK(BM_Statics)->Args({10, 0})->Args({10, 1})->ArgNames({"spin", "warm"})-
 
 // One sweep point: warm-started equilibrium, linearization and the 15 roots a 10-mode sweep tracks.
 void BM_SweepPoint(benchmark::State& state) {
-  const auto sys = spinflate::app::build_system(seed_structure(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+  const auto sys = spinflate::study::build_system(seed_structure(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
   const spinflate::integrators::StaticSolver solver(sys);
   md::OperatingPointOptions po;
   po.eigen.modes = 15;
@@ -84,7 +84,7 @@ BENCHMARK(BM_SweepPoint)->Args({60, 6})->Args({120, 12})->Unit(benchmark::kMilli
 
 // Two sweep lines (0 and 2000 Pa, Ω = 0..10 rad/s in 6 points) on 1 and 2 threads.
 void BM_SweepTwoLines(benchmark::State& state) {
-  const auto sys = spinflate::app::build_system(seed_structure(60, 6));
+  const auto sys = spinflate::study::build_system(seed_structure(60, 6));
   md::SweepOptions so;
   so.values = {0, 2, 4, 6, 8, 10};
   so.lines = {0.0, 2000.0};

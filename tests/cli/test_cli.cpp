@@ -11,7 +11,7 @@
 #include <hdf5.h>
 
 #include "core/scenario/scenario_loader.hpp"
-#include "tools/spinflate/run_scenario.hpp"
+#include "study/run_scenario.hpp"
 
 namespace fs = std::filesystem;
 
@@ -122,10 +122,10 @@ TEST(Cli, UnknownBodyInTubeEndsIsAnInputError) {
 TEST(RunScenario, ShippedFreeTubeScenario) {
   const fs::path dir = temp_dir("lib");
   auto spec = spinflate::scenario::load_scenario_file(kSource + "/scenarios/free_tube.yaml");
-  spinflate::app::RunOptions opt;
+  spinflate::study::RunOptions opt;
   opt.output_path = (dir / "free_tube.h5").string();
   std::ostringstream out, log;
-  const auto s = spinflate::app::run_scenario(spec, opt, out, log);
+  const auto s = spinflate::study::run_scenario(spec, opt, out, log);
   ASSERT_EQ(s.modal.frequency_hz.size(), 10);
   EXPECT_EQ(s.modal.rigid_frequency_hz.size(), 6);
   EXPECT_NEAR(s.modal.frequency_hz(0), 4.909, 0.005 * 4.909);  // seed Table 2
@@ -290,10 +290,10 @@ TEST(RunScenario, CoarseSweepSummary) {
   auto spec = spinflate::scenario::load_scenario_file(
       kSource + "/scenarios/spin_sweep.yaml",
       {"tube.mesh={axial: 10, circumferential: 6}", "analyses.0.to=4", "analyses.0.points=3", "analyses.0.modes=4"});
-  spinflate::app::RunOptions opt;
+  spinflate::study::RunOptions opt;
   opt.output_path = (dir / "s.h5").string();
   std::ostringstream out, log;
-  const auto s = spinflate::app::run_scenario(spec, opt, out, log);
+  const auto s = spinflate::study::run_scenario(spec, opt, out, log);
   EXPECT_FALSE(s.has_modal);
   ASSERT_TRUE(s.sweep.has_value());
   const auto& w = *s.sweep;

@@ -26,8 +26,8 @@
 #include "core/output/transient_writer.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/sweep/operating_point.hpp"
-#include "tools/spinflate/build_model.hpp"
-#include "tools/spinflate/transient_cross_check.hpp"
+#include "study/build_model.hpp"
+#include "study/transient_cross_check.hpp"
 
 namespace fs = std::filesystem;
 
@@ -389,7 +389,7 @@ TEST(CliTransient, ModalSnapshotsAboutTheComputedStatesMatchTheModalModule) {
   EXPECT_NEAR(t[2], 4.0, 1e-9);
   EXPECT_GT(w[2], w[1]);
   const auto spec = spinflate::scenario::load_scenario_file(kSpinup, {"tube.mesh.axial=10", "tube.mesh.circumferential=6"});
-  const auto sys = spinflate::app::build_system(spec);
+  const auto sys = spinflate::study::build_system(spec);
   spinflate::modal::OperatingPointOptions po;
   po.eigen.modes = 6;
   po.eigen.max_zero_modes = 2;
@@ -406,11 +406,11 @@ TEST(CliTransient, ModalSnapshotsAboutTheComputedStatesMatchTheModalModule) {
 // (relative difference), no onset and no critical point (agreement), a critical point the run
 // passed without wrinkling, and roots unstable from the first value.
 TEST(CliTransient, CrossCheckLinesStateEachCase) {
-  spinflate::app::CrossCheck c;
+  spinflate::study::CrossCheck c;
   c.over_spin = true;
   c.fixed = 2000.0;
   c.to = 25.0;
-  spinflate::app::CrossCheckMethod correct, seed;
+  spinflate::study::CrossCheckMethod correct, seed;
   correct.linearization = "correct";
   seed.linearization = "seed";
   seed.found = true;
@@ -424,12 +424,12 @@ TEST(CliTransient, CrossCheckLinesStateEachCase) {
     for (const auto& l : lines) s += l + "\n";
     return s;
   };
-  const std::string onset = joined(spinflate::app::cross_check_lines(c, 21.0, 25.0));
+  const std::string onset = joined(spinflate::study::cross_check_lines(c, 21.0, 25.0));
   EXPECT_NE(onset.find("wrinkling onset at 21 rad/s"), std::string::npos) << onset;
   EXPECT_NE(onset.find("correct linearization: no critical point up to 25 rad/s"), std::string::npos) << onset;
   EXPECT_NE(onset.find("zero_frequency at 20 rad/s (in_plane_bending); onset differs by +5.0 %"), std::string::npos) << onset;
   EXPECT_NE(onset.find("unstable from 0 rad/s on"), std::string::npos) << onset;
-  const std::string none = joined(spinflate::app::cross_check_lines(c, -1.0, 25.0));
+  const std::string none = joined(spinflate::study::cross_check_lines(c, -1.0, 25.0));
   EXPECT_NE(none.find("no wrinkling up to 25 rad/s"), std::string::npos) << none;
   EXPECT_NE(none.find("agrees with the time domain"), std::string::npos) << none;
   EXPECT_NE(none.find("passed it without wrinkling"), std::string::npos) << none;

@@ -1,13 +1,14 @@
 spinflate_test(test_ida_integrator SOURCES test_ida_integrator.cpp LIBS spinflate_dae)
-spinflate_test(test_multibody_dae SOURCES test_multibody_dae.cpp LIBS spinflate_multibody_dae spinflate_app)
-spinflate_test(test_inflation_transient SOURCES test_inflation_transient.cpp LIBS spinflate_multibody_dae spinflate_app
+spinflate_test(test_co_rotating_frame SOURCES test_co_rotating_frame.cpp LIBS spinflate_dae)
+spinflate_test(test_multibody_dae SOURCES test_multibody_dae.cpp LIBS spinflate_multibody_dae spinflate_study)
+spinflate_test(test_inflation_transient SOURCES test_inflation_transient.cpp LIBS spinflate_multibody_dae spinflate_study
                LABELS "validation")
-spinflate_test(test_transient_physics SOURCES test_transient_physics.cpp LIBS spinflate_multibody_dae spinflate_sweep spinflate_app)
+spinflate_test(test_transient_physics SOURCES test_transient_physics.cpp LIBS spinflate_multibody_dae spinflate_sweep spinflate_study)
 spinflate_test(test_transient_physics_validation SOURCES test_transient_physics.cpp
-               LIBS spinflate_multibody_dae spinflate_sweep spinflate_app LABELS "validation")
+               LIBS spinflate_multibody_dae spinflate_sweep spinflate_study LABELS "validation")
 target_compile_definitions(test_transient_physics_validation PRIVATE SPINFLATE_TRANSIENT_VALIDATION)
 spinflate_test(test_rigid_body_dae SOURCES test_rigid_body_dae.cpp LIBS spinflate_multibody_dae)
-spinflate_test(test_dae_extremes SOURCES test_dae_extremes.cpp LIBS spinflate_multibody_dae spinflate_sweep spinflate_app)
+spinflate_test(test_dae_extremes SOURCES test_dae_extremes.cpp LIBS spinflate_multibody_dae spinflate_sweep spinflate_study)
 spinflate_test(test_dae_extremes_validation SOURCES test_dae_extremes.cpp
-               LIBS spinflate_multibody_dae spinflate_sweep spinflate_app LABELS "validation")
+               LIBS spinflate_multibody_dae spinflate_sweep spinflate_study LABELS "validation")
 target_compile_definitions(test_dae_extremes_validation PRIVATE SPINFLATE_DAE_EXTREMES_VALIDATION)

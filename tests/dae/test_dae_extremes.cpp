@@ -33,7 +33,7 @@
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "modal/sweep/operating_point.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace {
 
@@ -52,7 +52,7 @@ SystemModel structure(int axial, int circ) {
   const auto spec = spinflate::scenario::load_scenario_file(
       SPINFLATE_SOURCE_DIR "/scenarios/inflation.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ)});
-  return spinflate::app::build_system(spec);
+  return spinflate::study::build_system(spec);
 }
 
 // The lowest elastic (non-zero) mode of the unloaded structure; the hub's free turn about Z is

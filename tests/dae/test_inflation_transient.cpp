@@ -7,7 +7,7 @@
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace in = spinflate::integrators;
 using Formulation = in::MultibodyDaeOptions::Formulation;
@@ -18,7 +18,7 @@ spinflate::model::SystemModel structure(int axial, int circ) {
   const auto spec = spinflate::scenario::load_scenario_file(
       SPINFLATE_SOURCE_DIR "/scenarios/spin_sweep.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ)});
-  return spinflate::app::build_system(spec);
+  return spinflate::study::build_system(spec);
 }
 
 }  // namespace

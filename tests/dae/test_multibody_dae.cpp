@@ -9,7 +9,7 @@
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace in = spinflate::integrators;
 using Formulation = in::MultibodyDaeOptions::Formulation;
@@ -20,7 +20,7 @@ spinflate::model::SystemModel structure(int axial, int circ) {
   const auto spec = spinflate::scenario::load_scenario_file(
       SPINFLATE_SOURCE_DIR "/scenarios/spin_sweep.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ)});
-  return spinflate::app::build_system(spec);
+  return spinflate::study::build_system(spec);
 }
 
 in::MultibodyDaeOptions loaded(Formulation f, const spinflate::model::SystemModel& sys) {
@@ -111,7 +111,7 @@ TEST(MultibodyDae, JacobianMatchesFiniteDifferencesInAnAcceleratingFrame) {
 TEST(MultibodyDae, RestInTheInertialFrameSolvesTheAcceleratingFrameEquations) {
   const auto spec = spinflate::scenario::load_scenario_file(SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml",
                                                             {"tube.mesh.axial=6", "tube.mesh.circumferential=6"});
-  const auto sys = spinflate::app::build_system(spec);  // hub on a revolute joint about Z: invariant
+  const auto sys = spinflate::study::build_system(spec);  // hub on a revolute joint about Z: invariant
   const double w0 = 0.4, a = 0.9, t = 1.3, w = w0 + a * t, th = w0 * t + 0.5 * a * t * t;
   const int n = sys.n_coordinates();
   Eigen::Matrix3d R;  // Aᵀ(θ): rotation by −θ about Z
@@ -159,7 +159,7 @@ TEST(MultibodyDae, FreeFallUnderGravityInTheInertialAndASpinningFrame) {
   const auto spec = spinflate::scenario::load_scenario_file(
       SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml",
       {"tube.mesh.axial=4", "tube.mesh.circumferential=6", "bodies.0.support={type: free}"});
-  const auto sys = spinflate::app::build_system(spec);
+  const auto sys = spinflate::study::build_system(spec);
   const int n = sys.n_coordinates();
   const Eigen::Vector3d g(0.3, -0.2, 0.5);
   const double t = 1.7, W = 0.7;

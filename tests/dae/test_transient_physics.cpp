@@ -19,7 +19,7 @@
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "modal/sweep/operating_point.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace in = spinflate::integrators;
 namespace md = spinflate::modal;
@@ -39,7 +39,7 @@ SystemModel fixed_hub_structure(int axial, int circ) {
       SPINFLATE_SOURCE_DIR "/scenarios/spinup.yaml",
       {"tube.mesh.axial=" + std::to_string(axial), "tube.mesh.circumferential=" + std::to_string(circ),
        "bodies.0.support={type: fixed}"});
-  return spinflate::app::build_system(spec);
+  return spinflate::study::build_system(spec);
 }
 
 // The lowest mode of the unloaded structure from the modal module.

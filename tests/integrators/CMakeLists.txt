@@ -1,1 +1,1 @@
-spinflate_test(test_integrators SOURCES test_static_equilibrium.cpp LIBS spinflate_integrators spinflate_app)
+spinflate_test(test_integrators SOURCES test_static_equilibrium.cpp LIBS spinflate_integrators spinflate_study)

@@ -7,7 +7,7 @@
 #include "core/scenario/scenario_loader.hpp"
 #include "integrators/static_equilibrium.hpp"
 #include "support/structure_scenario.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace {
 const double kPi = std::acos(-1.0);
@@ -18,7 +18,7 @@ const double kPi = std::acos(-1.0);
 // (r from the root r0 to the tip r_e, cube centroid r_G = r_e + 0.2 m).
 TEST(StaticEquilibrium, SpinningRadialTubeStretchesAsARod) {
   const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("fixed", 30, 8), "t.yaml");
-  const auto sys = spinflate::app::build_system(spec);
+  const auto sys = spinflate::study::build_system(spec);
   spinflate::integrators::StaticOptions opt;
   opt.spin = 2.0;
   const auto r = spinflate::integrators::static_equilibrium(sys, opt);
@@ -41,7 +41,7 @@ TEST(StaticEquilibrium, SpinningRadialTubeStretchesAsARod) {
 TEST(StaticEquilibrium, FreeHubNeedsTheGaugeAndStaysPut) {
   const auto spec = spinflate::scenario::load_scenario_string(
       spinflate::testing::structure_yaml("{type: revolute, axis: [0, 0, 1]}", 20, 6), "t.yaml");
-  const auto sys = spinflate::app::build_system(spec);
+  const auto sys = spinflate::study::build_system(spec);
   spinflate::integrators::StaticOptions opt;
   opt.spin = 5.0;
   const auto r = spinflate::integrators::static_equilibrium(sys, opt);

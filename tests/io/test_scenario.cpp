@@ -73,7 +73,7 @@ TEST(ScenarioLoad, BaseValuesAreRead) {
   EXPECT_EQ(s.tube.mesh.axial, 60);
   EXPECT_EQ(s.tube.mesh.circumferential, 6);
   ASSERT_EQ(s.analyses.size(), 1u);
-  EXPECT_EQ(s.analyses[0].type, "modal");
+  EXPECT_EQ(std::string(analysis_type(s.analyses[0])), "modal");
 }
 
 TEST(ScenarioLoad, DefaultsApply) {
@@ -82,9 +82,9 @@ TEST(ScenarioLoad, DefaultsApply) {
   EXPECT_EQ(s.tube.origin, Eigen::Vector3d::Zero());
   EXPECT_EQ(s.tube.axis, Eigen::Vector3d::UnitX());
   EXPECT_EQ(s.element.quadrature, 3);
-  EXPECT_EQ(s.analyses[0].modal.modes, 10);
-  EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Krylov);
-  EXPECT_FALSE(s.analyses[0].modal.shift.has_value());
+  EXPECT_EQ(std::get<ModalAnalysisSpec>(s.analyses[0]).modes, 10);
+  EXPECT_EQ(std::get<ModalAnalysisSpec>(s.analyses[0]).solver, ModalAnalysisSpec::Solver::Krylov);
+  EXPECT_FALSE(std::get<ModalAnalysisSpec>(s.analyses[0]).shift.has_value());
   EXPECT_EQ(s.output.file, "unit_tube.h5");
   EXPECT_TRUE(s.output.xdmf);
   EXPECT_EQ(s.output.vis_subdivision, 4);
@@ -122,10 +122,10 @@ TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
   EXPECT_EQ(s.tube.origin, Eigen::Vector3d(1.0, -2.0, 0.5));
   EXPECT_EQ(s.tube.axis, Eigen::Vector3d(0.0, 0.0, 1.0));  // normalized
   EXPECT_EQ(s.element.quadrature, 5);
-  EXPECT_EQ(s.analyses[0].modal.modes, 6);
-  EXPECT_EQ(s.analyses[0].modal.solver, ModalAnalysisSpec::Solver::Dense);
-  ASSERT_TRUE(s.analyses[0].modal.shift.has_value());
-  EXPECT_DOUBLE_EQ(*s.analyses[0].modal.shift, 25.5);
+  EXPECT_EQ(std::get<ModalAnalysisSpec>(s.analyses[0]).modes, 6);
+  EXPECT_EQ(std::get<ModalAnalysisSpec>(s.analyses[0]).solver, ModalAnalysisSpec::Solver::Dense);
+  ASSERT_TRUE(std::get<ModalAnalysisSpec>(s.analyses[0]).shift.has_value());
+  EXPECT_DOUBLE_EQ(*std::get<ModalAnalysisSpec>(s.analyses[0]).shift, 25.5);
   EXPECT_EQ(s.output.file, "out/run.h5");
   EXPECT_FALSE(s.output.xdmf);
   EXPECT_EQ(s.output.vis_subdivision, 16);
@@ -133,7 +133,7 @@ TEST(ScenarioLoad, EveryOptionalKeyIsRead) {
 
 TEST(ScenarioLoad, ShiftAutoMeansNoShift) {
   const ScenarioSpec s = load_scenario_string(kBase + "    shift: auto\n", kName);
-  EXPECT_FALSE(s.analyses[0].modal.shift.has_value());
+  EXPECT_FALSE(std::get<ModalAnalysisSpec>(s.analyses[0]).shift.has_value());
 }
 
 TEST(ScenarioLoad, FromFile) {

@@ -77,13 +77,13 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
   return "";
 }
 
-const SweepAnalysisSpec& sweep_of(const ScenarioSpec& s) { return s.analyses.at(0).sweep; }
+const SweepAnalysisSpec& sweep_of(const ScenarioSpec& s) { return std::get<SweepAnalysisSpec>(s.analyses.at(0)); }
 
 // ------------------------------------------------------------------------------ valid sweeps
 TEST(ScenarioSweep, FromToPointsGivesEvenlySpacedValues) {
   const ScenarioSpec s = load_scenario_string(kSweep, kName);
   ASSERT_EQ(s.analyses.size(), 1u);
-  EXPECT_EQ(s.analyses[0].type, "sweep");
+  EXPECT_EQ(std::string(analysis_type(s.analyses[0])), "sweep");
   const SweepAnalysisSpec& w = sweep_of(s);
   EXPECT_EQ(w.parameter, SweepAnalysisSpec::Parameter::Spin);
   ASSERT_EQ(w.values.size(), 5u);
@@ -184,9 +184,9 @@ TEST(ScenarioSweep, OriginRecordsSweepKeys) {
 TEST(ScenarioSweep, ModalAndSweepInOneScenario) {
   const ScenarioSpec s = load_scenario_string(kSweep + "  - type: modal\n    modes: 4\n", kName);
   ASSERT_EQ(s.analyses.size(), 2u);
-  EXPECT_EQ(s.analyses[0].type, "sweep");
-  EXPECT_EQ(s.analyses[1].type, "modal");
-  EXPECT_EQ(s.analyses[1].modal.modes, 4);
+  EXPECT_EQ(std::string(analysis_type(s.analyses[0])), "sweep");
+  EXPECT_EQ(std::string(analysis_type(s.analyses[1])), "modal");
+  EXPECT_EQ(std::get<ModalAnalysisSpec>(s.analyses[1]).modes, 4);
 }
 
 TEST(ScenarioSweep, ShippedSpinSweep) {
@@ -240,7 +240,7 @@ const std::string kModal = with("  - type: sweep\n    parameter: spin\n    from:
 TEST(ScenarioModal, PressureAndLinearizationRead) {
   const ScenarioSpec s =
       load_scenario_string(kModal + "    spin: 1.5\n    pressure: 2000.0\n    linearization: seed\n", kName);
-  const ModalAnalysisSpec& m = s.analyses.at(0).modal;
+  const ModalAnalysisSpec& m = std::get<ModalAnalysisSpec>(s.analyses.at(0));
   EXPECT_DOUBLE_EQ(m.spin, 1.5);
   EXPECT_DOUBLE_EQ(m.pressure, 2000.0);
   EXPECT_EQ(m.linearization, LinearizationSpec::Seed);
@@ -249,7 +249,7 @@ TEST(ScenarioModal, PressureAndLinearizationRead) {
 
 TEST(ScenarioModal, PressureAndLinearizationDefaults) {
   const ScenarioSpec s = load_scenario_string(kModal, kName);
-  const ModalAnalysisSpec& m = s.analyses.at(0).modal;
+  const ModalAnalysisSpec& m = std::get<ModalAnalysisSpec>(s.analyses.at(0));
   EXPECT_DOUBLE_EQ(m.spin, 0.0);
   EXPECT_DOUBLE_EQ(m.pressure, 0.0);
   EXPECT_EQ(m.linearization, LinearizationSpec::Correct);
@@ -406,7 +406,7 @@ TEST(ScenarioIndexOverrides, ReplacesAnExistingKeyAndReloads) {
 TEST(ScenarioIndexOverrides, SecondAnalysisAndListValues) {
   const ScenarioSpec s = load_scenario_string(kSweep + "  - type: modal\n", kName,
                                               {"analyses.1.pressure=2000", "analyses.0.pressure=[0, 1000]"});
-  EXPECT_DOUBLE_EQ(s.analyses.at(1).modal.pressure, 2000.0);
+  EXPECT_DOUBLE_EQ(std::get<ModalAnalysisSpec>(s.analyses.at(1)).pressure, 2000.0);
   EXPECT_EQ(s.origin.at("analyses[1].pressure"), "--set analyses.1.pressure=2000");
   EXPECT_EQ(sweep_of(s).lines, (std::vector<double>{0.0, 1000.0}));
 }
@@ -473,8 +473,8 @@ TEST(ScenarioIndexOverrides, WholeListStillReplaceable) {
   const ScenarioSpec s =
       load_scenario_string(kSweep, kName, {"analyses.0.linearization=seed", "analyses=[{type: modal, modes: 4}]"});
   ASSERT_EQ(s.analyses.size(), 1u);
-  EXPECT_EQ(s.analyses[0].type, "modal");
-  EXPECT_EQ(s.analyses[0].modal.modes, 4);
+  EXPECT_EQ(std::string(analysis_type(s.analyses[0])), "modal");
+  EXPECT_EQ(std::get<ModalAnalysisSpec>(s.analyses[0]).modes, 4);
   // The earlier override below the replaced list no longer counts as an origin.
   EXPECT_EQ(s.origin.count("analyses[0].linearization"), 0u);
   EXPECT_EQ(s.origin.at("analyses[0].modes"), "--set analyses=[{type: modal, modes: 4}]");

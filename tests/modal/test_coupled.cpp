@@ -13,7 +13,7 @@
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/constrained/constrained_eigen.hpp"
 #include "modal/structure_mode_labels.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace bd = spinflate::body;
 namespace cs = spinflate::constraints;
@@ -146,7 +146,7 @@ md::ConstrainedProblem problem_of(const spinflate::model::SystemModel& sys) {
 // a rigid tip body (mass 5 kg, J_G = m a²/6, centroid 0.2 m beyond the tip).
 TEST(ConstrainedModes, CantileverWithTipBodyMatchesTimoshenko) {
   const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("fixed", 30, 8), "t.yaml");
-  const auto sys = spinflate::app::build_system(spec);
+  const auto sys = spinflate::study::build_system(spec);
   md::ConstrainedEigenOptions opt;
   opt.modes = 4;
   const auto r = md::constrained_eigen(problem_of(sys), opt);
@@ -170,7 +170,7 @@ TEST(ConstrainedModes, CantileverWithTipBodyMatchesTimoshenko) {
 TEST(ConstrainedModes, SolversAgreeOnTheStructure) {
   const auto spec = spinflate::scenario::load_scenario_string(
       spinflate::testing::structure_yaml("{type: revolute, axis: [0, 0, 1]}", 4, 4), "t.yaml");
-  const auto sys = spinflate::app::build_system(spec);
+  const auto sys = spinflate::study::build_system(spec);
   const auto p = problem_of(sys);
   md::ConstrainedEigenOptions opt;
   opt.modes = 8;

@@ -7,13 +7,13 @@
 #include <sstream>
 
 #include "core/scenario/scenario_loader.hpp"
-#include "tools/spinflate/run_scenario.hpp"
+#include "study/run_scenario.hpp"
 
 TEST(SeedTable3, FirstTenFrequenciesWithinThreePercent) {
   const auto spec = spinflate::scenario::load_scenario_file(std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/coupled_tube.yaml",
                                                             {"output={file: /tmp/spinflate_table3.h5, xdmf: false, vis_subdivision: 1}"});
   std::ostringstream out, log;
-  const auto s = spinflate::app::run_scenario(spec, {}, out, log);
+  const auto s = spinflate::study::run_scenario(spec, {}, out, log);
   std::printf("%s", out.str().c_str());
   const double seed[10] = {0.183, 1.136, 1.904, 2.646, 3.276, 7.233, 7.546, 9.805, 14.607, 14.847};  // ANCF-NCF column
   ASSERT_EQ(s.modal.frequency_hz.size(), 10);

@@ -2,7 +2,7 @@
 # Unit tests (fast, every build):
 spinflate_test(test_spin_rigid_body SOURCES test_spinning_rigid_body.cpp LIBS spinflate_modal)
 spinflate_test(test_spin_references SOURCES test_spin_references.cpp LIBS Eigen3::Eigen)
-spinflate_test(test_spin_tube SOURCES test_spin_tube.cpp LIBS spinflate_sweep spinflate_app)
+spinflate_test(test_spin_tube SOURCES test_spin_tube.cpp LIBS spinflate_sweep spinflate_study)
 # Sweeps with located critical points (several seconds each):
-spinflate_test(test_spin_critical SOURCES test_spin_critical.cpp LIBS spinflate_sweep spinflate_app LABELS "validation")
-spinflate_test(test_spin_extremes SOURCES test_extremes.cpp LIBS spinflate_sweep spinflate_app LABELS "validation")
+spinflate_test(test_spin_critical SOURCES test_spin_critical.cpp LIBS spinflate_sweep spinflate_study LABELS "validation")
+spinflate_test(test_spin_extremes SOURCES test_extremes.cpp LIBS spinflate_sweep spinflate_study LABELS "validation")

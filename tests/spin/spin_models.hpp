@@ -11,7 +11,7 @@
 #include "core/model/system_model.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "spin/closed_form_spin.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace spinflate::testing::spin {
 
@@ -66,7 +66,7 @@ struct TubeCase {
     s << "analyses: [{type: modal}]\n";
     return s.str();
   }
-  model::SystemModel build() const { return app::build_system(scenario::load_scenario_string(yaml(), "spin_test.yaml")); }
+  model::SystemModel build() const { return study::build_system(scenario::load_scenario_string(yaml(), "spin_test.yaml")); }
 };
 
 /// Fractions of Σ|v|² of the tube nodes' position coordinates along global x, y, z for a shape.

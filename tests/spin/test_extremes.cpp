@@ -33,7 +33,7 @@
 #include "modal/sweep/sweep.hpp"
 #include "spin/closed_form_spin.hpp"
 #include "spin/spin_models.hpp"
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 namespace {
 
@@ -86,7 +86,7 @@ analyses:
 }
 
 SystemModel seed_system(int axial, int circumferential, double thickness) {
-  return spinflate::app::build_system(
+  return spinflate::study::build_system(
       spinflate::scenario::load_scenario_string(seed_yaml(axial, circumferential, thickness), "spin_extremes.yaml"));
 }
 

@@ -12,8 +12,8 @@
 #include <iostream>
 
 #include "core/scenario/scenario_loader.hpp"
-#include "tools/spinflate/run_scenario.hpp"
-#include "tools/spinflate/run_transient.hpp"
+#include "study/run_scenario.hpp"
+#include "study/run_transient.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"spinflate " SPINFLATE_VERSION " — inflatable spinning structures: ANCF shell tubes, modal analysis"};
@@ -44,15 +44,15 @@ int main(int argc, char** argv) {
       if (!spec.effective_yaml.empty() && spec.effective_yaml.back() != '\n') std::cout << '\n';
       return 0;
     }
-    spinflate::app::RunOptions opt;
+    spinflate::study::RunOptions opt;
     opt.output_path = output_path;
     opt.command = command;
     opt.resume = resume;
-    spinflate::app::run_scenario(spec, opt, std::cout, std::cerr);
+    spinflate::study::run_scenario(spec, opt, std::cout, std::cerr);
   } catch (const spinflate::scenario::ScenarioError& e) {
     std::cerr << "spinflate: error: " << e.what() << "\n";
     return 2;
-  } catch (const spinflate::app::SolverStopped& e) {
+  } catch (const spinflate::study::SolverStopped& e) {
     std::cerr << "spinflate: stopped: " << e.what() << " (results up to then are saved)\n";
     return 3;
   } catch (const std::exception& e) {

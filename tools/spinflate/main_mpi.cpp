@@ -13,7 +13,7 @@
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/sweep/sweep_mpi.hpp"
-#include "tools/spinflate/run_scenario.hpp"
+#include "study/run_scenario.hpp"
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   std::ostream& log = rank == 0 ? std::cerr : quiet;
   try {
     const auto spec = spinflate::scenario::load_scenario_file(scenario_path, overrides);
-    spinflate::app::RunOptions opt;
+    spinflate::study::RunOptions opt;
     opt.output_path = output_path;
     opt.command = command + " (" + std::to_string(size) + " MPI ranks)";
     opt.writer = rank == 0;
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       return spinflate::modal::run_sweep_mpi(sys, o, MPI_COMM_WORLD);
     };
     if (rank == 0) log << "spinflate-mpi: " << size << " ranks\n";
-    spinflate::app::run_scenario(spec, opt, out, log);
+    spinflate::study::run_scenario(spec, opt, out, log);
   } catch (const spinflate::scenario::ScenarioError& e) {
     if (rank == 0) std::cerr << "spinflate: error: " << e.what() << "\n";
     code = 2;

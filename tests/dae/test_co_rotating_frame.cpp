@@ -1,15 +1,15 @@
-// The co-rotating frame's law (tools/spinflate/co_rotating_frame.hpp): a re-base keeps Ω and Ω̇
+// The co-rotating frame's law (integrators/dae/co_rotating_frame.hpp): a re-base keeps Ω and Ω̇
 // continuous, reaches the hub's extrapolated rate after the blend, and the angle is ∫Ω.
 // References: the rate law in closed form, central differences and Simpson's rule.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "tools/spinflate/co_rotating_frame.hpp"
+#include "integrators/dae/co_rotating_frame.hpp"
 
 namespace {
 
-using spinflate::app::CoRotatingFrame;
+using spinflate::integrators::CoRotatingFrame;
 
 double simpson(const CoRotatingFrame& f, double a, double b, int n = 2000) {
   const double h = (b - a) / n;

@@ -1,9 +1,9 @@
-#include "tools/spinflate/run_sweep.hpp"
+#include "study/run_sweep.hpp"
 
 #include <cstdio>
 #include <iomanip>
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 model::Linearization linearization_of(scenario::LinearizationSpec l) {
   return l == scenario::LinearizationSpec::Seed ? model::Linearization::Seed : model::Linearization::Correct;
@@ -106,4 +106,4 @@ output::SweepData run_sweep_analysis(
   return d;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

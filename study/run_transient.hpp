@@ -10,9 +10,9 @@
 #include "core/model/system_model.hpp"
 #include "core/output/results.hpp"
 #include "core/scenario/scenario_spec.hpp"
-#include "tools/spinflate/transient_observers.hpp"
+#include "core/model/observables.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 /// The integrator stopped (an IDAS failure, typically at an instability): everything up to `time`
 /// is in the file, the reason in its /transient@status. spinflate exits with code 3.
@@ -40,4 +40,4 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                         const std::string& xmf_path, std::ostream& out, std::ostream& log,
                                         bool resume = false);
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

@@ -10,7 +10,7 @@
 // steps each time (docs/performance.md, "Transient: work–precision").
 #pragma once
 
-namespace spinflate::app {
+namespace spinflate::integrators {
 
 /// One law: from `epoch` on, Ω = rate0 + acceleration τ + (blend_rate + blend_acceleration τ) S(τ/blend_time).
 struct FrameLaw {
@@ -45,4 +45,4 @@ class CoRotatingFrame {
   bool has_before_ = false;
 };
 
-}  // namespace spinflate::app
+}  // namespace spinflate::integrators

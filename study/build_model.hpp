@@ -6,7 +6,7 @@
 #include "core/model/system_model.hpp"
 #include "core/scenario/scenario_spec.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 /// The tube alone.
 model::ShellModel build_tube(const scenario::ScenarioSpec& spec);
@@ -20,4 +20,4 @@ bool needs_system(const scenario::ScenarioSpec& spec);
 /// Throws std::invalid_argument naming the body when its NCF frame is degenerate.
 model::SystemModel build_system(const scenario::ScenarioSpec& spec);
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

@@ -10,7 +10,7 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "modal/sweep/sweep.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 model::Linearization linearization_of(scenario::LinearizationSpec l);
 modal::ConstrainedEigenOptions::Solver solver_of(scenario::ModalAnalysisSpec::Solver s);
@@ -21,4 +21,4 @@ output::SweepData run_sweep_analysis(
     const scenario::SweepAnalysisSpec& spec, const model::SystemModel& system, std::ostream& out, std::ostream& log,
     const std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)>& runner = {});
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

@@ -8,7 +8,7 @@
 #include "core/model/system_model.hpp"
 #include "core/output/results.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 int vis_point_count(const model::ShellModel& tube, int k);
 int vis_point_count(const model::SystemModel& system, int k);
@@ -21,4 +21,4 @@ Eigen::VectorXd vis_field(const model::SystemModel& system, int k, const Eigen::
 output::MeshData mesh_data(const model::ShellModel& tube, int k);
 output::MeshData mesh_data(const model::SystemModel& system, int k);
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

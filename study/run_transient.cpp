@@ -1,4 +1,4 @@
-#include "tools/spinflate/run_transient.hpp"
+#include "study/run_transient.hpp"
 
 #include <unistd.h>
 
@@ -20,11 +20,17 @@
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
 #include "modal/sweep/operating_point.hpp"
-#include "tools/spinflate/co_rotating_frame.hpp"
-#include "tools/spinflate/transient_cross_check.hpp"
-#include "tools/spinflate/transient_observers.hpp"
+#include "integrators/dae/co_rotating_frame.hpp"
+#include "study/transient_cross_check.hpp"
+#include "core/model/observables.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
+
+using integrators::CoRotatingFrame;
+using model::body_spin_acceleration;
+using model::body_spin_rate;
+using model::spin_direction;
+using model::wrinkle_indicator;
 
 namespace {
 
@@ -508,4 +514,4 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   return sum;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

@@ -1,4 +1,4 @@
-#include "tools/spinflate/transient_cross_check.hpp"
+#include "study/transient_cross_check.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 
 #include "modal/sweep/sweep.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 namespace {
 
@@ -112,4 +112,4 @@ std::vector<std::string> cross_check_lines(const CrossCheck& c, double onset, do
   return lines;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

@@ -1,10 +1,10 @@
-#include "tools/spinflate/transient_observers.hpp"
+#include "core/model/observables.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace spinflate::app {
+namespace spinflate::model {
 
 namespace {
 constexpr double kPi = 3.141592653589793;
@@ -70,4 +70,4 @@ double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q
   return worst / threshold;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::model

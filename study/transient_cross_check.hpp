@@ -10,7 +10,7 @@
 #include "core/model/system_model.hpp"
 #include "core/scenario/scenario_spec.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 struct CrossCheckMethod {
   std::string linearization;  ///< "correct" or "seed"
@@ -39,4 +39,4 @@ CrossCheck modal_cross_check(const model::SystemModel& system, const scenario::T
 /// (`onset` < 0: none observed up to `reached`), and their relative difference.
 std::vector<std::string> cross_check_lines(const CrossCheck& c, double onset, double reached);
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

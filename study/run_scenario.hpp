@@ -12,7 +12,7 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "modal/sweep/sweep.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 struct RunOptions {
   std::string output_path;  ///< HDF5 file; empty: spec.output.file
@@ -37,4 +37,4 @@ struct RunSummary {
 RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options, std::ostream& out,
                         std::ostream& log);
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

@@ -6,7 +6,7 @@
 
 #include "core/model/system_model.hpp"
 
-namespace spinflate::app {
+namespace spinflate::model {
 
 /// ω_z of a body relative to the frame of q, from its u vector (perpendicular to Z for the seed's
 /// hub): d/dt atan2(u_y, u_x) = (u_x u̇_y − u_y u̇_x)/(u_x² + u_y²).
@@ -24,4 +24,4 @@ double wrinkle_indicator(const model::SystemModel& system, const Eigen::VectorXd
 /// frame turning at Ω sees the inertial velocity v + Ω E q (docs/theory/rotating_frame_and_linearization.md §1.1).
 Eigen::VectorXd spin_direction(const Eigen::VectorXd& q);
 
-}  // namespace spinflate::app
+}  // namespace spinflate::model

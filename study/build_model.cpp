@@ -1,4 +1,4 @@
-#include "tools/spinflate/build_model.hpp"
+#include "study/build_model.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "core/body/rigid_shapes.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 namespace {
 
@@ -162,4 +162,4 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
   return model::SystemModel(std::move(tube), std::move(bodies), std::move(cs), std::move(caps));
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

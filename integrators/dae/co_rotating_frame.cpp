@@ -1,9 +1,9 @@
-#include "tools/spinflate/co_rotating_frame.hpp"
+#include "integrators/dae/co_rotating_frame.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace spinflate::app {
+namespace spinflate::integrators {
 
 namespace {
 // Smoothstep S(x) = 3x² − 2x³ on [0, 1] and its derivative and integrals.
@@ -67,4 +67,4 @@ void CoRotatingFrame::rebase(double tb, double w, double a, double blend_time) {
   has_before_ = true;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::integrators

@@ -1,8 +1,8 @@
-#include "tools/spinflate/vis_surface.hpp"
+#include "study/vis_surface.hpp"
 
 #include "core/shell/shape_functions.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 int vis_point_count(const model::ShellModel& tube, int k) { return tube.n_elements() * (k + 1) * (k + 1); }
 
@@ -90,4 +90,4 @@ output::MeshData mesh_data(const model::SystemModel& sys, int k) {
   return m;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study

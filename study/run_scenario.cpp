@@ -1,4 +1,4 @@
-#include "tools/spinflate/run_scenario.hpp"
+#include "study/run_scenario.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -15,12 +15,12 @@
 #include "modal/structure_mode_labels.hpp"
 #include "modal/tube_mode_labels.hpp"
 #include "modal/sweep/operating_point.hpp"
-#include "tools/spinflate/build_model.hpp"
-#include "tools/spinflate/run_sweep.hpp"
-#include "tools/spinflate/run_transient.hpp"
-#include "tools/spinflate/vis_surface.hpp"
+#include "study/build_model.hpp"
+#include "study/run_sweep.hpp"
+#include "study/run_transient.hpp"
+#include "study/vis_surface.hpp"
 
-namespace spinflate::app {
+namespace spinflate::study {
 
 namespace {
 
@@ -174,7 +174,10 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
 // analysis of each type (one /modal and one /sweep group per file); what a lone tube cannot do.
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   int modal = 0, sweep = 0, transient = 0;
-  for (const auto& a : spec.analyses) (a.type == "modal" ? modal : a.type == "sweep" ? sweep : transient)++;
+  for (const auto& a : spec.analyses)
+    (std::holds_alternative<scenario::ModalAnalysisSpec>(a)   ? modal
+     : std::holds_alternative<scenario::SweepAnalysisSpec>(a) ? sweep
+                                                              : transient)++;
   auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
     throw scenario::ScenarioError(spec.source_path, key, problem, std::nullopt, allowed);
   };
@@ -184,7 +187,9 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
     fail("analyses", "a transient analysis shares its scenario with other analyses",
          "a transient alone (its file grows while it runs; put modal analyses and sweeps in another scenario)");
   for (size_t i = 0; i < spec.analyses.size(); ++i) {
-    const auto& th = spec.analyses[i].transient.thrusters;
+    const auto* tr = std::get_if<scenario::TransientAnalysisSpec>(&spec.analyses[i]);
+    if (!tr) continue;
+    const auto& th = tr->thrusters;
     for (size_t k = 0; k < th.size(); ++k) {
       bool known = false;
       std::string names;
@@ -201,13 +206,15 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   if (system) return;
   const std::string need = "add bodies and tube.ends (a supported structure)";
   for (size_t i = 0; i < spec.analyses.size(); ++i) {
-    const auto& a = spec.analyses[i];
     const std::string key = "analyses[" + std::to_string(i) + "]";
-    if (a.type == "sweep") fail(key, "a sweep needs an equilibrium under spin or pressure, which a lone free tube has not", need);
-    if (a.type == "transient") fail(key, "transient analyses are built for the supported structure", need);
-    if (a.modal.spin > 0.0) fail(key + ".spin", "a lone free tube has no relative equilibrium under spin", need);
-    if (a.modal.pressure > 0.0) fail(key + ".pressure", "a lone free tube has no equilibrium under pressure", need);
-    if (a.modal.solver == scenario::ModalAnalysisSpec::Solver::NullSpace)
+    if (std::holds_alternative<scenario::SweepAnalysisSpec>(spec.analyses[i]))
+      fail(key, "a sweep needs an equilibrium under spin or pressure, which a lone free tube has not", need);
+    if (std::holds_alternative<scenario::TransientAnalysisSpec>(spec.analyses[i]))
+      fail(key, "transient analyses are built for the supported structure", need);
+    const auto& m = std::get<scenario::ModalAnalysisSpec>(spec.analyses[i]);
+    if (m.spin > 0.0) fail(key + ".spin", "a lone free tube has no relative equilibrium under spin", need);
+    if (m.pressure > 0.0) fail(key + ".pressure", "a lone free tube has no equilibrium under pressure", need);
+    if (m.solver == scenario::ModalAnalysisSpec::Solver::NullSpace)
       fail(key + ".solver", "null_space needs constraints; this scenario has none", "krylov, dense");
   }
 }
@@ -229,7 +236,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
         << sys.constraints().n_equations() << " constraints, " << sys.caps().size() << " pressure caps, quadrature "
         << spec.element.quadrature << "x" << spec.element.quadrature << ", mass " << std::setprecision(6)
         << sys.total_mass() << " kg\n";
-    if (spec.analyses[0].type == "transient") {
+    if (const auto* transient = std::get_if<scenario::TransientAnalysisSpec>(&spec.analyses[0])) {
       mesh = mesh_data(sys, k);
       summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
       if (spec.output.xdmf) summary.xmf_path = replace_extension(summary.h5_path, ".xmf");
@@ -238,19 +245,19 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       info.scenario_yaml = spec.effective_yaml;
       info.version = SPINFLATE_VERSION;
       info.command = options.command;
-      run_transient_analysis(spec, spec.analyses[0].transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
+      run_transient_analysis(spec, *transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
                              options.resume);
       out << "wrote " << summary.h5_path << (summary.xmf_path.empty() ? "" : " and " + summary.xmf_path) << " ("
           << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
       return summary;
     }
     for (const auto& a : spec.analyses) {
-      if (a.type == "modal") {
-        run_system_modal(a.modal, sys, k, summary, log);
+      if (const auto* m = std::get_if<scenario::ModalAnalysisSpec>(&a)) {
+        run_system_modal(*m, sys, k, summary, log);
         summary.has_modal = true;
         print_table(summary.modal, out);
       } else {
-        summary.sweep = run_sweep_analysis(a.sweep, sys, out, log, options.sweep_runner);
+        summary.sweep = run_sweep_analysis(std::get<scenario::SweepAnalysisSpec>(a), sys, out, log, options.sweep_runner);
       }
     }
     mesh = mesh_data(sys, k);
@@ -259,7 +266,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements, " << model.n_coordinates() << " coordinates, quadrature " << spec.element.quadrature << "x"
         << spec.element.quadrature << ", mass " << std::setprecision(6) << model.total_mass() << " kg\n";
-    const auto& ms = spec.analyses[0].modal;
+    const auto& ms = std::get<scenario::ModalAnalysisSpec>(spec.analyses[0]);
     run_free_modal(ms, model, k, summary, log);
     summary.has_modal = true;
     print_table(summary.modal, out);
@@ -273,4 +280,4 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   return summary;
 }
 
-}  // namespace spinflate::app
+}  // namespace spinflate::study
