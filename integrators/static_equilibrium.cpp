@@ -120,7 +120,6 @@ struct Newton {
 }  // namespace
 
 struct StaticSolver::Data {
-  Sparse M, Pc;
   double kd = 0.0;          // mean |diag K| at the reference: the constraint scaling
   double floor_force = 0.0; // force of a 1 nm deflection
   bool free_rotation = false;
@@ -129,16 +128,13 @@ struct StaticSolver::Data {
 };
 
 StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Data) {
-  d_->M = sys.mass_matrix();
-  d_->Pc = model::rotating_frame_matrices(d_->M).Pc;
   const Eigen::VectorXd& q0 = sys.reference_coordinates();
-  const Sparse K0 = sys.tangent_stiffness(q0, Eigen::VectorXd());
-  d_->kd = K0.diagonal().cwiseAbs().mean();
+  d_->kd = sys.stiffness_scale();
   d_->floor_force = 1e-9 * d_->kd * std::sqrt(static_cast<double>(sys.n_coordinates()));
   const Eigen::VectorXd t0 = rotation_about_z(q0);
   d_->free_rotation = (sys.constraint_jacobian(q0) * t0).norm() < 1e-9 * t0.norm() * std::sqrt(d_->kd);
   if (d_->free_rotation) {
-    d_->gauge_row = d_->M * t0;
+    d_->gauge_row = sys.mass_matrix() * t0;
     d_->gauge_row /= d_->gauge_row.norm() / std::sqrt(d_->kd);  // a row of the size of the others
   }
 }
@@ -168,10 +164,10 @@ StaticResult StaticSolver::solve(const StaticOptions& opt) const {
   const Eigen::VectorXd& q0 = sys.reference_coordinates();
   // Force scale: the centrifugal and pressure loads at the target, floored at the force of a
   // 1 nm deflection (so that an unloaded state is not judged against round-off alone).
-  const double load_norm = (d_->Pc * q0).norm() * std::max(to.w2, from.w2) +
+  const double load_norm = (sys.frame_matrices().Pc * q0).norm() * std::max(to.w2, from.w2) +
                            sys.pressure_load(q0, std::max(to.pressure, from.pressure)).norm();
   const double force_scale = std::max(load_norm, d_->floor_force);
-  Newton newton{sys, d_->Pc, d_->kd, force_scale, d_->free_rotation, d_->gauge_row, d_->lu, 0.0};
+  Newton newton{sys, sys.frame_matrices().Pc, d_->kd, force_scale, d_->free_rotation, d_->gauge_row, d_->lu, 0.0};
   res.gauge = d_->free_rotation;
 
   auto at = [&](double t) { return Load{from.w2 + t * (to.w2 - from.w2), from.pressure + t * (to.pressure - from.pressure)}; };

@@ -202,8 +202,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
                                                   : "rotating frame: kinetic of the relative velocities, strain minus "
                                                     "centrifugal potential (the Jacobi integral)");
-  const auto M = sys.mass_matrix();
-  const auto Pc = model::rotating_frame_matrices(M).Pc;
+  const auto& M = sys.mass_matrix();
+  const auto& Pc = sys.frame_matrices().Pc;
   const bool tty = isatty(STDERR_FILENO);
 
   TransientSummary sum;

@@ -42,6 +42,9 @@ SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constra
     }
     pressure_ref_of_.push_back(found);
   }
+  M_ = build_mass_matrix();
+  frame_ = rotating_frame_matrices(M_);
+  stiffness_scale_ = tangent_stiffness(q0_, Eigen::VectorXd()).diagonal().cwiseAbs().mean();
 }
 
 Eigen::VectorXd SystemModel::elastic_force(const Eigen::VectorXd& q) const {
@@ -86,7 +89,7 @@ double SystemModel::total_mass() const {
   return m;
 }
 
-SparseMatrix SystemModel::mass_matrix() const {
+SparseMatrix SystemModel::build_mass_matrix() const {
   SparseMatrix Mt = make_matrix(tube_);
   assemble_mass(tube_, Mt);
   std::vector<Eigen::Triplet<double>> t;

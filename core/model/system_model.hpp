@@ -10,6 +10,7 @@
 
 #include "core/body/ncf_body.hpp"
 #include "core/constraints/constraint_set.hpp"
+#include "core/model/rotating_frame.hpp"
 #include "core/model/shell_model.hpp"
 #include "core/shell/pressure_load.hpp"
 
@@ -61,7 +62,12 @@ class SystemModel {
   double total_mass() const;
 
   /// M = blockdiag(M_tube, M̂_b ⊗ I3, …).
-  SparseMatrix mass_matrix() const;
+  /// The constants of the model, built once with it: M (shell + NCF bodies, M = m̂ ⊗ I3), the
+  /// rotating-frame matrices G and Pc of M (rotating_frame.hpp), and the stiffness scale
+  /// s = mean|diag K(q̄)| that scales the constraint rows of every KKT system (statics, DAE).
+  const SparseMatrix& mass_matrix() const { return M_; }
+  const RotatingFrameMatrices& frame_matrices() const { return frame_; }
+  double stiffness_scale() const { return stiffness_scale_; }
   /// Elastic force F(q) (n; zero on body coordinates).
   Eigen::VectorXd elastic_force(const Eigen::VectorXd& q) const;
   /// Follower pressure load Q(q) (n) for gauge pressure P: tube wall (pressure_load.hpp, P1) plus
@@ -92,6 +98,11 @@ class SystemModel {
   std::vector<int> pressure_ref_of_;                     ///< element → index into pressure_refs_
   int n_ = 0;
   Eigen::VectorXd q0_;
+  SparseMatrix M_;
+  RotatingFrameMatrices frame_;
+  double stiffness_scale_ = 0.0;
+
+  SparseMatrix build_mass_matrix() const;
 };
 
 }  // namespace spinflate::model

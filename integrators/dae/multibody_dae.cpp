@@ -36,7 +36,11 @@ body::NcfPointMap direction_map(const Eigen::Vector3d& a) {
 }  // namespace
 
 MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions options)
-    : sys_(sys), opt_(std::move(options)) {
+    : sys_(sys),
+      opt_(std::move(options)),
+      M_(sys.mass_matrix()),
+      G_(sys.frame_matrices().G),
+      Pc_(sys.frame_matrices().Pc) {
   n_ = sys.n_coordinates();
   m_ = sys.constraints().n_equations();
   const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
@@ -44,14 +48,11 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   for (const auto& th : opt_.thrusters)
     if (th.body < 0 || th.body >= static_cast<int>(sys.bodies().size()) || !th.magnitude)
       throw std::invalid_argument("MultibodyDae: a thruster names no body or has no magnitude");
-  M_ = sys.mass_matrix();
-  const auto rf = model::rotating_frame_matrices(M_);
-  G_ = rf.G;
-  Pc_ = rf.Pc;
-  const Eigen::VectorXd& q0 = sys.reference_coordinates();
-  const SparseMatrix K0 = sys.tangent_stiffness(q0, Eigen::VectorXd());
-  s_ = K0.diagonal().cwiseAbs().mean();
-  D_ = opt_.rayleigh_mass * M_ + opt_.rayleigh_stiffness * K0;
+  s_ = sys.stiffness_scale();
+  if (opt_.rayleigh_stiffness != 0.0)
+    D_ = opt_.rayleigh_mass * M_ + opt_.rayleigh_stiffness * sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());
+  else
+    D_ = opt_.rayleigh_mass * M_;
   D_.prune(0.0);
   J0_ = sys.constraint_jacobian(Eigen::VectorXd::Zero(n_));
   if (opt_.gravity.squaredNorm() > 0.0) {
@@ -68,7 +69,7 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
 
   // The pattern: the Jacobian with every structurally possible entry non-zero.
   Eigen::VectorXd y = Eigen::VectorXd::Ones(size_), yp = Eigen::VectorXd::Ones(size_);
-  y.head(n_) = q0;
+  y.head(n_) = sys.reference_coordinates();
   for (int i = 0; i < n_; ++i) y(n_ + i) = 0.5 + 0.001 * i;  // a generic velocity
   const auto saved = opt_;
   opt_.pressure = [](double) { return 1.0; };

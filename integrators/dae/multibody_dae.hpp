@@ -133,7 +133,8 @@ class MultibodyDae : public DaeSystem {
   MultibodyDaeOptions opt_;
   int n_ = 0, m_ = 0, size_ = 0;
   double s_ = 1.0;
-  SparseMatrix M_, G_, Pc_, D_;  // constant
+  const SparseMatrix &M_, &G_, &Pc_;  // the model's constants (SystemModel::mass_matrix, frame_matrices)
+  SparseMatrix D_;                     // constant
   Eigen::MatrixXd Mg_;           // [n, 3]: M times the coordinates of a unit uniform field along X, Y, Z
   SparseMatrix J0_;              // Φ_q(0): Φ_q(v) − Φ_q(0) = ∂(Φ_q v)/∂q for affine and quadratic Φ
   SparseMatrix pattern_;

@@ -11,7 +11,7 @@ ConstrainedProblem linearize(const model::SystemModel& sys, const Eigen::VectorX
                              const model::LoadState& load, model::Linearization linearization) {
   ConstrainedProblem p;
   p.M = sys.mass_matrix();
-  const auto rf = model::rotating_frame_matrices(p.M);
+  const model::RotatingFrameMatrices& rf = sys.frame_matrices();
   // docs/theory/rotating_frame_and_linearization.md §3: K = F_q − Q_q − Ω²Pc + Σλ∇²Φ; the seed's Eq. (28) drops the last term.
   const bool hessian = linearization == model::Linearization::Correct;
   p.K = sys.tangent_stiffness(q, lambda, load.pressure, hessian);

@@ -314,8 +314,8 @@ SweepResult run_sweep(const model::SystemModel& sys, const SweepOptions& opt) {
   SweepResult res;
   res.parameter = opt.parameter;
   res.linearization = opt.point.linearization;
-  const SparseMatrix M = sys.mass_matrix();
-  const SparseMatrix G = model::rotating_frame_matrices(M).G;
+  const SparseMatrix& M = sys.mass_matrix();
+  const SparseMatrix& G = sys.frame_matrices().G;
   const int n_lines = static_cast<int>(opt.lines.size());
   res.lines.resize(static_cast<size_t>(n_lines));
   std::vector<std::vector<CriticalPoint>> critical(static_cast<size_t>(n_lines));
