@@ -14,6 +14,7 @@ add_library(spinflate_core
   model/rotating_frame.cpp
   model/membrane_stress.cpp
   model/observables.cpp
+  model/external_loads.cpp
   constraints/constraint_kernels.cpp
   constraints/constraint_set.cpp
 )

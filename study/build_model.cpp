@@ -66,9 +66,7 @@ model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
   g.axis = spec.tube.axis;
   g.axial = spec.tube.mesh.axial;
   g.circumferential = spec.tube.mesh.circumferential;
-  g.tangent_scaling = spec.tube.mesh.tangent_scaling == scenario::TubeMeshSpec::TangentScaling::ArcLength
-                          ? mesh::TangentScaling::ArcLength
-                          : mesh::TangentScaling::Tangent4;
+  g.tangent_scaling = spec.tube.mesh.tangent_scaling;
   const shell::ShellMaterial mat{spec.tube.material.youngs_modulus, spec.tube.material.poisson_ratio,
                                  spec.tube.material.density, spec.tube.thickness};
   return model::ShellModel(mesh::mesh_tube(g), mat, spec.element.quadrature);

@@ -111,7 +111,7 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
                       std::ostream& log) {
   const auto t0 = Clock::now();
   modal::OperatingPointOptions po;
-  po.linearization = linearization_of(ms.linearization);
+  po.linearization = ms.linearization;
   po.eigen.modes = ms.modes;
   po.eigen.shift_alpha = ms.shift;
   po.eigen.solver = solver_of(ms.solver);

@@ -5,10 +5,6 @@
 
 namespace spinflate::study {
 
-model::Linearization linearization_of(scenario::LinearizationSpec l) {
-  return l == scenario::LinearizationSpec::Seed ? model::Linearization::Seed : model::Linearization::Correct;
-}
-
 modal::ConstrainedEigenOptions::Solver solver_of(scenario::ModalAnalysisSpec::Solver s) {
   using S = scenario::ModalAnalysisSpec::Solver;
   return s == S::Dense       ? modal::ConstrainedEigenOptions::Solver::DenseQZ
@@ -19,14 +15,14 @@ modal::ConstrainedEigenOptions::Solver solver_of(scenario::ModalAnalysisSpec::So
 output::SweepData run_sweep_analysis(
     const scenario::SweepAnalysisSpec& spec, const model::SystemModel& sys, std::ostream& out, std::ostream& log,
     const std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)>& runner) {
-  const bool spin = spec.parameter == scenario::SweepAnalysisSpec::Parameter::Spin;
+  const bool spin = spec.parameter == model::SweepParameter::Spin;
   modal::SweepOptions opt;
-  opt.parameter = spin ? modal::SweepParameter::Spin : modal::SweepParameter::Pressure;
+  opt.parameter = spec.parameter;
   opt.values = spec.values;
   opt.lines = spec.lines;
   opt.modes = spec.modes;
   opt.track = spec.track;
-  opt.point.linearization = linearization_of(spec.linearization);
+  opt.point.linearization = spec.linearization;
   opt.point.eigen.solver = solver_of(spec.solver);
   opt.point.eigen.shift_alpha = spec.shift;
   opt.critical_tolerance = spec.critical_tolerance;

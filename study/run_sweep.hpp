@@ -12,7 +12,6 @@
 
 namespace spinflate::study {
 
-model::Linearization linearization_of(scenario::LinearizationSpec l);
 modal::ConstrainedEigenOptions::Solver solver_of(scenario::ModalAnalysisSpec::Solver s);
 
 /// Runs the sweep; progress lines go to `log`, the summary (critical points, events, stops) to `out`.

@@ -19,6 +19,7 @@
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
+#include "integrators/transient_driver.hpp"
 #include "modal/sweep/operating_point.hpp"
 #include "integrators/dae/co_rotating_frame.hpp"
 #include "study/transient_cross_check.hpp"
@@ -45,22 +46,16 @@ int main_body(const scenario::ScenarioSpec& spec) {
   return 0;
 }
 
+// The DAE's options; a co-rotating frame's rate is set by the driver, which owns that frame.
 integrators::MultibodyDaeOptions dae_options(const scenario::ScenarioSpec& spec, const scenario::TransientAnalysisSpec& t,
-                                             const model::SystemModel& sys, const CoRotatingFrame& follower) {
+                                             const model::SystemModel& sys) {
   integrators::MultibodyDaeOptions o;
-  o.formulation = t.formulation == scenario::TransientAnalysisSpec::Formulation::Index3
-                      ? integrators::MultibodyDaeOptions::Formulation::Index3
-                      : integrators::MultibodyDaeOptions::Formulation::Index2;
+  o.formulation = t.formulation;
   if (t.frame == Frame::Rotating) {
     const scenario::ProfileSpec w = t.spin;
     o.spin_rate = [w](double time) { return w.at(time); };
     o.spin_acceleration = [w](double time) { return w.rate(time); };
     o.frame_angle = [w](double time) { return w.integral(time); };
-  } else if (t.frame == Frame::CoRotating) {
-    const CoRotatingFrame* f = &follower;  // re-based by the driver (co_rotating_frame.hpp)
-    o.spin_rate = [f](double time) { return f->rate(time); };
-    o.spin_acceleration = [f](double time) { return f->acceleration(time); };
-    o.frame_angle = [f](double time) { return f->angle(time); };
   }
   o.gravity = t.gravity;
   const scenario::ProfileSpec p = t.pressure;
@@ -113,10 +108,6 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                         const std::string& xmf_path, std::ostream& out, std::ostream& log,
                                         bool resume) {
   const auto t_start = Clock::now();
-  CoRotatingFrame follower;
-  follower.start(0.0, t.spin.at(0.0), 0.0);
-  integrators::MultibodyDae dae(sys, dae_options(spec, t, sys, follower));
-  const int n = dae.n(), m = dae.m();
   const int hub = main_body(spec);
   const auto& hub_body = sys.bodies()[static_cast<size_t>(hub)];
   const bool inertial_energy = t.frame != Frame::Rotating;  // rotating: the Jacobi integral of the frame
@@ -124,12 +115,15 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   // Initial state: the reference at rest, the static equilibrium at the t = 0 loads, or the last
   // frame of the file when resuming.
   double t0 = 0.0;
-  Eigen::VectorXd q0 = sys.reference_coordinates(), v0 = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q0 = sys.reference_coordinates(), v0 = Eigen::VectorXd::Zero(sys.n_coordinates());
+  integrators::CoRotation rotation;
+  rotation.rate0 = t.spin.at(0.0);
   output::TransientState saved;
   if (resume) {
     saved = output::read_last_frame(h5_path);
-    if (saved.q.size() != n) throw std::runtime_error("resume: '" + h5_path + "' holds " + std::to_string(saved.q.size()) +
-                                                      " coordinates, this scenario has " + std::to_string(n));
+    if (saved.q.size() != sys.n_coordinates())
+      throw std::runtime_error("resume: '" + h5_path + "' holds " + std::to_string(saved.q.size()) +
+                               " coordinates, this scenario has " + std::to_string(sys.n_coordinates()));
     if (!saved.scenario_yaml.empty() && saved.scenario_yaml != info.scenario_yaml)
       log << "spinflate: warning: the scenario differs from the one stored in " << h5_path << "; resuming anyway\n";
     if (saved.time >= t.duration) throw std::runtime_error("resume: '" + h5_path + "' already reaches t = " +
@@ -138,7 +132,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     t0 = saved.time;
     q0 = saved.q;
     v0 = saved.v;
-    follower.start(t0, saved.last.frame_rate, saved.last.frame_angle);
+    rotation.rate0 = saved.last.frame_rate;
+    rotation.angle0 = saved.last.frame_angle;
     log << "spinflate: resuming " << h5_path << " at t = " << t0 << " s (" << saved.frames << " frames, status '"
         << saved.status << "')\n";
   } else if (t.initial == scenario::TransientAnalysisSpec::Initial::Equilibrium) {
@@ -149,18 +144,19 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     if (!eq.converged) throw std::runtime_error("initial static equilibrium: " + eq.message);
     q0 = eq.q;
   }
-  // A state the integrator computed (a restart, a resumed file) keeps a constraint drift within
-  // its tolerance: projecting it away would kick the stiff membrane modes (consistent_initial).
-  auto drift_tolerance = [&](const Eigen::VectorXd& q) { return t.atol_position + t.rtol * q.lpNorm<Eigen::Infinity>(); };
-  Eigen::VectorXd y, yp;
-  const double tol0 = resume ? drift_tolerance(q0) : 0.0;
-  dae.consistent_initial(t0, q0, v0, y, yp, tol0);
   if (t.frame == Frame::CoRotating) {
-    // The frame starts with the hub's acceleration, so that it keeps up from the first step.
-    follower.add_acceleration(body_spin_acceleration(hub_body, y.head(n), y.segment(n, n), yp.segment(n, n)));
-    dae.consistent_initial(t0, q0, v0, y, yp, tol0);
+    rotation.hub = hub;
+    rotation.tolerance = t.frame_tolerance;
+    // The blend's Ω̈ = 6 w / T² enters the relative accelerations (its jumps at both ends are
+    // kinks the error control must follow): T long against the steps (two output intervals, at
+    // least 2 s), and a re-base only once the previous blend is over. Measured (30×6, 8 s of
+    // spin-up, index 2, rtol 1e-6): T = 0.5 s, 5 694 steps; 2 s, 594; without re-bases, 568;
+    // restarts instead of blends, 14 110.
+    rotation.blend_time = std::max(2.0 * t.output_interval, 2.0);
   }
 
+  integrators::MultibodyDae dae(sys, dae_options(spec, t, sys));
+  const int n = dae.n(), m = dae.m();
   integrators::IdaOptions io;
   io.rtol = t.rtol;
   io.atol = dae.absolute_tolerances(t.atol_position, 1.0);
@@ -168,43 +164,49 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   io.max_step = t.max_step;
   io.max_steps = t.max_steps;
   if (resume) io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
-  // The loads' kinks (ramp starts and ends, steps) are where BDF's polynomial history is wrong:
-  // the integrator is stopped there and started afresh from the state reached, with consistent
-  // accelerations and multipliers for the loads after the kink (docs/theory/dae_formulations.md §3).
-  std::vector<double> breaks;
-  auto add_breaks = [&](const scenario::ProfileSpec& p) {
+  // The loads' kinks (ramp starts and ends, steps): the driver restarts the integrator there.
+  integrators::TransientSchedule schedule;
+  schedule.t0 = t0;
+  schedule.duration = t.duration;
+  schedule.output_interval = t.output_interval;
+  schedule.subsamples = kSubsamples;
+  auto add_kinks = [&](const scenario::ProfileSpec& p) {
     if (p.from == p.to) return;
-    for (double b : {p.start, p.start + p.duration})
-      if (b > t0 && b < t.duration) breaks.push_back(b);
+    schedule.kinks.push_back(p.start);
+    schedule.kinks.push_back(p.start + p.duration);
   };
-  add_breaks(t.pressure);
-  if (t.frame == Frame::Rotating) add_breaks(t.spin);
-  for (const auto& th : t.thrusters) add_breaks(th.force);
-  std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
-  auto kink_margin = [](double b) { return 1e-9 * std::max(1.0, b); };
-  auto ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, t0, y, yp, io);
-  // IDAS must not step over the next kink (IDASetStopTime, set while its time is still before it).
-  auto arm_stop = [&]() {
-    for (double b : breaks)
-      if (b - kink_margin(b) > ida_ptr->t()) {
-        ida_ptr->set_stop_time(b - kink_margin(b));
-        return;
-      }
+  add_kinks(t.pressure);
+  if (t.frame == Frame::Rotating) add_kinks(t.spin);
+  for (const auto& th : t.thrusters) add_kinks(th.force);
+  integrators::TransientDriver driver(dae, io, schedule, rotation);
+  driver.atol_position = t.atol_position;
+  const CoRotatingFrame& follower = driver.frame();
+
+  // Between outputs, a line every 2 s of wall time shows where the integrator is (long steps
+  // sequences at an instability are visible as they happen).
+  const bool tty = isatty(STDERR_FILENO);
+  auto last_note = Clock::now();
+  driver.on_step = [&](double time, double h, int order) {
+    if (std::chrono::duration<double>(Clock::now() - last_note).count() < 2.0) return;
+    last_note = Clock::now();
+    std::ostringstream line;
+    line << "spinflate:   ... t = " << std::setprecision(6) << time << " s, h = " << std::scientific << std::setprecision(2) << h
+         << " s, order " << order << ", " << driver.stats().steps << " steps";
+    log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
   };
-  arm_stop();
-  integrators::IdaStats earlier{};  // statistics of the integrators before the last restart
+  // A state the integrator computed (a resumed file) keeps a constraint drift within its
+  // tolerance: projecting it away would kick the stiff membrane modes (consistent_initial).
+  driver.start(q0, v0, resume ? driver.drift_tolerance(q0) : 0.0);
 
   std::unique_ptr<output::TransientWriter> writer =
       resume ? output::reopen_transient(h5_path, t0) : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10);
-  writer->set_attribute("formulation", t.formulation == scenario::TransientAnalysisSpec::Formulation::Index3 ? "index3" : "index2");
+  writer->set_attribute("formulation", t.formulation == model::DaeFormulation::Index3 ? "index3" : "index2");
   writer->set_attribute("frame", frame_name(t.frame));
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
                                                   : "rotating frame: kinetic of the relative velocities, strain minus "
                                                     "centrifugal potential (the Jacobi integral)");
   const auto& M = sys.mass_matrix();
   const auto& Pc = sys.frame_matrices().Pc;
-  const bool tty = isatty(STDERR_FILENO);
 
   TransientSummary sum;
   std::vector<double> times;
@@ -291,78 +293,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                                             t.buckling_knockdown);
     f.min_membrane_stress = ms.sigma_min;
     f.buckling_ratio = ms.ratio;
-    const auto st = ida_ptr->stats();
+    const auto st = driver.integrator().stats();
     f.step_size = st.last_step;
     f.order = st.last_order;
     return f;
   };
 
-  // Between outputs, a line every 2 s of wall time shows where the integrator is (long steps
-  // sequences at an instability are visible as they happen).
-  auto last_note = Clock::now();
-  std::function<void(double, double, int)> note_step = [&](double time, double h, int order) {
-    if (std::chrono::duration<double>(Clock::now() - last_note).count() < 2.0) return;
-    last_note = Clock::now();
-    std::ostringstream line;
-    line << "spinflate:   ... t = " << std::setprecision(6) << time << " s, h = " << std::scientific << std::setprecision(2) << h
-         << " s, order " << order << ", " << earlier.steps + ida_ptr->stats().steps << " steps";
-    log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
-  };
-  ida_ptr->on_step = note_step;
-  int restarts = 0;
-  // A fresh integrator at the load kink b from the state reached just before it (consistent
-  // multipliers for the loads from b on). Its v̇ is the integrator's own plus only the jump the
-  // load change makes in the KKT accelerations at that state: the KKT accelerations of an
-  // integrated state carry the force of its stiff membrane modes, off their quasi-static values
-  // within the tolerance; BDF at long steps damps it, but a start from those accelerations makes
-  // IDAS resolve it — at index 2 (velocities in the error test, rtol 1e-3) with steps of ~3 μs
-  // for thousands of steps.
-  auto restart_at = [&](double b) {
-    const Eigen::VectorXd q = ida_ptr->y().head(n), v = ida_ptr->y().segment(n, n);
-    const double tol = drift_tolerance(q);
-    Eigen::VectorXd yb, ypb;
-    dae.consistent_initial(ida_ptr->t(), q, v, yb, ypb, tol);  // the loads before b
-    const Eigen::VectorXd smooth = ida_ptr->yp().segment(n, n) - ypb.segment(n, n);
-    earlier.add_counts(ida_ptr->stats());
-    dae.consistent_initial(b, q, v, yb, ypb, tol);
-    ypb.segment(n, n) += smooth;
-    integrators::IdaOptions restart = io;
-    restart.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
-    ida_ptr = std::make_unique<integrators::IdaIntegrator>(dae, b, yb, ypb, restart);
-    ida_ptr->on_step = note_step;
-    arm_stop();
-    ++restarts;
-  };
-  auto stopped = [&](const integrators::IdaStep& step) {
-    writer->finish("stopped: " + step.message);
-    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
-    if (tty) log << "\n";
-    throw SolverStopped("the integrator stopped at t = " + std::to_string(ida_ptr->t()) + " s: " + step.message, ida_ptr->t());
-  };
-  // Integrates to tend; a wrinkle root on the way is recorded (the first one only) and passed.
-  auto advance = [&](double tend) {
-    for (;;) {
-      const integrators::IdaStep step = ida_ptr->advance_to(tend);
-      if (step.status == integrators::IdaStep::Status::Failed) stopped(step);
-      if (step.status == integrators::IdaStep::Status::Reached) return;
-      const Eigen::VectorXd& yr = ida_ptr->y();
-      if (sum.buckling_time < 0.0 && step.roots_found.size() > 1 && step.roots_found[1] > 0) {
-        sum.buckling_time = step.t;
-        sum.buckling_spin = dae.spin_at(step.t) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
-        writer->add_event("local_buckling", step.t, sum.buckling_spin);
-        log << (tty ? "\r" : "") << "spinflate: membrane stress reaches the local buckling stress at t = " << step.t
-            << " s, spin " << sum.buckling_spin << " rad/s" << (tty ? "\033[K\n" : "\n");
-      }
-      if (sum.wrinkle_time < 0.0 && !step.roots_found.empty() && step.roots_found[0] > 0) {
-        sum.wrinkle_time = step.t;
-        sum.wrinkle_spin = dae.spin_at(step.t) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
-        sum.wrinkle_pressure = t.pressure.at(step.t);
-        writer->add_event("wrinkle_onset", sum.wrinkle_time, sum.wrinkle_spin);
-        log << (tty ? "\r" : "") << "spinflate: wrinkle onset (IDAS root) at t = " << std::setprecision(6) << step.t
-            << " s, spin " << sum.wrinkle_spin << " rad/s, P " << sum.wrinkle_pressure << " Pa" << (tty ? "\033[K\n" : "\n");
-      }
-    }
-  };
   auto modal_snapshot = [&](double time, const Eigen::VectorXd& yy, double spin) {
     // About the computed state, in the frame spinning at the hub's rate: M, G, Pc do not change
     // under a rotation about Z, so q serves in whichever frame it is written; λ = s λ̂.
@@ -380,72 +316,53 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     }
   };
 
-  output::TransientFrame last = frame_at(t0, y);
-  if (!resume) {
+  output::TransientFrame last;
+  integrators::CallbackObserver observer;
+  observer.on_started = [&](const integrators::IdaIntegrator& ida) {
+    last = frame_at(t0, ida.y());
+    times.push_back(t0);
+    if (resume) return;  // the file has this frame already
     writer->append(last);
-    times.push_back(t0);
-    if (t.modal_every > 0) modal_snapshot(t0, y, last.spin_rate);
-  } else {
-    times.push_back(t0);
-  }
-  const int first = static_cast<int>(std::floor(t0 / t.output_interval + 1e-9)) + 1;
-  const int outputs = static_cast<int>(std::ceil(t.duration / t.output_interval - 1e-9));
-  int rebases = 0;
-  // The blend's Ω̈ = 6 w / T² enters the relative accelerations (its jumps at both ends are
-  // kinks the error control must follow): T long against the steps (two output intervals, at
-  // least 2 s), and a re-base only once the previous blend is over. Measured (30×6, 8 s of
-  // spin-up, index 2, rtol 1e-6): T = 0.5 s, 5 694 steps; 2 s, 594; without re-bases, 568;
-  // restarts instead of blends, 14 110.
-  const double blend_time = std::max(2.0 * t.output_interval, 2.0);
-  double blend_end = -1.0;
-  for (int k = first; k <= outputs; ++k) {
-    const double tout = std::min(k * t.output_interval, t.duration), tprev = ida_ptr->t();
-    for (int sub = 1; sub <= kSubsamples; ++sub) {
-      const double ts = sub == kSubsamples ? tout : tprev + (tout - tprev) * sub / kSubsamples;
-      for (double b : breaks) {
-        if (b <= ida_ptr->t() || b > ts) continue;
-        // Up to just before the kink (a step in a load takes its new value at b itself; the stop
-        // time there is armed, arm_stop), then a restart at the kink (restart_at).
-        advance(b - kink_margin(b));
-        accumulate(ida_ptr->t(), ida_ptr->y());
-        restart_at(b);
-        writer->add_event("restart_at_load_kink", b, 0.0);
-      }
-      advance(ts);
-      if (sub < kSubsamples) accumulate(ida_ptr->t(), ida_ptr->y());
+    if (t.modal_every > 0) modal_snapshot(t0, ida.y(), last.spin_rate);
+  };
+  observer.on_sample = [&](double time, const Eigen::VectorXd& yy) { accumulate(time, yy); };
+  observer.on_restarted = [&](double b) { writer->add_event("restart_at_load_kink", b, 0.0); };
+  observer.on_rebased = [&](double tb, double rate) { writer->add_event("frame_rebase", tb, rate); };
+  // The first root of each event is recorded (event 0: wrinkle indicator, 1: local buckling); the
+  // integration passes them.
+  observer.on_roots = [&](double time, const Eigen::VectorXd& yr, const std::vector<int>& found) {
+    if (sum.buckling_time < 0.0 && found.size() > 1 && found[1] > 0) {
+      sum.buckling_time = time;
+      sum.buckling_spin = dae.spin_at(time) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
+      writer->add_event("local_buckling", time, sum.buckling_spin);
+      log << (tty ? "\r" : "") << "spinflate: membrane stress reaches the local buckling stress at t = " << time
+          << " s, spin " << sum.buckling_spin << " rad/s" << (tty ? "\033[K\n" : "\n");
     }
-    const output::TransientFrame f = frame_at(ida_ptr->t(), ida_ptr->y());
+    if (sum.wrinkle_time < 0.0 && !found.empty() && found[0] > 0) {
+      sum.wrinkle_time = time;
+      sum.wrinkle_spin = dae.spin_at(time) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
+      sum.wrinkle_pressure = t.pressure.at(time);
+      writer->add_event("wrinkle_onset", sum.wrinkle_time, sum.wrinkle_spin);
+      log << (tty ? "\r" : "") << "spinflate: wrinkle onset (IDAS root) at t = " << std::setprecision(6) << time
+          << " s, spin " << sum.wrinkle_spin << " rad/s, P " << sum.wrinkle_pressure << " Pa" << (tty ? "\033[K\n" : "\n");
+    }
+  };
+  observer.on_output = [&](int k, const integrators::IdaIntegrator& ida) {
+    const output::TransientFrame f = frame_at(ida.t(), ida.y());
     writer->append(f);
     times.push_back(f.time);
     sum.max_spin = std::max(sum.max_spin, std::abs(f.spin_rate));
     last = f;
-    if (t.modal_every > 0 && k % t.modal_every == 0) modal_snapshot(f.time, ida_ptr->y(), f.spin_rate);
+    if (t.modal_every > 0 && k % t.modal_every == 0) modal_snapshot(f.time, ida.y(), f.spin_rate);
     if (t.stop_spin > 0.0 && std::abs(f.spin_rate) >= t.stop_spin) {
       writer->add_event("stop_spin_reached", f.time, f.spin_rate);
       log << (tty ? "\r" : "") << "spinflate: spin " << f.spin_rate << " rad/s passed stop_spin = " << t.stop_spin
           << " rad/s at t = " << f.time << " s: the run ends here" << (tty ? "\033[K\n" : "\n");
-      break;
-    }
-    if (t.frame == Frame::CoRotating && k < outputs) {
-      // Re-base when the hub has drifted from the frame: from IDAS's last step t_n on (its
-      // history stays in the old law), the frame blends the hub's relative spin in over
-      // blend_time with Ω and Ω̇ continuous (co_rotating_frame.hpp), so the integrator goes
-      // on without a restart. Positions and the inertial motion are those of the same solution;
-      // only the split into frame and relative motion changes, smoothly.
-      const Eigen::VectorXd q = ida_ptr->y().head(n), v = ida_ptr->y().segment(n, n);
-      const double w_rel = body_spin_rate(hub_body, q, v);
-      if (ida_ptr->t() >= blend_end && std::abs(w_rel) > t.frame_tolerance) {
-        const double a_rel = body_spin_acceleration(hub_body, q, v, ida_ptr->yp().segment(n, n));
-        const double tb = std::max(ida_ptr->stats().current_time, ida_ptr->t());
-        follower.rebase(tb, w_rel + a_rel * (tb - ida_ptr->t()), a_rel, blend_time);
-        blend_end = tb + blend_time;
-        writer->add_event("frame_rebase", tb, follower.rate(blend_end));
-        ++rebases;
-      }
+      return false;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
     const double done = (f.time - t0) / (t.duration - t0);
-    const auto st = ida_ptr->stats();
+    const auto st = ida.stats();
     std::ostringstream line;
     line << "spinflate: t = " << std::fixed << std::setprecision(3) << f.time << " s (" << std::setprecision(1)
          << 100.0 * f.time / t.duration << " %), h = " << std::scientific << std::setprecision(2) << st.last_step
@@ -453,11 +370,20 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
          << std::setprecision(0) << f.pressure << " Pa, wrinkle " << std::setprecision(3) << f.wrinkle_indicator
          << ", ETA " << clock_text(done > 0 ? wall * (1.0 - done) / done : 0.0);
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
+    return true;
+  };
+  try {
+    driver.run(observer);
+  } catch (const integrators::IntegrationStopped& e) {
+    writer->finish(std::string("stopped: ") + e.what());
+    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+    if (tty) log << "\n";
+    throw SolverStopped("the integrator stopped at t = " + std::to_string(e.time) + " s: " + e.what(), e.time);
   }
   if (tty) log << "\n";
-  auto st = ida_ptr->stats();
-  st.add_counts(earlier);
-  sum.end_time = ida_ptr->t();
+  const auto st = driver.stats();
+  const int restarts = driver.restarts(), rebases = driver.rebases();
+  sum.end_time = driver.integrator().t();
   sum.frames = writer->frames();
   sum.steps = st.steps;
   sum.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();

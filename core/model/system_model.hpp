@@ -10,6 +10,7 @@
 
 #include "core/body/ncf_body.hpp"
 #include "core/constraints/constraint_set.hpp"
+#include "core/model/analysis_choices.hpp"
 #include "core/model/rotating_frame.hpp"
 #include "core/model/shell_model.hpp"
 #include "core/shell/pressure_load.hpp"
@@ -37,7 +38,7 @@ struct LoadState {
 
 /// Which stiffness the linearization uses (docs/theory/model_facts.md §4.2). Correct: K_T = F_q − Q_q − Ω²Pc + Σλ∇²Φ
 /// (docs/theory/rotating_frame_and_linearization.md §3). Seed: the seed's Eq. (28) as written, without the constraint-Hessian term.
-enum class Linearization { Correct, Seed };
+
 
 /// A pressurized flat face of a body: the part of the face inside a tube end ring, which closes
 /// the gas volume (docs/theory/follower_pressure_and_caps.md §2–3).

@@ -11,6 +11,9 @@
 #include <variant>
 #include <vector>
 
+#include "core/mesh/tube_mesh.hpp"
+#include "core/model/analysis_choices.hpp"
+
 namespace spinflate::scenario {
 
 /// Isotropic linear-elastic wall material (St. Venant-Kirchhoff in the shell).
@@ -26,7 +29,7 @@ struct TubeMeshSpec {
   int circumferential = 0;  ///< >= 3
   /// Length of the nodal circumferential gradient (core/mesh/tube_mesh.hpp): tangent4 makes the
   /// cubic edges hug the circle (exact area and mass to 2e-5), arc_length uses unit tangents.
-  enum class TangentScaling { Tangent4, ArcLength };
+  using TangentScaling = mesh::TangentScaling;
   TangentScaling tangent_scaling = TangentScaling::Tangent4;
 };
 
@@ -87,9 +90,8 @@ struct ElementSpec {
   int quadrature = 3;  ///< Gauss points per direction, in [3, 8] (2 is rank-deficient: hourglass modes)
 };
 
-/// Stiffness of the linearization (docs/theory/model_facts.md §4.2): correct = K_T with Σλ∇²Φ (docs/theory/rotating_frame_and_linearization.md §3); seed =
-/// the seed's Eq. (28) as written, without the constraint-Hessian term (to compare with its figures).
-enum class LinearizationSpec { Correct, Seed };
+/// The solvers' own choice types (core/model/analysis_choices.hpp), not copies of them.
+using LinearizationSpec = model::Linearization;
 
 /// `type: modal` — natural frequencies and mode shapes about the reference state.
 struct ModalAnalysisSpec {
@@ -112,7 +114,7 @@ struct ModalAnalysisSpec {
 /// `type: sweep` — a Campbell diagram: operating points over spin or pressure, modes tracked,
 /// crossings / veerings and critical points located (modal/sweep/sweep.hpp).
 struct SweepAnalysisSpec {
-  enum class Parameter { Spin, Pressure };
+  using Parameter = model::SweepParameter;
   Parameter parameter = Parameter::Spin;
   std::vector<double> values;         ///< swept values, strictly increasing (rad/s or Pa)
   std::vector<double> lines{0.0};     ///< fixed values of the other parameter, one line each
@@ -167,7 +169,7 @@ struct ThrusterSpec {
 struct TransientAnalysisSpec {
   double duration = 0.0;          ///< s, > 0
   double output_interval = 0.0;   ///< s, > 0
-  enum class Formulation { Index2, Index3 };
+  using Formulation = model::DaeFormulation;
   Formulation formulation = Formulation::Index2;
   /// Frame of the equations. inertial; rotating: spins about Z at the prescribed rate `spin`
   /// (with a hub `support: fixed` that is a spin driver of the hub); co_rotating: follows the

@@ -25,14 +25,6 @@ void add(Triplets& t, const SparseMatrix& A, int row0, int col0, double scale, b
     }
 }
 
-// D(α) (3×12): the body direction α1 (r_j − r_i) + α2 u + α3 v as a map of e.
-body::NcfPointMap direction_map(const Eigen::Vector3d& a) {
-  body::NcfPointMap D;
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  D << -a(0) * I, a(0) * I, a(1) * I, a(2) * I;
-  return D;
-}
-
 }  // namespace
 
 MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions options)
@@ -49,23 +41,9 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
     if (th.body < 0 || th.body >= static_cast<int>(sys.bodies().size()) || !th.magnitude)
       throw std::invalid_argument("MultibodyDae: a thruster names no body or has no magnitude");
   s_ = sys.stiffness_scale();
-  if (opt_.rayleigh_stiffness != 0.0)
-    D_ = opt_.rayleigh_mass * M_ + opt_.rayleigh_stiffness * sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());
-  else
-    D_ = opt_.rayleigh_mass * M_;
-  D_.prune(0.0);
+  D_ = model::rayleigh_damping(sys, opt_.rayleigh_mass, opt_.rayleigh_stiffness);
   J0_ = sys.constraint_jacobian(Eigen::VectorXd::Zero(n_));
-  if (opt_.gravity.squaredNorm() > 0.0) {
-    // A uniform field: every tube node's r (its 9 coordinates are [r, r_x, r_y]) and every
-    // body's r_i, r_j (its 12 are [r_i, r_j, u, v]) move with it; gradients and directions do not.
-    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n_, 3);
-    for (int k = 0; k + 8 < sys.n_tube_coordinates(); k += 9) T.block<3, 3>(k, 0).setIdentity();
-    for (const auto& b : sys.bodies()) {
-      T.block<3, 3>(b.offset, 0).setIdentity();
-      T.block<3, 3>(b.offset + 3, 0).setIdentity();
-    }
-    Mg_ = M_ * T;
-  }
+  if (opt_.gravity.squaredNorm() > 0.0) Mg_ = M_ * model::uniform_field_coordinates(sys);
 
   // The pattern: the Jacobian with every structurally possible entry non-zero.
   Eigen::VectorXd y = Eigen::VectorXd::Ones(size_), yp = Eigen::VectorXd::Ones(size_);
@@ -96,8 +74,7 @@ Eigen::VectorXd MultibodyDae::thrust_load(double t, const Eigen::VectorXd& q) co
   Eigen::VectorXd Q = Eigen::VectorXd::Zero(n_);
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
-    const Eigen::Vector3d d = direction_map(th.direction_coefficients) * q.segment<body::kNcfCoords>(o);
-    Q.segment<body::kNcfCoords>(o) += body::point_force_generalized(th.point_coefficients, th.magnitude(t) * d);
+    Q.segment<body::kNcfCoords>(o) += model::thruster_load(th, q.segment<body::kNcfCoords>(o), th.magnitude(t));
   }
   return Q;
 }
@@ -105,11 +82,7 @@ Eigen::VectorXd MultibodyDae::thrust_load(double t, const Eigen::VectorXd& q) co
 Eigen::VectorXd MultibodyDae::gravity_load(double t) const {
   if (Mg_.size() == 0) return Eigen::VectorXd::Zero(n_);
   const double a = opt_.frame_angle ? opt_.frame_angle(t) : 0.0;
-  // g in the frame's axes: turned by −θ about Z.
-  const double c = std::cos(a), s = std::sin(a);
-  const Eigen::Vector3d g(c * opt_.gravity.x() + s * opt_.gravity.y(), -s * opt_.gravity.x() + c * opt_.gravity.y(),
-                          opt_.gravity.z());
-  return Mg_ * g;
+  return Mg_ * model::field_in_rotated_frame(opt_.gravity, a);  // g in the frame's axes: turned by −θ about Z
 }
 
 double MultibodyDae::frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
@@ -238,9 +211,7 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
   sink.add(Kt_, n_, 0, 1.0, false, maps_.K);
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
-    // Q_t = F C(c)ᵀ D e  ⇒  −∂Q_t/∂e = −F C(c)ᵀ D (constant in e).
-    const body::NcfMatrix k = -th.magnitude(t) * body::body_point_map(th.point_coefficients).transpose() *
-                              direction_map(th.direction_coefficients);
+    const body::NcfMatrix k = model::thruster_load_stiffness(th, th.magnitude(t));
     for (int j = 0; j < body::kNcfCoords; ++j)
       for (int i = 0; i < body::kNcfCoords; ++i)
         if (k(i, j) != 0.0) small.emplace_back(o + i, o + j, k(i, j));

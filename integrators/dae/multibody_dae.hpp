@@ -26,21 +26,17 @@
 #include <functional>
 #include <vector>
 
+#include "core/model/external_loads.hpp"
 #include "core/model/system_model.hpp"
 #include "integrators/dae/ida_integrator.hpp"
 
 namespace spinflate::integrators {
 
-/// A thruster: a force of magnitude F(t) (N) at a body point, along a direction fixed in the body.
-struct Thruster {
-  int body = 0;                              ///< index into SystemModel::bodies()
-  Eigen::Vector3d point_coefficients;        ///< c of the point (ncf_body.hpp)
-  Eigen::Vector3d direction_coefficients;    ///< α: d = α1 (r_j − r_i) + α2 u + α3 v, unit in the reference
-  std::function<double(double t)> magnitude; ///< N
-};
+/// Thrusters are loads of the model (core/model/external_loads.hpp).
+using Thruster = model::Thruster;
 
 struct MultibodyDaeOptions {
-  enum class Formulation { Index3, Index2 };
+  using Formulation = model::DaeFormulation;
   Formulation formulation = Formulation::Index2;
   double spin = 0.0;                          ///< Ω of the frame (rad/s) when `spin_rate` is empty; 0: inertial frame
   std::function<double(double t)> spin_rate;          ///< Ω(t) (rad/s) of the frame; empty: the constant `spin`
@@ -104,6 +100,8 @@ class MultibodyDae : public DaeSystem {
     opt_.spin_rate = std::move(rate);
     opt_.spin_acceleration = std::move(acceleration);
   }
+  /// The frame angle θ(t) (rad) that turns the gravity field (MultibodyDaeOptions::frame_angle).
+  void set_frame_angle(std::function<double(double)> angle) { opt_.frame_angle = std::move(angle); }
   /// Power of the frame's fictitious loads that the Jacobi integral T + U − ½Ω²qᵀPc q does not
   /// absorb when Ω varies: −Ω̇ vᵀGq − ΩΩ̇ qᵀPc q (W).
   double frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;

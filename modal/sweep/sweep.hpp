@@ -19,7 +19,7 @@
 
 namespace spinflate::modal {
 
-enum class SweepParameter { Spin, Pressure };
+using model::SweepParameter;
 
 struct SweepOptions {
   SweepParameter parameter = SweepParameter::Spin;

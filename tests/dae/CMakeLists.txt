@@ -1,5 +1,6 @@
 spinflate_test(test_ida_integrator SOURCES test_ida_integrator.cpp LIBS spinflate_dae)
 spinflate_test(test_co_rotating_frame SOURCES test_co_rotating_frame.cpp LIBS spinflate_dae)
+spinflate_test(test_transient_driver SOURCES test_transient_driver.cpp LIBS spinflate_transient spinflate_study)
 spinflate_test(test_multibody_dae SOURCES test_multibody_dae.cpp LIBS spinflate_multibody_dae spinflate_study)
 spinflate_test(test_inflation_transient SOURCES test_inflation_transient.cpp LIBS spinflate_multibody_dae spinflate_study
                LABELS "validation")

@@ -1,0 +1,47 @@
+#include "core/model/external_loads.hpp"
+
+#include <cmath>
+
+namespace spinflate::model {
+
+body::NcfPointMap body_direction_map(const Eigen::Vector3d& a) {
+  body::NcfPointMap D;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  D << -a(0) * I, a(0) * I, a(1) * I, a(2) * I;
+  return D;
+}
+
+body::NcfVector thruster_load(const Thruster& th, const body::NcfVector& e, double force) {
+  const Eigen::Vector3d d = body_direction_map(th.direction_coefficients) * e;
+  return body::point_force_generalized(th.point_coefficients, force * d);
+}
+
+body::NcfMatrix thruster_load_stiffness(const Thruster& th, double force) {
+  return -force * body::body_point_map(th.point_coefficients).transpose() * body_direction_map(th.direction_coefficients);
+}
+
+Eigen::MatrixXd uniform_field_coordinates(const SystemModel& sys) {
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(sys.n_coordinates(), 3);
+  for (int k = 0; k + 8 < sys.n_tube_coordinates(); k += 9) T.block<3, 3>(k, 0).setIdentity();
+  for (const auto& b : sys.bodies()) {
+    T.block<3, 3>(b.offset, 0).setIdentity();
+    T.block<3, 3>(b.offset + 3, 0).setIdentity();
+  }
+  return T;
+}
+
+Eigen::Vector3d field_in_rotated_frame(const Eigen::Vector3d& g, double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return Eigen::Vector3d(c * g.x() + s * g.y(), -s * g.x() + c * g.y(), g.z());
+}
+
+SparseMatrix rayleigh_damping(const SystemModel& sys, double alpha_mass, double beta_stiffness) {
+  SparseMatrix D = alpha_mass * sys.mass_matrix();
+  if (beta_stiffness != 0.0)
+    D = alpha_mass * sys.mass_matrix() +
+        beta_stiffness * sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd());
+  D.prune(0.0);
+  return D;
+}
+
+}  // namespace spinflate::model
