@@ -61,7 +61,10 @@ NcfScalarMatrix ncf_mass_scalar(const NcfBodyFrame& ref, const RigidInertia& ine
   const Eigen::Matrix3d jbar = 0.5 * ic.trace() * Eigen::Matrix3d::Identity() - ic + m * dg * dg.transpose();
   const Eigen::Vector3d a = m * (xinv * dg);
   Eigen::Matrix3d z = xinv * jbar * xinv.transpose();
-  z = 0.5 * (z + z.transpose());
+  // Exactly symmetric on any vector unit: evaluated into a temporary (z + zᵀ reads z while the
+  // assignment writes it, which Eigen does not guard against, and the result then depended on the
+  // traversal order the build's vectorization picked: asymmetric in the last bit without AVX).
+  z = (0.5 * (z + z.transpose())).eval();
   // (N3)
   NcfScalarMatrix mh;
   mh(0, 0) = m - 2.0 * a(0) + z(0, 0);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "core/model/observables.hpp"
@@ -55,63 +56,66 @@ struct Tally : in::TransientObserver {
   void restarted(double b) override { restarts.push_back(b); }
 };
 
+// The inflating structure at rest over [0, 2] s, outputs every 0.5 s.
+struct Inflation {
+  SystemModel sys = coarse_structure("{type: revolute, axis: [0, 0, 1]}");
+  in::MultibodyDae dae{sys, options()};
+  in::TransientSchedule schedule = make_schedule();
+
+  static in::MultibodyDaeOptions options() {
+    in::MultibodyDaeOptions o;
+    o.pressure = ramp;
+    return o;
+  }
+  static in::TransientSchedule make_schedule() {
+    in::TransientSchedule s;
+    s.duration = 2.0;
+    s.output_interval = 0.5;
+    return s;
+  }
+  // A driver started from rest with the given tolerances (default: tolerances(dae)).
+  std::unique_ptr<in::TransientDriver> driver(const in::IdaOptions* io = nullptr) {
+    auto d = std::make_unique<in::TransientDriver>(dae, io ? *io : tolerances(dae), schedule);
+    d->start(sys.reference_coordinates(), Eigen::VectorXd::Zero(sys.n_coordinates()), 0.0);
+    return d;
+  }
+};
+
 TEST(TransientDriver, KeepsTheScheduleAndRestartsAtTheKinksInsideTheRun) {
-  const SystemModel sys = coarse_structure("{type: revolute, axis: [0, 0, 1]}");
-  in::MultibodyDaeOptions o;
-  o.pressure = ramp;
-  in::MultibodyDae dae(sys, o);
-  in::TransientSchedule s;
-  s.t0 = 0.0;
-  s.duration = 2.0;
-  s.output_interval = 0.5;
-  s.subsamples = 4;
-  s.kinks = {1.2, 0.3, 1.2, 5.0, 0.0};  // duplicates and kinks outside (t0, duration) are dropped
-  in::TransientDriver driver(dae, tolerances(dae), s);
-  driver.start(sys.reference_coordinates(), Eigen::VectorXd::Zero(sys.n_coordinates()), 0.0);
+  Inflation c;
+  c.schedule.subsamples = 4;
+  c.schedule.kinks = {1.2, 0.3, 1.2, 5.0, 0.0};  // duplicates and kinks outside (t0, duration) are dropped
+  const auto driver = c.driver();
   Tally tally;
-  driver.run(tally);
+  driver->run(tally);
   EXPECT_EQ(tally.started_calls, 1);
   EXPECT_EQ(tally.outputs, (std::vector<int>{1, 2, 3, 4}));
   for (size_t i = 0; i < tally.output_times.size(); ++i) EXPECT_DOUBLE_EQ(tally.output_times[i], 0.5 * (i + 1.0));
   EXPECT_EQ(tally.restarts, (std::vector<double>{0.3, 1.2}));
-  EXPECT_EQ(driver.restarts(), 2);
+  EXPECT_EQ(driver->restarts(), 2);
   // (subsamples − 1) inside each of the 4 intervals, plus one just before each kink.
   EXPECT_EQ(tally.samples, 4 * 3 + 2);
-  EXPECT_GT(driver.stats().steps, driver.integrator().stats().steps);  // counts of both restarts kept
+  EXPECT_GT(driver->stats().steps, driver->integrator().stats().steps);  // counts of both restarts kept
 }
 
 TEST(TransientDriver, AnObserverEndsTheRun) {
-  const SystemModel sys = coarse_structure("{type: revolute, axis: [0, 0, 1]}");
-  in::MultibodyDaeOptions o;
-  o.pressure = ramp;
-  in::MultibodyDae dae(sys, o);
-  in::TransientSchedule s;
-  s.duration = 2.0;
-  s.output_interval = 0.5;
-  in::TransientDriver driver(dae, tolerances(dae), s);
-  driver.start(sys.reference_coordinates(), Eigen::VectorXd::Zero(sys.n_coordinates()), 0.0);
+  Inflation c;
+  const auto driver = c.driver();
   Tally tally;
   tally.stop_after = 2;
-  driver.run(tally);
+  driver->run(tally);
   EXPECT_EQ(tally.outputs, (std::vector<int>{1, 2}));
-  EXPECT_DOUBLE_EQ(driver.integrator().t(), 1.0);
+  EXPECT_DOUBLE_EQ(driver->integrator().t(), 1.0);
 }
 
 TEST(TransientDriver, AFailedIntegrationThrowsWithTheTimeReached) {
-  const SystemModel sys = coarse_structure("{type: revolute, axis: [0, 0, 1]}");
-  in::MultibodyDaeOptions o;
-  o.pressure = ramp;
-  in::MultibodyDae dae(sys, o);
-  in::TransientSchedule s;
-  s.duration = 2.0;
-  s.output_interval = 0.5;
-  in::IdaOptions io = tolerances(dae);
+  Inflation c;
+  in::IdaOptions io = tolerances(c.dae);
   io.max_steps = 3;  // per output: IDAS gives up on the first interval
-  in::TransientDriver driver(dae, io, s);
-  driver.start(sys.reference_coordinates(), Eigen::VectorXd::Zero(sys.n_coordinates()), 0.0);
+  const auto driver = c.driver(&io);
   Tally tally;
   try {
-    driver.run(tally);
+    driver->run(tally);
     FAIL() << "no IntegrationStopped";
   } catch (const in::IntegrationStopped& e) {
     EXPECT_GE(e.time, 0.0);
