@@ -173,11 +173,9 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
 // Input checks that need the whole scenario (exit code 2 like every input error): at most one
 // analysis of each type (one /modal and one /sweep group per file); what a lone tube cannot do.
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
-  int modal = 0, sweep = 0, transient = 0;
-  for (const auto& a : spec.analyses)
-    (std::holds_alternative<scenario::ModalAnalysisSpec>(a)   ? modal
-     : std::holds_alternative<scenario::SweepAnalysisSpec>(a) ? sweep
-                                                              : transient)++;
+  int count[std::variant_size_v<scenario::AnalysisSpec>] = {};  // per alternative: modal, sweep, transient
+  for (const auto& a : spec.analyses) ++count[a.index()];
+  const int modal = count[0], sweep = count[1], transient = count[2];
   auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
     throw scenario::ScenarioError(spec.source_path, key, problem, std::nullopt, allowed);
   };

@@ -154,9 +154,10 @@ TEST(SpinTube, ClosedTubeMembraneStrains) {
 // This needs Q·t = P dV(t) for every tangent t, i.e. a watertight surface. The end rings are
 // pinned in position only (docs/theory/model_facts.md §3), so the nodal gradients of the end-ring nodes are free; the
 // cubic edge between two pinned nodes then moves off the cap's boundary and the surface leaks.
-// Checked below on three families of tangents: all of them, those that hold the end-ring
-// gradients fixed, and those that also hold the tip body's attitude (it may only translate, so
-// the pinned ring nodes, their fixed gradients and the cap all translate together: watertight).
+// Checked below on two families of tangents: all of them, and those that hold the end-ring
+// gradients fixed and the tip body's attitude (it may only translate, so the pinned ring nodes,
+// their fixed gradients and the cap all translate together: watertight). Holding the gradients
+// alone is not enough: a fixed r_y does not keep the edge on a cap that turns with the tip body.
 //
 // Q·t is compared with P dV(t), dV(t) = d/ds V(q + s t) at s = 0 by finite differences. The
 // comparison must not depend on the host: the tangents are drawn by projecting random vectors
@@ -169,7 +170,7 @@ TEST(SpinTube, ClosedTubeMembraneStrains) {
 //                                      √N accumulation, with margin).
 // The "fd bound" is that estimate relative to |Q·t|: where the surface is watertight the mismatch
 // must lie below it; where it leaks, far above it.
-enum class Held { Nothing, RingGradients, RingGradientsAndTipAttitude };
+enum class Held { Nothing, RingGradientsAndTipAttitude };
 
 struct PressureSymmetry {
   double skew = 0.0;      ///< ‖R − Rᵀ‖/‖R‖, R = NᵀK_pN on the chosen tangent space
@@ -180,7 +181,6 @@ struct PressureSymmetry {
 const char* name_of(Held held) {
   switch (held) {
     case Held::Nothing: return "nothing held      ";
-    case Held::RingGradients: return "ring gradients    ";
     case Held::RingGradientsAndTipAttitude: return "gradients+attitude";
   }
   return "";
@@ -212,11 +212,10 @@ PressureSymmetry pressure_symmetry(bool caps, Held held, bool rigid_ring = false
     r(c) = 1.0;
     return r;
   };
-  if (held != Held::Nothing)
+  if (held == Held::RingGradientsAndTipAttitude) {
     for (int ring : {0, tc.axial})
       for (int j = 0; j < tc.circumferential; ++j)
         for (int c = 3; c < 9; ++c) extra.push_back(unit_row(9 * sys.tube().mesh().node(ring, j) + c));
-  if (held == Held::RingGradientsAndTipAttitude) {
     const int o = sys.bodies()[1].offset;
     for (int c = 0; c < 3; ++c) {
       Eigen::VectorXd d = unit_row(o + 3 + c);
@@ -264,14 +263,15 @@ PressureSymmetry pressure_symmetry(bool caps, Held held, bool rigid_ring = false
 // stays closed along t and Q·t = P dV(t) within the finite-difference error (measured 2e-10 against
 // a bound of 3e-7); without the caps the missing cap work leaves O(1) on the same tangents. At the
 // inflated equilibrium the pinned rings' gradients have tilted out of the cap planes: the surface
-// leaks at the rings even before t moves it (measured 3e-5 on the held tangents, printed only),
+// leaks at the rings even before t moves it (measured 3e-5 on the held tangents, 100× the bound),
 // and with free ring gradients the leak is percent-sized. The caps still reduce the skew part of
 // NᵀK_pN on the whole null space by an order of magnitude (2.4e-4 vs 2.5e-3, a property of the
 // matrices, not of a sampled tangent).
 TEST(SpinTube, ClosedVolumePressureLoadIsTheVolumeGradientWhereTheSurfaceIsClosed) {
   const PressureSymmetry closed = pressure_symmetry(true, Held::RingGradientsAndTipAttitude, false, true);
   EXPECT_LE(closed.mismatch, closed.fd_bound);
-  pressure_symmetry(true, Held::RingGradientsAndTipAttitude);  // at the equilibrium: printed only
+  const PressureSymmetry inflated = pressure_symmetry(true, Held::RingGradientsAndTipAttitude);
+  EXPECT_GT(inflated.mismatch, 10 * inflated.fd_bound);  // the leak of the tilted ring gradients
   EXPECT_LT(closed.skew, 1e-8);  // round-off scale: the pressure is conservative on this subspace
   const PressureSymmetry open = pressure_symmetry(false, Held::RingGradientsAndTipAttitude, false, true);
   EXPECT_GT(open.mismatch, 1e3 * open.fd_bound);
