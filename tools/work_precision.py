@@ -5,7 +5,7 @@ inertial) and the mesh, on a short segment of scenarios/spinup.yaml.
 
 Sample runs:
     /usr/bin/python3 tools/work_precision.py --spinflate build/release/tools/spinflate \\
-        --markdown /tmp/wp.md                       # the study in docs/performance.md
+        --markdown build/wp.md                        # the study in docs/performance.md
     /usr/bin/python3 tools/work_precision.py --quick  # smoke run: 2 s, two tolerances
 
 What it runs (`spinflate run`, one process at a time, OMP_NUM_THREADS=1 unless --threads):
@@ -48,7 +48,7 @@ time in the residual, the Jacobian, the KLU factorization and the KLU solves).
 Options
   --spinflate PATH     the binary (default build/release/tools/spinflate).
   --scenario YAML      default scenarios/spinup.yaml.
-  --workdir DIR        where the runs go (default /tmp/work_precision); with --reuse, runs whose
+  --workdir DIR        where the runs go (default build/work_precision); with --reuse, runs whose
                        result (DIR/NAME.json) is there are not run again.
   --duration S         simulated time (default 20; --quick: 2).
   --rtols LIST         comma-separated (default 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8; --quick: 1e-4,1e-6).
@@ -420,7 +420,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--spinflate", default="build/release/tools/spinflate")
     ap.add_argument("--scenario", default="scenarios/spinup.yaml")
-    ap.add_argument("--workdir", default="/tmp/work_precision")
+    ap.add_argument("--workdir", default="build/work_precision")
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--duration", type=float)
