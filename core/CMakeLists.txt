@@ -9,6 +9,7 @@ add_library(spinflate_core
   shell/pressure_load.cpp
   mesh/tube_mesh.cpp
   assembly/block_pattern.cpp
+  assembly/fixed_pattern.cpp
   model/shell_model.cpp
   model/system_model.cpp
   model/rotating_frame.cpp

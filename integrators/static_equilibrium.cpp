@@ -1,10 +1,11 @@
 #include "integrators/static_equilibrium.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "core/linalg/klu_lu.hpp"
-#include "core/model/rotating_frame.hpp"
+#include "core/assembly/fixed_pattern.hpp"
 
 namespace spinflate::integrators {
 
@@ -19,62 +20,67 @@ Eigen::VectorXd rotation_about_z(const Eigen::VectorXd& q) {
   return t;
 }
 
-// A point on the continuation path: Ω² and P.
+// The KKT system of one Newton step, [K_T − Ω²Pc, sΦ_qᵀ (, g); sΦ_q, 0; (gᵀ)], assembled from the
+// model's evaluation into a pattern fixed once (fixed_pattern.hpp), so KLU reuses its symbolic
+// analysis over the whole continuation. Held by the solver: a Newton step allocates nothing.
+// A point on the continuation path, which is linear in Ω² and P.
 struct Load {
   double w2 = 0.0, pressure = 0.0;
+  model::LoadState state() const { return {std::sqrt(w2), pressure, 0.0}; }
 };
+
+struct Kkt {
+  explicit Kkt(int size) : assembler(size, size) {}
+  assembly::FixedPatternAssembler assembler;
+  model::TangentWorkspace tangent;
+  assembly::FixedPatternAssembler::BlockSlots jacobian, jacobian_t;
+  Sparse A;
+};
+
+void assemble_kkt(const model::SystemModel& sys, double s, bool gauge, const Eigen::VectorXd& g,
+                  const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const model::LoadState& l, Kkt& k) {
+  const int n = sys.n_coordinates(), m = sys.constraints().n_equations();
+  const Sparse J = sys.constraint_jacobian(q);
+  k.assembler.begin(k.A);
+  sys.add_tangent(q, lambda, l, true, k.assembler, 0, 0, k.tangent);
+  k.assembler.add(J, n, 0, s, false, k.jacobian);
+  k.assembler.add(J, 0, n, s, true, k.jacobian_t);
+  if (gauge)
+    for (int i = 0; i < n; ++i)
+      if (g(i) != 0.0) {
+        k.assembler.add(n + m, i, g(i));
+        k.assembler.add(i, n + m, g(i));
+      }
+  k.assembler.end(k.A);
+}
 
 struct Newton {
   const model::SystemModel& sys;
-  const Sparse& Pc;
   double s;           // constraint scaling
   double force_scale; // for the relative residual
   bool gauge;
-  Eigen::VectorXd g;  // gauge row (M t0), when used
+  const Eigen::VectorXd& g;  // gauge row (M t0), when used
   linalg::KluLu& lu;
+  Kkt& kkt_;
   mutable double rcond = 0.0;
 
-  // Residual [R; sΦ] with R = F − Q − Ω²Pc q + Φ_qᵀλ.
-  Eigen::VectorXd residual(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const Load& l) const {
+  // Residual [R + Φ_qᵀλ; sΦ] with R = F − Q − Ω²Pc q (SystemModel::residual_force).
+  Eigen::VectorXd residual(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const model::LoadState& l) const {
     const int n = sys.n_coordinates(), m = sys.constraints().n_equations();
-    Eigen::VectorXd r(n + m);
-    r.head(n) = sys.elastic_force(q) - l.w2 * (Pc * q) + sys.constraint_jacobian(q).transpose() * lambda;
-    if (l.pressure != 0.0) r.head(n) -= sys.pressure_load(q, l.pressure);
+    Eigen::VectorXd r(n + m), R;
+    sys.residual_force(q, l, R);
+    r.head(n) = R + sys.constraint_jacobian(q).transpose() * lambda;
     r.tail(m) = s * sys.constraints().residual(q);
     return r;
   }
 
-  // KKT matrix [K_T − Ω²Pc, sΦ_qᵀ (, g); sΦ_q, 0; (gᵀ)]. Its pattern is the same at every call
-  // for a given model and load type, so KLU reuses the symbolic analysis.
-  Sparse kkt(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const Load& l) const {
-    const int n = sys.n_coordinates(), m = sys.constraints().n_equations(), extra = gauge ? 1 : 0;
-    const Sparse K = sys.tangent_stiffness(q, lambda, l.pressure);
-    const Sparse J = sys.constraint_jacobian(q);
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(static_cast<size_t>(K.nonZeros() + Pc.nonZeros() + 2 * J.nonZeros() + 2 * n));
-    for (int c = 0; c < K.outerSize(); ++c)
-      for (Sparse::InnerIterator e(K, c); e; ++e) t.emplace_back(e.row(), e.col(), e.value());
-    for (int c = 0; c < Pc.outerSize(); ++c)
-      for (Sparse::InnerIterator e(Pc, c); e; ++e) t.emplace_back(e.row(), e.col(), -l.w2 * e.value());
-    for (int c = 0; c < J.outerSize(); ++c)
-      for (Sparse::InnerIterator e(J, c); e; ++e) {
-        t.emplace_back(n + e.row(), e.col(), s * e.value());
-        t.emplace_back(e.col(), n + e.row(), s * e.value());
-      }
-    if (gauge)
-      for (int i = 0; i < n; ++i)
-        if (g(i) != 0.0) {
-          t.emplace_back(n + m, i, g(i));
-          t.emplace_back(i, n + m, g(i));
-        }
-    Sparse A(n + m + extra, n + m + extra);
-    A.setFromTriplets(t.begin(), t.end());
-    A.makeCompressed();
-    return A;
+  const Sparse& kkt(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const model::LoadState& l) const {
+    assemble_kkt(sys, s, gauge, g, q, lambda, l, kkt_);
+    return kkt_.A;
   }
 
   // Newton iterations at one load from (q, λ). Returns false with `why` (and `singular`) on failure.
-  bool solve(Eigen::VectorXd& q, Eigen::VectorXd& lambda, const Load& l, const StaticOptions& opt, int& iterations,
+  bool solve(Eigen::VectorXd& q, Eigen::VectorXd& lambda, const model::LoadState& l, const StaticOptions& opt, int& iterations,
              double& rel, std::string& why, bool& singular) const {
     const int n = sys.n_coordinates(), m = sys.constraints().n_equations(), extra = gauge ? 1 : 0;
     for (int it = 0; it < opt.max_iterations; ++it) {
@@ -125,6 +131,7 @@ struct StaticSolver::Data {
   bool free_rotation = false;
   Eigen::VectorXd gauge_row;
   mutable linalg::KluLu lu;
+  mutable std::unique_ptr<Kkt> kkt;
 };
 
 StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Data) {
@@ -137,6 +144,12 @@ StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Da
     d_->gauge_row = sys.mass_matrix() * t0;
     d_->gauge_row /= d_->gauge_row.norm() / std::sqrt(d_->kd);  // a row of the size of the others
   }
+  // The KKT pattern, once: every load term and multiplier generic and non-zero.
+  const int m = sys.constraints().n_equations();
+  d_->kkt = std::make_unique<Kkt>(sys.n_coordinates() + m + (d_->free_rotation ? 1 : 0));
+  Eigen::VectorXd lambda(m);
+  for (int i = 0; i < m; ++i) lambda(i) = 1.0 + 1e-3 * i;
+  assemble_kkt(sys, d_->kd, d_->free_rotation, d_->gauge_row, q0, lambda, model::LoadState{1.0, 1.0, 0.0}, *d_->kkt);
 }
 
 StaticSolver::~StaticSolver() { delete d_; }
@@ -167,7 +180,7 @@ StaticResult StaticSolver::solve(const StaticOptions& opt) const {
   const double load_norm = (sys.frame_matrices().Pc * q0).norm() * std::max(to.w2, from.w2) +
                            sys.pressure_load(q0, std::max(to.pressure, from.pressure)).norm();
   const double force_scale = std::max(load_norm, d_->floor_force);
-  Newton newton{sys, sys.frame_matrices().Pc, d_->kd, force_scale, d_->free_rotation, d_->gauge_row, d_->lu, 0.0};
+  Newton newton{sys, d_->kd, force_scale, d_->free_rotation, d_->gauge_row, d_->lu, *d_->kkt, 0.0};
   res.gauge = d_->free_rotation;
 
   auto at = [&](double t) { return Load{from.w2 + t * (to.w2 - from.w2), from.pressure + t * (to.pressure - from.pressure)}; };
@@ -182,7 +195,7 @@ StaticResult StaticSolver::solve(const StaticOptions& opt) const {
     Eigen::VectorXd q = res.q, lambda = res.lambda;
     double rel = 0.0;
     bool singular = false;
-    if (newton.solve(q, lambda, l, opt, res.newton_iterations, rel, why, singular)) {
+    if (newton.solve(q, lambda, l.state(), opt, res.newton_iterations, rel, why, singular)) {
       res.q = q;
       res.lambda = lambda;
       res.residual = rel;

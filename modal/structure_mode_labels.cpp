@@ -25,9 +25,9 @@ StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eig
 
   std::array<double, kCount> e{};
   const int nc = mesh.circumferential;
-  const double node_mass = sys.tube().total_mass() / (nc * mesh.axial);
+  const double mass_per_length = sys.tube().total_mass() / (nc * mesh.length);  // per node of a ring
   for (int i = 0; i <= mesh.axial; ++i) {
-    const double w = (i == 0 || i == mesh.axial) ? 0.5 * node_mass : node_mass;
+    const double w = mass_per_length * mesh.ring_length(i);  // graded meshes: the ring's share of the wall
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int j = 0; j < nc; ++j) mean += phi.segment<3>(9 * mesh.node(i, j));
     mean /= nc;

@@ -1,6 +1,7 @@
 #include "modal/tube_mode_labels.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -13,6 +14,10 @@ TubeModeLabel label_tube_mode(const mesh::ShellMesh& m, const Eigen::VectorXd& s
   Eigen::MatrixXd energy = Eigen::MatrixXd::Zero(nmax + 1, 3);
   const double pi = std::acos(-1.0);
   for (int i = 0; i <= m.axial; ++i) {
+    // Each ring counts for its axial share on a graded mesh (1 on a uniform one: the ends, too,
+    // count as a full row there, as they always have).
+    const double below = m.row_length(std::max(i - 1, 0)), above = m.row_length(std::min(i, m.axial - 1));
+    const double ring_weight = 0.5 * (below + above) * m.axial / m.length;
     Eigen::MatrixXd u(nc, 3);
     for (int j = 0; j < nc; ++j) {
       const int node = m.node(i, j);
@@ -34,7 +39,7 @@ TubeModeLabel label_tube_mode(const mesh::ShellMesh& m, const Eigen::VectorXd& s
           re += u(j, c) * std::cos(th);
           im += u(j, c) * std::sin(th);
         }
-        energy(n, c) += re * re + im * im;
+        energy(n, c) += ring_weight * (re * re + im * im);
       }
     }
   }

@@ -56,8 +56,6 @@ void surface_of(const scenario::BodySpec& b, model::BodyModel& m) {
   for (const auto& p : local) m.vertices.push_back(b.centroid + b.axes * p);
 }
 
-}  // namespace
-
 model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
   mesh::TubeGeometry g;
   g.length = spec.tube.length;
@@ -67,10 +65,13 @@ model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
   g.axial = spec.tube.mesh.axial;
   g.circumferential = spec.tube.mesh.circumferential;
   g.tangent_scaling = spec.tube.mesh.tangent_scaling;
+  g.grading = spec.tube.mesh.grading;
   const shell::ShellMaterial mat{spec.tube.material.youngs_modulus, spec.tube.material.poisson_ratio,
                                  spec.tube.material.density, spec.tube.thickness};
   return model::ShellModel(mesh::mesh_tube(g), mat, spec.element.quadrature);
 }
+
+}  // namespace
 
 bool needs_system(const scenario::ScenarioSpec& spec) {
   return !spec.bodies.empty() || !spec.tube.ends.root.empty() || !spec.tube.ends.tip.empty();

@@ -1,5 +1,6 @@
-// Scenario → model: builds only what the scenario names (docs/theory/model_facts.md §5.1): a lone tube becomes a
-// ShellModel; bodies and tube ends make a SystemModel with the joints and rigidity conditions.
+// Scenario → model: one SystemModel for every scene, holding only what the scenario names
+// (docs/theory/model_facts.md §5.1): a lone tube is a system with no bodies and no constraints;
+// bodies and tube ends add the joints and rigidity conditions.
 #pragma once
 
 #include "core/model/shell_model.hpp"
@@ -8,13 +9,11 @@
 
 namespace spinflate::study {
 
-/// The tube alone.
-model::ShellModel build_tube(const scenario::ScenarioSpec& spec);
-
-/// True when the scenario needs the rigid–flexible system (it has bodies or joined tube ends).
+/// True when the scene is more than the lone tube (it has bodies or joined tube ends): its modal
+/// analysis is then the constrained one about an equilibrium, the lone tube's the free one.
 bool needs_system(const scenario::ScenarioSpec& spec);
 
-/// Tube + bodies + constraints. For each body: `fixed` → its 12 coordinates held (no rigidity
+/// Tube + bodies + constraints (none for a lone tube). For each body: `fixed` → its 12 coordinates held (no rigidity
 /// rows, which would be redundant); otherwise the six rigidity conditions, plus for `revolute`
 /// the five rows of a fixed axis. Each joined tube end: every ring node pinned to its body.
 /// Throws std::invalid_argument naming the body when its NCF frame is degenerate.

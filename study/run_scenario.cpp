@@ -61,15 +61,14 @@ void print_table(const output::ModalData& d, std::ostream& out) {
 }
 
 // Lone tube: K φ = ω² M φ, no multipliers (docs/theory/model_facts.md §5.1: the cheapest formulation that answers).
-void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::ShellModel& model, int k,
+// M and K = K_T(q̄) are constants of the model, built with it.
+void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemModel& sys, double build_seconds, int k,
                     RunSummary& s, std::ostream& log) {
-  const auto t0 = Clock::now();
-  auto K = model::make_matrix(model), M = model::make_matrix(model);
-  Eigen::VectorXd F;
-  model::assemble_mass(model, M);
-  model::assemble_elastic_force_stiffness(model, model.reference_coordinates(), F, K);
+  const model::ShellModel& model = sys.tube();
+  const model::SparseMatrix& K = sys.reference_stiffness();
+  const model::SparseMatrix& M = sys.mass_matrix();
   log << "spinflate: assembled M and K (" << model.n_coordinates() << " coordinates, " << K.nonZeros()
-      << " non-zeros) in " << std::fixed << std::setprecision(3) << seconds_since(t0) << " s\n";
+      << " non-zeros) in " << std::fixed << std::setprecision(3) << build_seconds << " s\n";
 
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;
@@ -227,8 +226,10 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   output::MeshData mesh;
   const bool system = needs_system(spec);
   check_analyses(spec, system);
+  const auto t_build = Clock::now();
+  const model::SystemModel sys = build_system(spec);  // every scene: a lone tube is a system with no bodies
+  const double build_seconds = seconds_since(t_build);
   if (system) {
-    const model::SystemModel sys = build_system(spec);
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements + " << sys.bodies().size() << " rigid bodies, " << sys.n_coordinates() << " coordinates, "
         << sys.constraints().n_equations() << " constraints, " << sys.caps().size() << " pressure caps, quadrature "
@@ -260,12 +261,12 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
     }
     mesh = mesh_data(sys, k);
   } else {
-    const model::ShellModel model = build_tube(spec);
+    const model::ShellModel& model = sys.tube();
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements, " << model.n_coordinates() << " coordinates, quadrature " << spec.element.quadrature << "x"
         << spec.element.quadrature << ", mass " << std::setprecision(6) << model.total_mass() << " kg\n";
     const auto& ms = std::get<scenario::ModalAnalysisSpec>(spec.analyses[0]);
-    run_free_modal(ms, model, k, summary, log);
+    run_free_modal(ms, sys, build_seconds, k, summary, log);
     summary.has_modal = true;
     print_table(summary.modal, out);
     mesh = mesh_data(model, k);

@@ -1,6 +1,7 @@
 #include "core/mesh/tube_mesh.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,6 +9,28 @@
 #include "core/shell/shape_functions.hpp"
 
 namespace spinflate::mesh {
+
+std::vector<double> axial_element_lengths(double length, int axial, const AxialGrading& grading) {
+  if (!(grading.ratio >= 1.0) || !std::isfinite(grading.ratio))
+    throw std::invalid_argument("mesh_tube: the grading ratio must be finite and >= 1");
+  // Row i at d_i rows from the nearest graded end has the weight q^{d_i}, q = ratio^{1/d_max}.
+  std::vector<int> d(static_cast<size_t>(axial));
+  for (int i = 0; i < axial; ++i) {
+    const int from_root = i, from_tip = axial - 1 - i;
+    d[static_cast<size_t>(i)] = grading.toward == AxialGrading::Toward::Root  ? from_root
+                                : grading.toward == AxialGrading::Toward::Tip ? from_tip
+                                                                              : std::min(from_root, from_tip);
+  }
+  const int d_max = *std::max_element(d.begin(), d.end());
+  const double q = d_max > 0 ? std::pow(grading.ratio, 1.0 / d_max) : 1.0;
+  std::vector<double> a(static_cast<size_t>(axial));
+  double sum = 0.0;
+  for (int i = 0; i < axial; ++i) sum += (a[static_cast<size_t>(i)] = std::pow(q, d[static_cast<size_t>(i)]));
+  double placed = 0.0;
+  for (int i = 0; i + 1 < axial; ++i) placed += (a[static_cast<size_t>(i)] *= length / sum);
+  a.back() = length - placed;
+  return a;
+}
 
 ShellMesh mesh_tube(const TubeGeometry& g) {
   if (!(g.length > 0.0) || !(g.radius > 0.0)) throw std::invalid_argument("mesh_tube: length and radius must be > 0");
@@ -33,8 +56,14 @@ ShellMesh mesh_tube(const TubeGeometry& g) {
   const double pi = std::acos(-1.0);
   const double theta_e = 2.0 * pi / nc;
   const double tangent_scale = g.tangent_scaling == TangentScaling::ArcLength ? 1.0 : 4.0 * std::tan(theta_e / 4.0) / theta_e;
+  // Uniform rows keep x_i = L i / na exactly (the same numbers as before grading existed).
+  const bool uniform = g.grading.ratio == 1.0;
+  const std::vector<double> rows = uniform ? std::vector<double>(static_cast<size_t>(na), g.length / na)
+                                           : axial_element_lengths(g.length, na, g.grading);
+  double x_graded = 0.0;
   for (int i = 0; i <= na; ++i) {
-    const double x = g.length * i / na;
+    const double x = uniform ? g.length * i / na : (i == na ? g.length : x_graded);
+    if (i < na) x_graded += rows[static_cast<size_t>(i)];
     for (int j = 0; j < nc; ++j) {
       // θ decreases with j so that axis × (direction of increasing j) = outward radial.
       const double theta = -2.0 * pi * j / nc;
@@ -47,9 +76,9 @@ ShellMesh mesh_tube(const TubeGeometry& g) {
       m.node_coords[static_cast<size_t>(m.node(i, j))] = q;
     }
   }
-  const double a = g.length / na;
   const double b = 2.0 * pi * g.radius / nc;
   for (int i = 0; i < na; ++i) {
+    const double a = rows[static_cast<size_t>(i)];
     for (int j = 0; j < nc; ++j) {
       m.elements.push_back({m.node(i, j), m.node(i + 1, j), m.node(i + 1, j + 1), m.node(i, j + 1)});
       m.element_a.push_back(a);

@@ -20,6 +20,19 @@ namespace spinflate::mesh {
 /// which makes the cubic edge hug the circle (radial error 3.1e-3 R → 2.4e-5 R at 6 around).
 enum class TangentScaling { ArcLength, Tangent4 };
 
+/// Axial grading: element lengths in geometric progression, the shortest at the end(s) named,
+/// `ratio` = longest / shortest (1: uniform). Wrinkles and local buckles start at the end rings,
+/// where the bodies hold the wall: a graded mesh resolves them with fewer elements.
+struct AxialGrading {
+  enum class Toward { Both, Root, Tip };
+  double ratio = 1.0;  ///< >= 1
+  Toward toward = Toward::Both;
+};
+
+/// The axial element lengths (m) of a tube of `length` in `axial` elements with `grading`; they
+/// sum to `length` (the last one takes the round-off).
+std::vector<double> axial_element_lengths(double length, int axial, const AxialGrading& grading);
+
 struct TubeGeometry {
   double length = 0.0;                             ///< L (m)
   double radius = 0.0;                             ///< R (m), of the mid-surface
@@ -28,6 +41,7 @@ struct TubeGeometry {
   int axial = 1;                                   ///< elements along the axis, >= 1
   int circumferential = 3;                         ///< elements around, >= 3
   TangentScaling tangent_scaling = TangentScaling::Tangent4;
+  AxialGrading grading;
 };
 
 struct ShellMesh {
@@ -41,10 +55,16 @@ struct ShellMesh {
   Eigen::Vector3d radial1 = Eigen::Vector3d::UnitZ(), radial2 = Eigen::Vector3d::UnitY();  ///< θ = 0 and 90°
   double radius = 0.0, length = 0.0;
   int node(int i, int j) const { return i * circumferential + ((j % circumferential) + circumferential) % circumferential; }
+  /// Axial length of the elements of row i (0 … axial−1).
+  double row_length(int i) const { return element_a[static_cast<size_t>(i) * static_cast<size_t>(circumferential)]; }
+  /// The axial length ring i (0 … axial) stands for: half of each adjacent row (the end rings half a row).
+  double ring_length(int i) const {
+    return 0.5 * ((i > 0 ? row_length(i - 1) : 0.0) + (i < axial ? row_length(i) : 0.0));
+  }
 };
 
 /// Meshes the tube; throws std::invalid_argument for non-positive sizes, axial < 1,
-/// circumferential < 3 or a zero axis.
+/// circumferential < 3, a zero axis or a grading ratio below 1.
 ShellMesh mesh_tube(const TubeGeometry& geometry);
 
 }  // namespace spinflate::mesh

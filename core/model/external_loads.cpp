@@ -36,11 +36,11 @@ Eigen::Vector3d field_in_rotated_frame(const Eigen::Vector3d& g, double theta) {
 }
 
 SparseMatrix rayleigh_damping(const SystemModel& sys, double alpha_mass, double beta_stiffness) {
-  // K_0 is assembled only when it is asked for (β_K ≠ 0): most runs have no stiffness damping.
+  // K_0 = K_T(q̄), a constant of the model.
   SparseMatrix D = beta_stiffness == 0.0
                        ? SparseMatrix(alpha_mass * sys.mass_matrix())
                        : SparseMatrix(alpha_mass * sys.mass_matrix() +
-                                      beta_stiffness * sys.tangent_stiffness(sys.reference_coordinates(), Eigen::VectorXd()));
+                                      beta_stiffness * sys.reference_stiffness());
   D.prune(0.0);
   return D;
 }

@@ -4,14 +4,6 @@
 
 namespace spinflate::model {
 
-namespace {
-// Appends the values of a sparse matrix as triplets, shifted by `offset` in rows and columns.
-void append(const SparseMatrix& A, int offset, std::vector<Eigen::Triplet<double>>& t) {
-  for (int c = 0; c < A.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(A, c); it; ++it)
-      t.emplace_back(static_cast<int>(it.row()) + offset, static_cast<int>(it.col()) + offset, it.value());
-}
-}  // namespace
 
 SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints,
                          std::vector<CapModel> caps)
@@ -44,7 +36,8 @@ SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constra
   }
   M_ = build_mass_matrix();
   frame_ = rotating_frame_matrices(M_);
-  stiffness_scale_ = tangent_stiffness(q0_, Eigen::VectorXd()).diagonal().cwiseAbs().mean();
+  K0_ = tangent_stiffness(q0_, Eigen::VectorXd());
+  stiffness_scale_ = K0_.diagonal().cwiseAbs().mean();
 }
 
 Eigen::VectorXd SystemModel::elastic_force(const Eigen::VectorXd& q) const {
@@ -92,60 +85,73 @@ double SystemModel::total_mass() const {
 SparseMatrix SystemModel::build_mass_matrix() const {
   SparseMatrix Mt = make_matrix(tube_);
   assemble_mass(tube_, Mt);
-  std::vector<Eigen::Triplet<double>> t;
-  append(Mt, 0, t);
+  assembly::FixedPatternAssembler a(n_, n_);
+  assembly::FixedPatternAssembler::BlockSlots slots;
+  SparseMatrix M;
+  a.begin(M);
+  a.add(Mt, 0, 0, 1.0, false, slots);
   for (const auto& b : bodies_) {
     const body::NcfMatrix mb = body::ncf_mass_matrix(b.mass_scalar);
     for (int i = 0; i < body::kNcfCoords; ++i)
       for (int j = 0; j < body::kNcfCoords; ++j)
-        if (mb(i, j) != 0.0) t.emplace_back(b.offset + i, b.offset + j, mb(i, j));
+        if (mb(i, j) != 0.0) a.add(b.offset + i, b.offset + j, mb(i, j));
   }
-  SparseMatrix M(n_, n_);
-  M.setFromTriplets(t.begin(), t.end());
+  a.end(M);
   return M;
 }
 
-void SystemModel::tangent_stiffness_parts(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
-                                          bool constraint_hessian, SparseMatrix& Kt,
-                                          std::vector<Eigen::Triplet<double>>& t) const {
-  if (Kt.rows() != tube_.n_coordinates() || Kt.nonZeros() == 0) Kt = make_matrix(tube_);
+void SystemModel::residual_force(const Eigen::VectorXd& q, const LoadState& load, Eigen::VectorXd& r) const {
+  r = elastic_force(q);
+  if (load.pressure != 0.0) r -= pressure_load(q, load.pressure);
+  if (load.spin != 0.0) r -= (load.spin * load.spin) * (frame_.Pc * q);
+  if (load.spin_acceleration != 0.0) r += load.spin_acceleration * (frame_.G * q);
+}
+
+void SystemModel::add_tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const LoadState& load,
+                              bool constraint_hessian, assembly::FixedPatternAssembler& into, int r0, int c0,
+                              TangentWorkspace& w) const {
+  if (w.tube.rows() != tube_.n_coordinates() || w.tube.nonZeros() == 0) w.tube = make_matrix(tube_);
+  w.extra.clear();
   Eigen::VectorXd F;
-  assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), F, Kt);
-  if (pressure != 0.0) {
-    // K_p = −∂Q/∂q of the wall (P2) has the element connectivity: added into the same pattern.
+  assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), F, w.tube);
+  if (load.pressure != 0.0) {
+    // K_p = −∂Q/∂q of the wall (P2) has the element connectivity: added into the tube's block.
     shell::ElementVector qe;
     shell::ElementMatrix ke;
     for (int e = 0; e < tube_.n_elements(); ++e) {
       shell::pressure_load_stiffness(pressure_refs_[static_cast<size_t>(pressure_ref_of_[static_cast<size_t>(e)])],
-                                     tube_.gather(e, q), pressure, qe, ke);
-      tube_.pattern().scatter(e, ke.data(), Kt);
+                                     tube_.gather(e, q), load.pressure, qe, ke);
+      tube_.pattern().scatter(e, ke.data(), w.tube);
     }
     body::NcfVector qc;
     body::NcfMatrix kc;
     for (const auto& c : caps_) {
       const int o = bodies_[static_cast<size_t>(c.body)].offset;
-      shell::cap_pressure_load_stiffness(c.cap, q.segment<body::kNcfCoords>(o), pressure, qc, kc);
+      shell::cap_pressure_load_stiffness(c.cap, q.segment<body::kNcfCoords>(o), load.pressure, qc, kc);
       for (int j = 0; j < body::kNcfCoords; ++j)
         for (int i = 0; i < body::kNcfCoords; ++i)
-          if (kc(i, j) != 0.0) t.emplace_back(o + i, o + j, kc(i, j));
+          if (kc(i, j) != 0.0) w.extra.emplace_back(o + i, o + j, kc(i, j));
     }
   }
   if (constraint_hessian && lambda.size() > 0) {
     if (lambda.size() != constraints_.n_equations())
-      throw std::invalid_argument("tangent_stiffness: lambda has the wrong size");
-    constraints_.hessian_weighted(lambda, t);
+      throw std::invalid_argument("SystemModel::add_tangent: lambda has the wrong size");
+    constraints_.hessian_weighted(lambda, w.extra);
   }
+  into.add(w.tube, r0, c0, 1.0, false, w.tube_slots);
+  into.add(w.extra, r0, c0);
+  if (load.spin != 0.0) into.add(frame_.Pc, r0, c0, -load.spin * load.spin, false, w.centrifugal_slots);
+  if (load.spin_acceleration != 0.0) into.add(frame_.G, r0, c0, load.spin_acceleration, false, w.euler_slots);
 }
 
-SparseMatrix SystemModel::tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
-                                            bool constraint_hessian) const {
-  SparseMatrix Kt;
-  std::vector<Eigen::Triplet<double>> extra, t;
-  tangent_stiffness_parts(q, lambda, pressure, constraint_hessian, Kt, extra);
-  append(Kt, 0, t);
-  t.insert(t.end(), extra.begin(), extra.end());
-  SparseMatrix K(n_, n_);
-  K.setFromTriplets(t.begin(), t.end());
+SparseMatrix SystemModel::tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const LoadState& load,
+                                  bool constraint_hessian) const {
+  assembly::FixedPatternAssembler a(n_, n_);
+  TangentWorkspace w;
+  SparseMatrix K;
+  a.begin(K);
+  add_tangent(q, lambda, load, constraint_hessian, a, 0, 0, w);
+  a.end(K);
   return K;
 }
 

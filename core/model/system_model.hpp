@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/assembly/fixed_pattern.hpp"
 #include "core/body/ncf_body.hpp"
 #include "core/constraints/constraint_set.hpp"
 #include "core/model/analysis_choices.hpp"
@@ -29,16 +30,22 @@ struct BodyModel {
   std::vector<std::array<int, 4>> faces;
 };
 
-/// The operating point of the spinning, inflated structure: the frame turns about Z at Ω and the
-/// tube is inflated to P (seed §3; docs/theory/rotating_frame_and_linearization.md §1–3).
+/// The load state of the structure in a frame that turns about Z at Ω with rate of change Ω̇,
+/// inflated to P (seed §3; docs/theory/rotating_frame_and_linearization.md §1–3). Statics and
+/// modal analysis have Ω̇ = 0.
 struct LoadState {
-  double spin = 0.0;      ///< Ω (rad/s)
-  double pressure = 0.0;  ///< P (Pa), gauge pressure inside the tube
+  double spin = 0.0;               ///< Ω (rad/s)
+  double pressure = 0.0;           ///< P (Pa), gauge pressure inside the tube
+  double spin_acceleration = 0.0;  ///< Ω̇ (rad/s²)
 };
 
-/// Which stiffness the linearization uses (docs/theory/model_facts.md §4.2). Correct: K_T = F_q − Q_q − Ω²Pc + Σλ∇²Φ
-/// (docs/theory/rotating_frame_and_linearization.md §3). Seed: the seed's Eq. (28) as written, without the constraint-Hessian term.
-
+/// Reused buffers of the tangent assembly (SystemModel::add_tangent): after the first call no
+/// evaluation allocates. One per caller (not shared between threads).
+struct TangentWorkspace {
+  SparseMatrix tube;                     ///< the tube's block, pattern of make_matrix(tube())
+  assembly::Triplets extra;              ///< caps' pressure stiffness, Σλ∇²Φ
+  assembly::FixedPatternAssembler::BlockSlots tube_slots, centrifugal_slots, euler_slots;
+};
 
 /// A pressurized flat face of a body: the part of the face inside a tube end ring, which closes
 /// the gas volume (docs/theory/follower_pressure_and_caps.md §2–3).
@@ -76,19 +83,35 @@ class SystemModel {
   Eigen::VectorXd pressure_load(const Eigen::VectorXd& q, double pressure) const;
   /// Gas volume enclosed by the tube wall and the caps (m³; meaningful when both ends are capped).
   double enclosed_volume(const Eigen::VectorXd& q) const;
-  /// K_T = F_q − P Q̂_q (+ Σ λ_k ∇²Φ_k when constraint_hessian), docs/theory/rotating_frame_and_linearization.md §3.1; the centrifugal
-  /// −Ω²Pc is added by the caller (rotating_frame.hpp). `lambda` may be empty (all zero).
+  /// K_T = F_q − P Q̂_q (+ Σ λ_k ∇²Φ_k when constraint_hessian), docs/theory/rotating_frame_and_linearization.md §3.1:
+  /// tangent() at Ω = Ω̇ = 0. `lambda` may be empty (all zero).
   SparseMatrix tangent_stiffness(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure = 0.0,
-                                 bool constraint_hessian = true) const;
-  /// The same K_T in two parts, for callers that scatter into a fixed pattern: the tube's block
-  /// (n_tube × n_tube, always the pattern of make_matrix(tube())) in `tube`, and the rest (cap
-  /// pressure stiffness, Σλ∇²Φ) appended to `extra` as global triplets. tangent_stiffness is
-  /// their sum.
-  void tangent_stiffness_parts(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double pressure,
-                               bool constraint_hessian, SparseMatrix& tube,
-                               std::vector<Eigen::Triplet<double>>& extra) const;
+                                 bool constraint_hessian = true) const {
+    return tangent(q, lambda, LoadState{0.0, pressure, 0.0}, constraint_hessian);
+  }
+  /// K_T(q̄) at the reference, unloaded: a constant of the model (the lone tube's modal stiffness,
+  /// the Rayleigh damping's K_0).
+  const SparseMatrix& reference_stiffness() const { return K0_; }
   /// Φ_q(q) (m × n).
   SparseMatrix constraint_jacobian(const Eigen::VectorXd& q) const;
+
+  // The one evaluation of the structure in its frame, read by the statics Newton KKT, the DAE
+  // (both formulations, and its consistent initial values) and the modal linearization
+  // (docs/architecture.md). Everything that depends on the velocity or on loads other than the
+  // pressure (thrusters, gravity, damping: external_loads.hpp) is the DAE's.
+
+  /// R(q) = F(q) − Q_p(q, P) − Ω²Pc q + Ω̇ G q into r (resized): the elastic, pressure and
+  /// frame forces that an equilibrium balances with −Φ_qᵀλ and a motion with −M q̈ − 2ΩG q̇
+  /// (docs/theory/rotating_frame_and_linearization.md §1–2).
+  void residual_force(const Eigen::VectorXd& q, const LoadState& load, Eigen::VectorXd& r) const;
+  /// ∂R/∂q + Σλ_k∇²Φ_k = K_T − Ω²Pc + Ω̇G (the Hessian term only with `constraint_hessian`),
+  /// times `scale`, added at (r0, c0) of an assembly in progress.
+  void add_tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const LoadState& load,
+                   bool constraint_hessian, assembly::FixedPatternAssembler& into, int r0, int c0,
+                   TangentWorkspace& work) const;
+  /// The same as a matrix (n × n), for the linearization and the model's own constants.
+  SparseMatrix tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const LoadState& load,
+                       bool constraint_hessian = true) const;
 
  private:
   ShellModel tube_;
@@ -102,6 +125,7 @@ class SystemModel {
   SparseMatrix M_;
   RotatingFrameMatrices frame_;
   double stiffness_scale_ = 0.0;
+  SparseMatrix K0_;
 
   SparseMatrix build_mass_matrix() const;
 };

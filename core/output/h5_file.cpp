@@ -21,18 +21,7 @@ std::string innermost_message() {
   return message;
 }
 
-std::string child_where(const Object& parent, const std::string& name) {
-  const std::string& w = parent.where();
-  return w + (!w.empty() && w.back() == '/' ? "" : "/") + name;
-}
-
-// The type of variable-length UTF-8 strings; a new copy per use, closed by its Handle.
-Handle vlen_string_type(const std::string& where) {
-  Handle type(check_id(H5Tcopy(H5T_C_S1), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
-  check_status(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size", where);
-  check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset", where);
-  return type;
-}
+std::string child_where(const Object& parent, const std::string& name) { return child_path(parent.where(), name); }
 
 Handle simple_space(const std::vector<hsize_t>& dims, const std::string& where) {
   return Handle(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "H5Screate_simple",
@@ -60,6 +49,17 @@ Handle write_numeric(const Object& parent, const std::string& name, const std::v
 }
 
 }  // namespace
+
+std::string child_path(const std::string& where, const std::string& name) {
+  return where + (!where.empty() && where.back() == '/' ? "" : "/") + name;
+}
+
+Handle vlen_string_type(const std::string& where) {
+  Handle type(check_id(H5Tcopy(H5T_C_S1), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
+  check_status(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size", where);
+  check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset", where);
+  return type;
+}
 
 void fail(const std::string& function, const std::string& where) {
   const std::string detail = innermost_message();

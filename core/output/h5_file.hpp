@@ -68,6 +68,12 @@ class Object {
   Handle handle_;
 };
 
+/// The path of `name` below the object at path `where` (for messages and lookups).
+std::string child_path(const std::string& where, const std::string& name);
+
+/// The type of variable-length UTF-8 strings; a new copy per use, closed by its Handle.
+Handle vlen_string_type(const std::string& where);
+
 class File : public Object {
  public:
   /// Creates (truncating) the file at `path`.

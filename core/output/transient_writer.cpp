@@ -18,6 +18,7 @@ namespace {
 using h5::check_id;
 using h5::check_status;
 using h5::Handle;
+using h5::vlen_string_type;
 
 // An h5::Object over a handle opened here with the plain C API (h5_file.hpp only creates).
 class Obj : public h5::Object {
@@ -25,16 +26,6 @@ class Obj : public h5::Object {
   explicit Obj(Handle handle) : Object(std::move(handle)) {}
 };
 
-std::string child(const std::string& where, const std::string& name) {
-  return where + (!where.empty() && where.back() == '/' ? "" : "/") + name;
-}
-
-Handle vlen_string_type(const std::string& where) {
-  Handle type(check_id(H5Tcopy(H5T_C_S1), "H5Tcopy", where), H5Tclose, "H5Tclose", where);
-  check_status(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size", where);
-  check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset", where);
-  return type;
-}
 
 Handle plist(hid_t cls, const std::string& where) {
   return Handle(check_id(H5Pcreate(cls), "H5Pcreate", where), H5Pclose, "H5Pclose", where);
@@ -59,7 +50,7 @@ Obj open_file(const std::string& path, bool writable) {
 }
 
 Obj open_group(const h5::Object& parent, const std::string& name) {
-  const std::string where = child(parent.where(), name);
+  const std::string where = h5::child_path(parent.where(), name);
   return Obj(Handle(check_id(H5Gopen2(parent.id(), name.c_str(), H5P_DEFAULT), "H5Gopen2", where), H5Gclose,
                     "H5Gclose", where));
 }
@@ -131,7 +122,7 @@ class Series {
 
   static Series create(const h5::Object& parent, const std::string& name, std::vector<hsize_t> row, Kind kind,
                        const std::string& units) {
-    const std::string where = child(parent.where(), name);
+    const std::string where = h5::child_path(parent.where(), name);
     Handle type = file_type(kind, where);
     std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk;
     hsize_t row_values = 1;
@@ -159,7 +150,7 @@ class Series {
   }
 
   static Series open(const h5::Object& parent, const std::string& name, Kind kind) {
-    const std::string where = child(parent.where(), name);
+    const std::string where = h5::child_path(parent.where(), name);
     Handle dataset(check_id(H5Dopen2(parent.id(), name.c_str(), H5P_DEFAULT), "H5Dopen2", where), H5Dclose,
                    "H5Dclose", where);
     const Handle space = space_of(dataset);

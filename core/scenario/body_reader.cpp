@@ -52,11 +52,8 @@ SupportSpec read_support(const ValueReader& v) {
   SupportSpec s;
   const std::string allowed = "free, fixed, or {type: revolute, axis: [x, y, z], point: [x, y, z]}";
   auto type_of = [&](const ValueReader& t) {
-    const std::string name = t.as_string();
-    if (name == "free") return SupportSpec::Type::Free;
-    if (name == "fixed") return SupportSpec::Type::Fixed;
-    if (name == "revolute") return SupportSpec::Type::Revolute;
-    t.fail("unknown support", allowed);
+    using T = SupportSpec::Type;
+    return t.as_choice<T>({{"free", T::Free}, {"fixed", T::Fixed}, {"revolute", T::Revolute}}, "unknown support", allowed);
   };
   if (!v.is_map()) {
     s.type = type_of(v);
@@ -144,17 +141,10 @@ TubeEndsSpec read_tube_ends(const ValueReader& value, const std::vector<BodySpec
     if (!known) v->fail("no body of that name", names);
     (std::string(key) == "root" ? ends.root : ends.tip) = name;
   }
-  if (const auto ring = map.optional("ring")) {
-    const std::string r = ring->as_string();
-    if (r == "pinned") {
-      ends.ring = TubeEndsSpec::Ring::Pinned;
-    } else if (r == "rigid") {
-      ends.ring = TubeEndsSpec::Ring::Rigid;
-    } else {
-      ring->fail("unknown end-ring attachment",
-                 "pinned (ring node positions joined to the body), rigid (positions and ring tangents)");
-    }
-  }
+  using Ring = TubeEndsSpec::Ring;
+  if (const auto ring = map.optional("ring"))
+    ends.ring = ring->as_choice<Ring>({{"pinned", Ring::Pinned}, {"rigid", Ring::Rigid}}, "unknown end-ring attachment",
+                                      "pinned (ring node positions joined to the body), rigid (positions and ring tangents)");
   map.finish();
   return ends;
 }

@@ -45,19 +45,27 @@ MaterialSpec read_material(MapReader& map) {
 }
 
 TubeMeshSpec read_tube_mesh(MapReader& map) {
-  map.expect_keys({"axial", "circumferential", "tangent_scaling"});
+  map.expect_keys({"axial", "circumferential", "tangent_scaling", "grading"});
   TubeMeshSpec mesh;
   mesh.axial = read_int_at_least(map, "axial", 1, std::nullopt);
   mesh.circumferential = read_int_at_least(map, "circumferential", 3, std::nullopt);
-  if (const auto ts = map.optional("tangent_scaling")) {
-    const std::string s = ts->as_string();
-    if (s == "tangent4") {
-      mesh.tangent_scaling = TubeMeshSpec::TangentScaling::Tangent4;
-    } else if (s == "arc_length") {
-      mesh.tangent_scaling = TubeMeshSpec::TangentScaling::ArcLength;
-    } else {
-      ts->fail("unknown tangent scaling", "tangent4, arc_length");
-    }
+  using Scaling = TubeMeshSpec::TangentScaling;
+  if (const auto ts = map.optional("tangent_scaling"))
+    mesh.tangent_scaling = ts->as_choice<Scaling>({{"tangent4", Scaling::Tangent4}, {"arc_length", Scaling::ArcLength}},
+                                                  "unknown tangent scaling", "tangent4, arc_length");
+  if (const auto grading = map.optional("grading")) {
+    MapReader g = grading->as_map();
+    g.expect_keys({"ratio", "toward"});
+    const ValueReader ratio = g.required("ratio");
+    mesh.grading.ratio = ratio.as_double();
+    if (!(mesh.grading.ratio >= 1.0 && mesh.grading.ratio <= 100.0))
+      ratio.fail("out of range", "a ratio in [1, 100]: longest / shortest axial element (1: uniform)");
+    using Toward = mesh::AxialGrading::Toward;
+    if (const auto toward = g.optional("toward"))
+      mesh.grading.toward = toward->as_choice<Toward>({{"both", Toward::Both}, {"root", Toward::Root}, {"tip", Toward::Tip}},
+                                                      "unknown grading end",
+                                                      "both (shortest at both end rings), root, tip");
+    g.finish();
   }
   map.finish();
   return mesh;
@@ -108,11 +116,9 @@ double read_non_negative(const ValueReader& v, const char* allowed) {
 }
 
 ModalAnalysisSpec::Solver read_solver(const ValueReader& solver) {
-  const std::string s = solver.as_string();
-  if (s == "krylov") return ModalAnalysisSpec::Solver::Krylov;
-  if (s == "dense") return ModalAnalysisSpec::Solver::Dense;
-  if (s == "null_space") return ModalAnalysisSpec::Solver::NullSpace;
-  solver.fail("unknown solver", "krylov, dense, null_space");
+  using Solver = ModalAnalysisSpec::Solver;
+  return solver.as_choice<Solver>({{"krylov", Solver::Krylov}, {"dense", Solver::Dense}, {"null_space", Solver::NullSpace}},
+                                  "unknown solver", "krylov, dense, null_space");
 }
 
 std::optional<double> read_shift(const ValueReader& shift) {
@@ -129,10 +135,9 @@ std::optional<double> read_shift(const ValueReader& shift) {
 }
 
 LinearizationSpec read_linearization(const ValueReader& v) {
-  const std::string s = v.as_string();
-  if (s == "correct") return LinearizationSpec::Correct;
-  if (s == "seed") return LinearizationSpec::Seed;
-  v.fail("unknown linearization", "correct (with the constraint-Hessian term), seed (the seed's Eq. 28 as written)");
+  return v.as_choice<LinearizationSpec>({{"correct", LinearizationSpec::Correct}, {"seed", LinearizationSpec::Seed}},
+                                        "unknown linearization",
+                                        "correct (with the constraint-Hessian term), seed (the seed's Eq. 28 as written)");
 }
 
 ModalAnalysisSpec read_modal(MapReader& map) {
@@ -162,14 +167,9 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
                    "linearization", "solver", "shift", "critical_tolerance", "threads"});
   SweepAnalysisSpec w;
   const ValueReader parameter = map.required("parameter");
-  const std::string p = parameter.as_string();
-  if (p == "spin") {
-    w.parameter = SweepAnalysisSpec::Parameter::Spin;
-  } else if (p == "pressure") {
-    w.parameter = SweepAnalysisSpec::Parameter::Pressure;
-  } else {
-    parameter.fail("unknown sweep parameter", "spin (rad/s), pressure (Pa)");
-  }
+  using Parameter = SweepAnalysisSpec::Parameter;
+  w.parameter = parameter.as_choice<Parameter>({{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}},
+                                               "unknown sweep parameter", "spin (rad/s), pressure (Pa)");
   const bool spin = w.parameter == SweepAnalysisSpec::Parameter::Spin;
   const char* swept_range = spin ? kSpinRange : kPressureRange;
   if (const auto values = map.optional("values")) {
@@ -230,10 +230,8 @@ ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negati
   p.duration = d.as_double();
   if (!(p.duration >= 0.0) || !std::isfinite(p.duration)) d.fail("must be finite and not negative", "a duration >= 0 (s)");
   if (const auto shape = map.optional("shape")) {
-    const std::string sh = shape->as_string();
-    if (sh == "smooth") p.smooth = true;
-    else if (sh == "linear") p.smooth = false;
-    else shape->fail("unknown ramp shape", "smooth (C1 smoothstep), linear");
+    p.smooth = shape->as_choice<bool>({{"smooth", true}, {"linear", false}}, "unknown ramp shape",
+                                      "smooth (C1 smoothstep), linear");
   }
   map.finish();
   return p;
@@ -247,20 +245,18 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
   if (const auto f = map.optional("formulation")) {
-    const std::string s = f->as_string();
-    if (s == "index2") t.formulation = TransientAnalysisSpec::Formulation::Index2;
-    else if (s == "index3") t.formulation = TransientAnalysisSpec::Formulation::Index3;
-    else f->fail("unknown formulation", "index2 (stabilized GGL), index3");
+    using F = TransientAnalysisSpec::Formulation;
+    t.formulation = f->as_choice<F>({{"index2", F::Index2}, {"index3", F::Index3}}, "unknown formulation",
+                                    "index2 (stabilized GGL), index3");
   }
   if (const auto spin = map.optional("spin")) t.spin = read_profile(*spin, "rad/s", true);
   const bool spinning = t.spin.from != 0.0 || t.spin.to != 0.0;
   t.frame = spinning ? TransientAnalysisSpec::Frame::Rotating : TransientAnalysisSpec::Frame::Inertial;
   if (const auto f = map.optional("frame")) {
-    const std::string s = f->as_string();
-    if (s == "inertial") t.frame = TransientAnalysisSpec::Frame::Inertial;
-    else if (s == "rotating") t.frame = TransientAnalysisSpec::Frame::Rotating;
-    else if (s == "co_rotating") t.frame = TransientAnalysisSpec::Frame::CoRotating;
-    else f->fail("unknown frame", "inertial, rotating (at the prescribed `spin`), co_rotating (follows the main satellite)");
+    using F = TransientAnalysisSpec::Frame;
+    t.frame = f->as_choice<F>({{"inertial", F::Inertial}, {"rotating", F::Rotating}, {"co_rotating", F::CoRotating}},
+                              "unknown frame",
+                              "inertial, rotating (at the prescribed `spin`), co_rotating (follows the main satellite)");
     if (t.frame == TransientAnalysisSpec::Frame::Inertial && spinning)
       f->fail("an inertial frame with a non-zero `spin`", "frame: rotating or co_rotating, or no spin");
     if (t.frame == TransientAnalysisSpec::Frame::CoRotating && t.spin.from != t.spin.to)
@@ -306,10 +302,9 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   if (const auto h = map.optional("max_step")) t.max_step = read_non_negative(*h, "a step >= 0 (s; 0: no limit)");
   t.max_steps = read_int_at_least(map, "max_steps", 1, static_cast<int>(t.max_steps));
   if (const auto i = map.optional("initial")) {
-    const std::string s = i->as_string();
-    if (s == "rest") t.initial = TransientAnalysisSpec::Initial::Rest;
-    else if (s == "equilibrium") t.initial = TransientAnalysisSpec::Initial::Equilibrium;
-    else i->fail("unknown initial state", "rest (reference, at rest), equilibrium (statics at the t = 0 loads)");
+    using I = TransientAnalysisSpec::Initial;
+    t.initial = i->as_choice<I>({{"rest", I::Rest}, {"equilibrium", I::Equilibrium}}, "unknown initial state",
+                                "rest (reference, at rest), equilibrium (statics at the t = 0 loads)");
   }
   if (const auto w = map.optional("wrinkle_threshold")) {
     t.wrinkle_threshold = w->as_double();

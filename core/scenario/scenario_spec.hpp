@@ -31,6 +31,8 @@ struct TubeMeshSpec {
   /// cubic edges hug the circle (exact area and mass to 2e-5), arc_length uses unit tangents.
   using TangentScaling = mesh::TangentScaling;
   TangentScaling tangent_scaling = TangentScaling::Tangent4;
+  /// Axial grading (core/mesh/tube_mesh.hpp): `grading: {ratio: r, toward: both|root|tip}`.
+  mesh::AxialGrading grading;
 };
 
 /// What a tube end is joined to: a body name, or empty for a free end. A joined end has every

@@ -15,10 +15,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace spinflate::scenario {
@@ -76,6 +78,16 @@ class ValueReader {
   std::string as_string() const;
   /// A sequence of exactly three finite numbers.
   Eigen::Vector3d as_vector3() const;
+  /// The value that `choices` pairs with this string; any other string fails with `problem`
+  /// and the `allowed` text.
+  template <class E>
+  E as_choice(std::initializer_list<std::pair<const char*, E>> choices, const std::string& problem,
+              const std::string& allowed) const {
+    const std::string s = as_string();
+    for (const auto& c : choices)
+      if (s == c.first) return c.second;
+    fail(problem, allowed);
+  }
   MapReader as_map() const;
   /// The items of a sequence, with paths "<path>[i]".
   std::vector<ValueReader> as_sequence() const;

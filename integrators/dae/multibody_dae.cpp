@@ -9,24 +9,6 @@
 
 namespace spinflate::integrators {
 
-namespace {
-
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
-void add(Triplets& t, const SparseMatrix& A, int row0, int col0, double scale, bool transpose = false) {
-  for (int c = 0; c < A.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
-      const int r = static_cast<int>(it.row()), cc = static_cast<int>(it.col());
-      if (transpose) {
-        t.emplace_back(row0 + cc, col0 + r, scale * it.value());
-      } else {
-        t.emplace_back(row0 + r, col0 + cc, scale * it.value());
-      }
-    }
-}
-
-}  // namespace
-
 MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions options)
     : sys_(sys),
       opt_(std::move(options)),
@@ -37,6 +19,7 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   m_ = sys.constraints().n_equations();
   const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
   size_ = 2 * n_ + (ggl ? 2 : 1) * m_;
+  assembler_ = assembly::FixedPatternAssembler(size_, size_);
   for (const auto& th : opt_.thrusters)
     if (th.body < 0 || th.body >= static_cast<int>(sys.bodies().size()) || !th.magnitude)
       throw std::invalid_argument("MultibodyDae: a thruster names no body or has no magnitude");
@@ -55,13 +38,9 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   // Frame terms always in the pattern, so that a frame rate can be set later (set_frame_rate).
   opt_.spin_rate = [](double) { return 1.0; };
   opt_.spin_acceleration = [](double) { return 1.0; };
-  SparseMatrix full(size_, size_);
-  pattern_.resize(size_, size_);
-  jacobian(0.0, 1.0, y, yp, full);  // pattern_ empty: jacobian() builds `full` directly
+  SparseMatrix full;
+  jacobian(0.0, 1.0, y, yp, full);  // the first assembly fixes the pattern
   opt_ = saved;
-  pattern_ = full;
-  pattern_.makeCompressed();
-  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + pattern_.nonZeros(), 0.0);
 }
 
 Eigen::VectorXd MultibodyDae::differential_mask() const {
@@ -91,16 +70,15 @@ double MultibodyDae::frame_power(double t, const Eigen::VectorXd& q, const Eigen
   return -a * v.dot(G_ * q) - spin_at(t) * a * q.dot(Pc_ * q);
 }
 
-// f = Q_p + Q_t − F(q) + Ω²Pc q − Ω̇Gq − (D + 2ΩG) v: everything but inertia and constraint forces.
+// f = Q_t + Q_g − R(q) − (D + 2ΩG) v, R = F − Q_p − Ω²Pc q + Ω̇Gq the model's residual force
+// (SystemModel::residual_force): everything but inertia and constraint forces.
 void MultibodyDae::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const {
-  f = -sys_.elastic_force(q);
-  const double P = pressure_at(t);
-  if (P != 0.0) f += sys_.pressure_load(q, P);
+  sys_.residual_force(q, load_at(t), f);
+  f = -f;
   if (!opt_.thrusters.empty()) f += thrust_load(t, q);
   if (Mg_.size() > 0) f += gravity_load(t);
-  const double w = spin_at(t), a = spin_acceleration_at(t);
-  if (w != 0.0) f += (w * w) * (Pc_ * q) - (2.0 * w) * (G_ * v);
-  if (a != 0.0) f -= a * (G_ * q);
+  const double w = spin_at(t);
+  if (w != 0.0) f -= (2.0 * w) * (G_ * v);
   if (D_.nonZeros() > 0) f -= D_ * v;
 }
 
@@ -122,123 +100,48 @@ void MultibodyDae::residual(double t, const Eigen::VectorXd& y, const Eigen::Vec
   }
 }
 
-// Where the Newton matrix's blocks go. Building the pattern (pattern_ empty), every block is
-// appended as triplets; afterwards values are added straight into J's value array through slot
-// maps cached per block (rebuilt only if a block's own pattern changes), so that no per-call
-// triplet list or sort of the ~5e5 stiffness entries is needed.
-class MultibodyDae::Sink {
- public:
-  Sink(const SparseMatrix& pattern, double* values, Triplets* triplets)
-      : P_(pattern), values_(values), triplets_(triplets) {}
-
-  void add(const SparseMatrix& A, int r0, int c0, double scale, bool transpose, BlockMap& map) {
-    if (triplets_ != nullptr) {
-      ::spinflate::integrators::add(*triplets_, A, r0, c0, scale, transpose);
-      return;
-    }
-    if (!same_pattern(A, map)) {
-      map.outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
-      map.inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
-      map.slot.resize(static_cast<size_t>(A.nonZeros()));
-      for (int c = 0; c < A.outerSize(); ++c)
-        for (int k = A.outerIndexPtr()[c]; k < A.outerIndexPtr()[c + 1]; ++k) {
-          const int r = A.innerIndexPtr()[k];
-          map.slot[static_cast<size_t>(k)] = transpose ? slot(r0 + c, c0 + r) : slot(r0 + r, c0 + c);
-        }
-    }
-    const double* v = A.valuePtr();
-    for (size_t k = 0; k < map.slot.size(); ++k) values_[map.slot[k]] += scale * v[k];
-  }
-
-  void add(const Triplets& t, int r0) {
-    for (const auto& e : t) {
-      if (triplets_ != nullptr) triplets_->emplace_back(r0 + e.row(), e.col(), e.value());
-      else values_[slot(r0 + e.row(), e.col())] += e.value();
-    }
-  }
-
-  void add_identity(int r0, int c0, int n, double value) {
-    for (int i = 0; i < n; ++i) {
-      if (triplets_ != nullptr) triplets_->emplace_back(r0 + i, c0 + i, value);
-      else values_[slot(r0 + i, c0 + i)] += value;
-    }
-  }
-
- private:
-  static bool same_pattern(const SparseMatrix& A, const BlockMap& map) {
-    return !map.outer.empty() && map.outer.size() == static_cast<size_t>(A.outerSize() + 1) &&
-           map.inner.size() == static_cast<size_t>(A.nonZeros()) &&
-           std::equal(map.outer.begin(), map.outer.end(), A.outerIndexPtr()) &&
-           std::equal(map.inner.begin(), map.inner.end(), A.innerIndexPtr());
-  }
-  int slot(int r, int c) const {
-    const int* begin = P_.innerIndexPtr() + P_.outerIndexPtr()[c];
-    const int* end = P_.innerIndexPtr() + P_.outerIndexPtr()[c + 1];
-    const int* it = std::lower_bound(begin, end, r);
-    if (it == end || *it != r) throw std::logic_error("MultibodyDae: Jacobian entry outside the fixed pattern");
-    return static_cast<int>(it - P_.innerIndexPtr());
-  }
-  const SparseMatrix& P_;
-  double* values_;
-  Triplets* triplets_;
-};
-
 void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd&, SparseMatrix& Jout) {
   const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
-  const bool building = pattern_.nonZeros() == 0;
   const Eigen::VectorXd q = y.head(n_), v = y.segment(n_, n_), lh = y.segment(2 * n_, m_);
   const SparseMatrix J = sys_.constraint_jacobian(q);
-  Triplets& small = triplets_;
-  Triplets all;
-  if (!building) {
-    if (Jout.nonZeros() != pattern_.nonZeros() || Jout.rows() != size_) Jout = pattern_;
-    std::fill(Jout.valuePtr(), Jout.valuePtr() + Jout.nonZeros(), 0.0);
-  }
-  Sink sink(pattern_, building ? nullptr : Jout.valuePtr(), building ? &all : nullptr);
+  assembly::FixedPatternAssembler& a = assembler_;
+  a.begin(Jout);
   // Row block 1: q̇ − v (+ Φ_qᵀμ).
-  sink.add_identity(0, 0, n_, cj);
-  sink.add_identity(0, n_, n_, -1.0);
+  a.add_identity(0, 0, n_, cj);
+  a.add_identity(0, n_, n_, -1.0);
   if (ggl) {
     const Eigen::VectorXd mu = y.segment(2 * n_ + m_, m_);
-    small.clear();
-    sys_.constraints().hessian_weighted(mu, small);  // H(μ) into block (0, 0)
-    sink.add(small, 0);
-    sink.add(J, 0, 2 * n_ + m_, 1.0, true, maps_.Jt_mu);
+    triplets_.clear();
+    sys_.constraints().hessian_weighted(mu, triplets_);  // H(μ) into block (0, 0)
+    a.add(triplets_, 0, 0);
+    a.add(J, 0, 2 * n_ + m_, 1.0, true, slots_.Jt_mu);
   }
   // Row block 2: K_T + sH(λ̂) + Ω̇G − Ω²Pc − ∂Q_t/∂q | c_j M + D + 2ΩG | sΦ_qᵀ.
-  small.clear();
-  sys_.tangent_stiffness_parts(q, s_ * lh, pressure_at(t), true, Kt_, small);
-  sink.add(Kt_, n_, 0, 1.0, false, maps_.K);
+  sys_.add_tangent(q, s_ * lh, load_at(t), true, a, n_, 0, tangent_);
+  triplets_.clear();
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
     const body::NcfMatrix k = model::thruster_load_stiffness(th, th.magnitude(t));
     for (int j = 0; j < body::kNcfCoords; ++j)
       for (int i = 0; i < body::kNcfCoords; ++i)
-        if (k(i, j) != 0.0) small.emplace_back(o + i, o + j, k(i, j));
+        if (k(i, j) != 0.0) triplets_.emplace_back(o + i, o + j, k(i, j));
   }
-  sink.add(small, n_);
-  const double w = spin_at(t), a = spin_acceleration_at(t);
-  if (w != 0.0) {
-    sink.add(Pc_, n_, 0, -w * w, false, maps_.Pc);
-    sink.add(G_, n_, n_, 2.0 * w, false, maps_.G_v);
-  }
-  if (a != 0.0) sink.add(G_, n_, 0, a, false, maps_.G_q);
-  sink.add(M_, n_, n_, cj, false, maps_.M);
-  if (D_.nonZeros() > 0) sink.add(D_, n_, n_, 1.0, false, maps_.D);
-  sink.add(J, n_, 2 * n_, s_, true, maps_.Jt_lambda);
+  a.add(triplets_, n_, 0);
+  const double w = spin_at(t);
+  if (w != 0.0) a.add(G_, n_, n_, 2.0 * w, false, slots_.G_v);
+  a.add(M_, n_, n_, cj, false, slots_.M);
+  if (D_.nonZeros() > 0) a.add(D_, n_, n_, 1.0, false, slots_.D);
+  a.add(J, n_, 2 * n_, s_, true, slots_.Jt_lambda);
   // Constraint rows.
   if (ggl) {
     const SparseMatrix Jv = sys_.constraint_jacobian(v) - J0_;
-    sink.add(Jv, 2 * n_, 0, s_, false, maps_.Jv);
-    sink.add(J, 2 * n_, n_, s_, false, maps_.J_v);
-    sink.add(J, 2 * n_ + m_, 0, s_, false, maps_.J_q);
+    a.add(Jv, 2 * n_, 0, s_, false, slots_.Jv);
+    a.add(J, 2 * n_, n_, s_, false, slots_.J_v);
+    a.add(J, 2 * n_ + m_, 0, s_, false, slots_.J_q);
   } else {
-    sink.add(J, 2 * n_, 0, s_, false, maps_.J_q);
+    a.add(J, 2 * n_, 0, s_, false, slots_.J_q);
   }
-  if (building) {
-    Jout.resize(size_, size_);
-    Jout.setFromTriplets(all.begin(), all.end());
-  }
+  a.end(Jout);
 }
 
 void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, const Eigen::VectorXd& v_in,
@@ -246,15 +149,17 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   if (q_in.size() != n_ || v_in.size() != n_) throw std::invalid_argument("consistent_initial: wrong sizes");
   linalg::KluLu lu;
   std::string why;
+  // [M, cΦ_qᵀ; cΦ_q, 0], c the scale of the step.
+  assembly::FixedPatternAssembler assembler(n_ + m_, n_ + m_);
+  assembly::FixedPatternAssembler::BlockSlots s_m, s_j, s_jt;
+  SparseMatrix A;
   auto kkt = [&](const Eigen::VectorXd& q, double scale) {
     const SparseMatrix J = sys_.constraint_jacobian(q);
-    Triplets t;
-    add(t, M_, 0, 0, 1.0);
-    add(t, J, n_, 0, scale);
-    add(t, J, 0, n_, scale, true);
-    SparseMatrix A(n_ + m_, n_ + m_);
-    A.setFromTriplets(t.begin(), t.end());
-    A.makeCompressed();
+    assembler.begin(A);
+    assembler.add(M_, 0, 0, 1.0, false, s_m);
+    assembler.add(J, n_, 0, scale, false, s_j);
+    assembler.add(J, 0, n_, scale, true, s_jt);
+    assembler.end(A);
     if (!lu.factor(A, why)) throw std::runtime_error("consistent initial values: the KKT matrix is singular: " + why);
   };
   const double ms = M_.diagonal().cwiseAbs().mean();

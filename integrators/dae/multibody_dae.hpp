@@ -60,7 +60,7 @@ class MultibodyDae : public DaeSystem {
 
   int size() const override { return size_; }
   void residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) override;
-  const SparseMatrix& jacobian_pattern() const override { return pattern_; }
+  const SparseMatrix& jacobian_pattern() const override { return assembler_.pattern(); }
   void jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, SparseMatrix& J) override;
   Eigen::VectorXd differential_mask() const override;
   int n_roots() const override { return static_cast<int>(opt_.events.size()); }
@@ -118,13 +118,10 @@ class MultibodyDae : public DaeSystem {
 
  private:
   void forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const;
-  class Sink;
-  /// Where a block's non-zeros land in the Jacobian's value array, for the block's pattern.
-  struct BlockMap {
-    std::vector<int> outer, inner, slot;
-  };
-  struct BlockMaps {
-    BlockMap Jt_mu, K, Pc, G_v, G_q, M, D, Jt_lambda, Jv, J_v, J_q;
+  model::LoadState load_at(double t) const { return {spin_at(t), pressure_at(t), spin_acceleration_at(t)}; }
+  /// Value slots of the Newton matrix's blocks other than the tangent's (fixed_pattern.hpp).
+  struct BlockSlots {
+    assembly::FixedPatternAssembler::BlockSlots Jt_mu, G_v, M, D, Jt_lambda, Jv, J_v, J_q;
   };
 
   const model::SystemModel& sys_;
@@ -135,10 +132,10 @@ class MultibodyDae : public DaeSystem {
   SparseMatrix D_;                     // constant
   Eigen::MatrixXd Mg_;           // [n, 3]: M times the coordinates of a unit uniform field along X, Y, Z
   SparseMatrix J0_;              // Φ_q(0): Φ_q(v) − Φ_q(0) = ∂(Φ_q v)/∂q for affine and quadratic Φ
-  SparseMatrix pattern_;
-  std::vector<Eigen::Triplet<double>> triplets_;  // reused buffer (small blocks)
-  SparseMatrix Kt_;                               // the tube's tangent, pattern fixed (reused)
-  BlockMaps maps_;
+  assembly::FixedPatternAssembler assembler_;     // the Newton matrix, pattern fixed at construction
+  assembly::Triplets triplets_;                   // reused buffer (small blocks)
+  model::TangentWorkspace tangent_;
+  BlockSlots slots_;
 };
 
 }  // namespace spinflate::integrators

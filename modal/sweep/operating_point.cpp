@@ -14,11 +14,8 @@ ConstrainedProblem linearize(const model::SystemModel& sys, const Eigen::VectorX
   const model::RotatingFrameMatrices& rf = sys.frame_matrices();
   // docs/theory/rotating_frame_and_linearization.md §3: K = F_q − Q_q − Ω²Pc + Σλ∇²Φ; the seed's Eq. (28) drops the last term.
   const bool hessian = linearization == model::Linearization::Correct;
-  p.K = sys.tangent_stiffness(q, lambda, load.pressure, hessian);
-  if (load.spin != 0.0) {
-    p.K -= (load.spin * load.spin) * rf.Pc;
-    p.C = (2.0 * load.spin) * rf.G;
-  }
+  p.K = sys.tangent(q, lambda, load, hessian);
+  if (load.spin != 0.0) p.C = (2.0 * load.spin) * rf.G;
   p.Phi_q = sys.constraint_jacobian(q);
   return p;
 }

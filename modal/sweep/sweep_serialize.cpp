@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 #include <type_traits>
 
@@ -9,19 +10,17 @@ namespace spinflate::modal {
 
 namespace {
 
+// Writer and Reader offer the same calls on non-const references, so that one field list per
+// type (line_fields, critical_fields) defines both directions of the format.
 class Writer {
  public:
   explicit Writer(std::vector<char>& b) : b_(b) {}
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const char* p = reinterpret_cast<const char*>(&v);
-    b_.insert(b_.end(), p, p + sizeof(T));
+    raw(&v, sizeof(T));
   }
-  void raw(const void* p, size_t bytes) {
-    const char* c = static_cast<const char*>(p);
-    b_.insert(b_.end(), c, c + bytes);
-  }
+  void flag(const bool& v) { pod<std::uint8_t>(v ? 1 : 0); }
   void str(const std::string& s) {
     pod<std::uint64_t>(s.size());
     raw(s.data(), s.size());
@@ -37,8 +36,18 @@ class Writer {
     pod<std::uint64_t>(v.size());
     raw(v.data(), sizeof(T) * v.size());
   }
+  /// A count, then each element through `each`.
+  template <class T, class F>
+  void list(std::vector<T>& v, F&& each) {
+    pod<std::uint64_t>(v.size());
+    for (auto& x : v) each(x);
+  }
 
  private:
+  void raw(const void* p, size_t bytes) {
+    const char* c = static_cast<const char*>(p);
+    b_.insert(b_.end(), c, c + bytes);
+  }
   std::vector<char>& b_;
 };
 
@@ -46,19 +55,23 @@ class Reader {
  public:
   explicit Reader(const std::vector<char>& b) : b_(b) {}
   template <class T>
-  T pod() {
-    T v;
+  void pod(T& v) {
     take(&v, sizeof(T));
-    return v;
   }
-  std::string str() {
-    std::string s(checked_size(pod<std::uint64_t>(), 1), '\0');
+  void flag(bool& v) {
+    std::uint8_t x = 0;
+    pod(x);
+    v = x != 0;
+  }
+  void str(std::string& s) {
+    s.assign(checked_size(count(), 1), '\0');
     take(s.data(), s.size());
-    return s;
   }
   template <class M>
   void matrix(M& m) {
-    const auto r = pod<std::int64_t>(), c = pod<std::int64_t>();
+    std::int64_t r = 0, c = 0;
+    pod(r);
+    pod(c);
     if (r < 0 || c < 0) throw std::runtime_error("unpack_lines: negative matrix size");
     checked_size(static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(c), sizeof(typename M::Scalar));
     m.resize(r, c);
@@ -66,12 +79,23 @@ class Reader {
   }
   template <class T>
   void vec(std::vector<T>& v) {
-    v.resize(checked_size(pod<std::uint64_t>(), sizeof(T)));
+    v.resize(checked_size(count(), sizeof(T)));
     take(v.data(), sizeof(T) * v.size());
+  }
+  /// Every element takes at least one byte: a count beyond the bytes left is corrupt.
+  template <class T, class F>
+  void list(std::vector<T>& v, F&& each) {
+    v.resize(checked_size(count(), 1));
+    for (auto& x : v) each(x);
   }
   bool done() const { return at_ == b_.size(); }
 
  private:
+  std::uint64_t count() {
+    std::uint64_t c = 0;
+    pod(c);
+    return c;
+  }
   size_t checked_size(std::uint64_t count, size_t element) const {
     if (count > (b_.size() - at_) / element) throw std::runtime_error("unpack_lines: truncated buffer");
     return static_cast<size_t>(count);
@@ -87,93 +111,58 @@ class Reader {
 
 constexpr std::uint32_t kMagic = 0x53574c31;  // "SWL1"
 
+template <class Archive>
+void line_fields(Archive& a, SweepLine& l) {
+  a.pod(l.fixed);
+  a.vec(l.parameter);
+  a.matrix(l.frequency_hz);
+  a.matrix(l.real_part);
+  a.matrix(l.mac);
+  a.list(l.labels, [&](std::vector<std::string>& row) { a.list(row, [&](std::string& s) { a.str(s); }); });
+  a.vec(l.newton_iterations);
+  a.vec(l.residual);
+  a.list(l.node_displacement, [&](auto& m) { a.matrix(m); });
+  a.list(l.events, [&](CurveEvent& e) { a.pod(e); });
+  a.flag(l.complete);
+  a.str(l.message);
+}
+
+template <class Archive>
+void critical_fields(Archive& a, CriticalPoint& c) {
+  a.pod(c.kind);
+  a.pod(c.line);
+  a.pod(c.mode);
+  a.str(c.label);
+  a.pod(c.parameter);
+  a.pod(c.spin);
+  a.pod(c.pressure);
+  a.pod(c.bracket);
+  a.str(c.description);
+}
+
 }  // namespace
 
+// The writer reads through non-const references only to share the field lists: it changes nothing.
 void pack_lines(const std::vector<SweepLine>& lines, const std::vector<CriticalPoint>& critical,
                 std::vector<char>& buffer) {
   Writer w(buffer);
   w.pod(kMagic);
-  w.pod<std::uint64_t>(lines.size());
-  for (const auto& l : lines) {
-    w.pod(l.fixed);
-    w.vec(l.parameter);
-    w.matrix(l.frequency_hz);
-    w.matrix(l.real_part);
-    w.matrix(l.mac);
-    w.pod<std::uint64_t>(l.labels.size());
-    for (const auto& row : l.labels) {
-      w.pod<std::uint64_t>(row.size());
-      for (const auto& s : row) w.str(s);
-    }
-    w.vec(l.newton_iterations);
-    w.vec(l.residual);
-    w.pod<std::uint64_t>(l.node_displacement.size());
-    for (const auto& m : l.node_displacement) w.matrix(m);
-    w.pod<std::uint64_t>(l.events.size());
-    for (const auto& e : l.events) w.pod(e);
-    w.pod<std::uint8_t>(l.complete ? 1 : 0);
-    w.str(l.message);
-  }
-  w.pod<std::uint64_t>(critical.size());
-  for (const auto& c : critical) {
-    w.pod(c.kind);
-    w.pod(c.line);
-    w.pod(c.mode);
-    w.str(c.label);
-    w.pod(c.parameter);
-    w.pod(c.spin);
-    w.pod(c.pressure);
-    w.pod(c.bracket);
-    w.str(c.description);
-  }
+  w.list(const_cast<std::vector<SweepLine>&>(lines), [&](SweepLine& l) { line_fields(w, l); });
+  w.list(const_cast<std::vector<CriticalPoint>&>(critical), [&](CriticalPoint& c) { critical_fields(w, c); });
 }
 
 void unpack_lines(const std::vector<char>& buffer, std::vector<SweepLine>& lines, std::vector<CriticalPoint>& critical) {
   Reader r(buffer);
-  if (r.pod<std::uint32_t>() != kMagic) throw std::runtime_error("unpack_lines: not a packed sweep");
-  auto count = [&]() {
-    const auto c = r.pod<std::uint64_t>();
-    if (c > buffer.size()) throw std::runtime_error("unpack_lines: bad count");
-    return static_cast<size_t>(c);
-  };
-  const size_t n = count();
-  for (size_t k = 0; k < n; ++k) {
-    SweepLine l;
-    l.fixed = r.pod<double>();
-    r.vec(l.parameter);
-    r.matrix(l.frequency_hz);
-    r.matrix(l.real_part);
-    r.matrix(l.mac);
-    l.labels.resize(count());
-    for (auto& row : l.labels) {
-      row.resize(count());
-      for (auto& s : row) s = r.str();
-    }
-    r.vec(l.newton_iterations);
-    r.vec(l.residual);
-    l.node_displacement.resize(count());
-    for (auto& m : l.node_displacement) r.matrix(m);
-    l.events.resize(count());
-    for (auto& e : l.events) e = r.pod<CurveEvent>();
-    l.complete = r.pod<std::uint8_t>() != 0;
-    l.message = r.str();
-    lines.push_back(std::move(l));
-  }
-  const size_t nc = count();
-  for (size_t k = 0; k < nc; ++k) {
-    CriticalPoint c;
-    c.kind = r.pod<CriticalPoint::Kind>();
-    c.line = r.pod<int>();
-    c.mode = r.pod<int>();
-    c.label = r.str();
-    c.parameter = r.pod<double>();
-    c.spin = r.pod<double>();
-    c.pressure = r.pod<double>();
-    c.bracket = r.pod<double>();
-    c.description = r.str();
-    critical.push_back(std::move(c));
-  }
+  std::uint32_t magic = 0;
+  r.pod(magic);
+  if (magic != kMagic) throw std::runtime_error("unpack_lines: not a packed sweep");
+  std::vector<SweepLine> l;
+  std::vector<CriticalPoint> c;
+  r.list(l, [&](SweepLine& x) { line_fields(r, x); });
+  r.list(c, [&](CriticalPoint& x) { critical_fields(r, x); });
   if (!r.done()) throw std::runtime_error("unpack_lines: trailing bytes");
+  lines.insert(lines.end(), std::make_move_iterator(l.begin()), std::make_move_iterator(l.end()));
+  critical.insert(critical.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
 }
 
 }  // namespace spinflate::modal

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/model/shell_model.hpp"
@@ -122,4 +123,46 @@ TEST(TubeMesh, AssembledMassOfTranslation) {
     EXPECT_NEAR(t.dot(M * t) / m_exact, 1.0, tol);
     EXPECT_NEAR(model.total_mass() / m_exact, 1.0, tol);
   }
+}
+
+// Axial grading: lengths in geometric progression that tile the tube, the shortest at the named
+// end(s), longest / shortest = the ratio; ratio 1 is the uniform mesh, node for node.
+TEST(TubeMesh, AxialGradingTilesTheTubeWithTheAskedRatio) {
+  using Toward = spinflate::mesh::AxialGrading::Toward;
+  for (const Toward toward : {Toward::Both, Toward::Root, Toward::Tip}) {
+    const std::vector<double> a = spinflate::mesh::axial_element_lengths(3.0, 11, {5.0, toward});
+    double sum = 0.0;
+    for (double x : a) sum += x;
+    EXPECT_NEAR(sum, 3.0, 1e-15 * 11);
+    const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
+    EXPECT_NEAR(*hi / *lo, 5.0, 1e-12);
+    if (toward == Toward::Root) {
+      EXPECT_EQ(lo - a.begin(), 0);
+    }
+    if (toward == Toward::Tip) {
+      EXPECT_EQ(lo - a.begin(), 10);
+    }
+    if (toward == Toward::Both) {
+      EXPECT_NEAR(a.front(), a.back(), 1e-15);
+      EXPECT_NEAR(a[5] / a.front(), 5.0, 1e-12);  // the middle row is the longest
+    }
+  }
+  EXPECT_THROW(spinflate::mesh::axial_element_lengths(3.0, 4, {0.5, Toward::Both}), std::invalid_argument);
+  spinflate::mesh::TubeGeometry g;
+  g.length = 2.0;
+  g.radius = 0.1;
+  g.axial = 7;
+  g.circumferential = 5;
+  const auto uniform = spinflate::mesh::mesh_tube(g);
+  g.grading.ratio = 3.0;
+  const auto graded = spinflate::mesh::mesh_tube(g);
+  EXPECT_NEAR(graded.ring_length(0) + graded.ring_length(7), graded.row_length(0), 1e-15);
+  double covered = 0.0;
+  for (int i = 0; i <= 7; ++i) covered += graded.ring_length(i);
+  EXPECT_NEAR(covered, 2.0, 1e-14);
+  // The last ring sits at the tube's end, the first at its origin, whatever the grading.
+  EXPECT_NEAR((graded.node_coords[static_cast<size_t>(graded.node(7, 0))].head<3>() -
+               uniform.node_coords[static_cast<size_t>(uniform.node(7, 0))].head<3>()).norm(), 0.0, 1e-15);
+  EXPECT_GT(std::abs(graded.node_coords[static_cast<size_t>(graded.node(1, 0))](0) -
+                     uniform.node_coords[static_cast<size_t>(uniform.node(1, 0))](0)), 1e-3);
 }

@@ -531,7 +531,9 @@ TEST_P(TorqueFreePrecession, ConvergesToTheClosedFormAndConservesMomentum) {
     }
   }
   // GGL conserves H in proportion to rtol (measured slopes 0.93–0.97); index 3 does not control it.
-  if (ggl) EXPECT_GT(drift_slope, 0.5);
+  if (ggl) {
+    EXPECT_GT(drift_slope, 0.5);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(RigidBodyDae, TorqueFreePrecession,

@@ -431,4 +431,26 @@ TEST(ScenarioOverrides, EmptyKeyAndMissingEquals) {
 }
 
 }  // namespace
+// tube.mesh.grading: read with its defaults; a ratio below 1 or an unknown end named with
+// file, line and what is allowed.
+TEST(ScenarioLoad, MeshGradingIsRead) {
+  const auto spec = load_scenario_string(with("    circumferential: 6\n", "    circumferential: 6\n    grading: {ratio: 3.5, toward: tip}\n"), kName);
+  EXPECT_EQ(spec.tube.mesh.grading.ratio, 3.5);
+  EXPECT_EQ(spec.tube.mesh.grading.toward, spinflate::mesh::AxialGrading::Toward::Tip);
+  const auto plain = load_scenario_string(kBase, kName);
+  EXPECT_EQ(plain.tube.mesh.grading.ratio, 1.0);
+  const auto both = load_scenario_string(with("    circumferential: 6\n", "    circumferential: 6\n    grading: {ratio: 2}\n"), kName);
+  EXPECT_EQ(both.tube.mesh.grading.toward, spinflate::mesh::AxialGrading::Toward::Both);
+}
+
+TEST(ScenarioErrors, MeshGradingOutOfRange) {
+  const std::string m = error_of(with("    circumferential: 6\n", "    circumferential: 6\n    grading: {ratio: 0.5}\n"));
+  EXPECT_TRUE(Contains(m, "test.yaml:14:")) << m;
+  EXPECT_TRUE(Contains(m, "tube.mesh.grading.ratio: out of range")) << m;
+  EXPECT_TRUE(Contains(m, "[1, 100]")) << m;
+  const std::string e = error_of(with("    circumferential: 6\n", "    circumferential: 6\n    grading: {ratio: 2, toward: middle}\n"));
+  EXPECT_TRUE(Contains(e, "unknown grading end")) << e;
+  EXPECT_TRUE(Contains(e, "both (shortest at both end rings), root, tip")) << e;
+}
+
 }  // namespace spinflate::scenario

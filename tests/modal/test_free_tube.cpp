@@ -23,13 +23,14 @@ struct Solved {
 };
 
 Solved solve(int axial, int circ, int order, int modes, md::FreeVibrationOptions::Solver solver = md::FreeVibrationOptions::Solver::Krylov,
-             ms::TangentScaling scaling = ms::TangentScaling::Tangent4) {
+             ms::TangentScaling scaling = ms::TangentScaling::Tangent4, ms::AxialGrading grading = {}) {
   ms::TubeGeometry g;
   g.length = kL;
   g.radius = kR;
   g.axial = axial;
   g.circumferential = circ;
   g.tangent_scaling = scaling;
+  g.grading = grading;
   const ShellModel model(ms::mesh_tube(g), {kE, kNu, kRho, kC}, order);
   auto K = spinflate::model::make_matrix(model), M = spinflate::model::make_matrix(model);
   Eigen::VectorXd F;
@@ -95,4 +96,26 @@ TEST(FreeTube, OvalizationMatchesRingFormula) {
   const auto label = md::label_tube_mode(s.mesh, s.result.shapes.col(4));
   EXPECT_EQ(label.label, "shell_n2");
   EXPECT_GT(label.fraction, 0.9);
+}
+
+// A mesh graded toward both end rings (longest / shortest element 4) converges to the uniform
+// mesh's limit: the lowest eight elastic frequencies of the free–free tube (beam bending pairs,
+// torsion, the first ring modes) on 12, 24 and 48 graded rows against a uniform 96-row mesh.
+// The element is cubic along the axis, so the error falls by ~2^2 or more per halving of the
+// longest element; the check asks for monotone decrease and 2e-3 at 48 rows.
+TEST(FreeTube, GradedMeshConvergesToTheUniformOne) {
+  constexpr int kModes = 8, kCirc = 8;
+  const auto reference = solve(96, kCirc, 3, kModes);
+  const Eigen::VectorXd f_ref = reference.result.frequency_hz();
+  double previous = 1.0;
+  for (const int axial : {12, 24, 48}) {
+    const auto graded = solve(axial, kCirc, 3, kModes, md::FreeVibrationOptions::Solver::Krylov,
+                              ms::TangentScaling::Tangent4, {4.0, ms::AxialGrading::Toward::Both});
+    const double error = ((graded.result.frequency_hz() - f_ref).cwiseQuotient(f_ref)).cwiseAbs().maxCoeff();
+    std::printf("[graded] %d rows (ratio 4, both ends): max relative frequency error %.3e against 96 uniform\n", axial,
+                error);
+    EXPECT_LT(error, previous) << axial << " rows";
+    previous = error;
+  }
+  EXPECT_LT(previous, 2e-3);
 }
