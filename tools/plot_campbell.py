@@ -97,6 +97,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_common  # noqa: E402  (tools/plot_common.py)
+from plot_common import open_result, require_matplotlib  # noqa: E402
 from plot_modes import Tube, as_text  # noqa: E402  (tools/plot_modes.py, the mode-shape plotter)
 
 # Fixed colour per label (structure labels first, then the lone tube's).
@@ -132,8 +134,7 @@ MARKER_POINTS = 60
 
 
 def fail(message):
-    print(f"plot_campbell: error: {message}", file=sys.stderr)
-    sys.exit(2)
+    plot_common.fail("plot_campbell", message)
 
 
 def parameter_value(text):
@@ -206,16 +207,8 @@ class Sweep:
 
     def __init__(self, path):
         self.path = path
-        if not os.path.exists(path):
-            fail(f"no such file: {path}")
-        try:
-            import h5py
-        except ImportError:
-            fail("needs the Python package h5py (Debian: apt install python3-h5py)")
-        try:
-            f = h5py.File(path, "r")
-        except OSError as e:
-            fail(f"cannot open {path} as HDF5: {e}")
+        f = open_result("plot_campbell", path)
+        import h5py
         with f:
             if "sweep" not in f or not isinstance(f["sweep"], h5py.Group):
                 fail(f"{path} has no /sweep group (not a sweep result; see docs/output_format.md)")
@@ -943,9 +936,7 @@ def draw_shapes(sweep, args, out):
 
 def main(argv):
     args = parse_args(argv)
-    import importlib.util
-    if importlib.util.find_spec("matplotlib") is None:
-        fail("needs the Python package matplotlib (Debian: apt install python3-matplotlib)")
+    require_matplotlib("plot_campbell")
     sweep = Sweep(args.h5)
     compare = None
     if args.compare:

@@ -41,6 +41,8 @@ import sys
 
 import numpy as np
 
+import plot_common  # tools/plot_common.py
+
 # Side view, beam-like modes: the largest displacement is drawn as this fraction of the length.
 BEAM_MODE_FRACTION = 0.08
 # Side view, shell modes: the largest ring deformation is drawn as this fraction of the radius
@@ -71,8 +73,7 @@ BODY_FACE, BODY_EDGE, BODY_ALPHA, BODY_REF_EDGE = "tab:orange", "#a04a00", 0.28,
 
 
 def fail(message):
-    print(f"plot_modes: error: {message}", file=sys.stderr)
-    sys.exit(2)
+    plot_common.fail("plot_modes", message)
 
 
 def parse_args(argv):
@@ -118,16 +119,7 @@ def as_text(value):
 
 def load(path, count):
     """Reference points [P,3], displacements [modes,P,3], frequencies, labels, source name."""
-    if not os.path.exists(path):
-        fail(f"no such file: {path}")
-    try:
-        import h5py
-    except ImportError:
-        fail("needs the Python package h5py (Debian: apt install python3-h5py)")
-    try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        fail(f"cannot open {path} as HDF5: {e}")
+    f = plot_common.open_result("plot_modes", path)
     with f:
         mesh = require(f, "mesh", path)
         modal = require(f, "modal", path)

@@ -63,6 +63,8 @@ import sys
 
 import numpy as np
 
+import plot_common  # tools/plot_common.py
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 ENERGY_STYLES = [
@@ -78,8 +80,7 @@ WRINKLE_COLOUR = "#d62728"
 
 
 def fail(message):
-    print(f"plot_transient: error: {message}", file=sys.stderr)
-    sys.exit(2)
+    plot_common.fail("plot_transient", message)
 
 
 def parse_args(argv):
@@ -97,15 +98,6 @@ def parse_args(argv):
     return p.parse_args(argv)   # argparse exits with 2 on a bad option
 
 
-def open_h5(path):
-    import h5py
-    try:
-        # The writer takes no file lock; a reader needs none either.
-        return h5py.File(path, "r", locking=False)
-    except TypeError:   # h5py < 3.5
-        return h5py.File(path, "r")
-
-
 def as_text(value):
     if isinstance(value, bytes):
         return value.decode("utf-8", "replace")
@@ -119,16 +111,7 @@ class Transient:
 
     def __init__(self, path):
         self.path = path
-        if not os.path.exists(path):
-            fail(f"{path}: no such file")
-        try:
-            import h5py  # noqa: F401
-        except ImportError:
-            fail("needs the Python package h5py (Debian: apt install python3-h5py)")
-        try:
-            f = open_h5(path)
-        except OSError as e:
-            fail(f"{path}: not a readable HDF5 file ({e})")
+        f = plot_common.open_result("plot_transient", path)
         with f:
             if "transient" not in f or "time" not in f["transient"]:
                 fail(f"{path}: no /transient group with a time dataset (not a transient result)")
@@ -183,7 +166,7 @@ class Transient:
     def positions(self, frames):
         """Node positions [len(frames), N, 3] of the given frame indices."""
         kind, per_node = self._positions
-        with open_h5(self.path) as f:
+        with plot_common.open_result("plot_transient", self.path) as f:
             ds = f["transient/" + kind]
             out = []
             for k in frames:
@@ -435,9 +418,7 @@ def draw_snapshots(tr, args, out):
 
 def main(argv):
     args = parse_args(argv)
-    import importlib.util
-    if importlib.util.find_spec("matplotlib") is None:
-        fail("needs the Python package matplotlib (Debian: apt install python3-matplotlib)")
+    plot_common.require_matplotlib("plot_transient")
     tr = Transient(args.h5)
     out = args.output or os.path.splitext(args.h5)[0] + "_transient.png"
     draw_histories(tr, args, out)
