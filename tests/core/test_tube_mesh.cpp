@@ -156,10 +156,12 @@ TEST(TubeMesh, AxialGradingTilesTheTubeWithTheAskedRatio) {
   const auto uniform = spinflate::mesh::mesh_tube(g);
   g.grading.ratio = 3.0;
   const auto graded = spinflate::mesh::mesh_tube(g);
-  EXPECT_NEAR(graded.ring_length(0) + graded.ring_length(7), graded.row_length(0), 1e-15);
+  // The last row takes the round-off of the others (axial_element_lengths): |error| <= rows·ε·L.
+  const double roundoff = 7 * 2.3e-16 * 2.0 * 4;
+  EXPECT_NEAR(graded.ring_length(0) + graded.ring_length(7), graded.row_length(0), roundoff);
   double covered = 0.0;
   for (int i = 0; i <= 7; ++i) covered += graded.ring_length(i);
-  EXPECT_NEAR(covered, 2.0, 1e-14);
+  EXPECT_NEAR(covered, 2.0, 2 * roundoff);
   // The last ring sits at the tube's end, the first at its origin, whatever the grading.
   EXPECT_NEAR((graded.node_coords[static_cast<size_t>(graded.node(7, 0))].head<3>() -
                uniform.node_coords[static_cast<size_t>(uniform.node(7, 0))].head<3>()).norm(), 0.0, 1e-15);
