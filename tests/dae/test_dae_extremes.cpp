@@ -159,6 +159,7 @@ struct FreeRunSpec {
   double max_step = 0.0, initial_step = 0.0;  // 0: none / 1e-4 of the mode's period
   double t_end = 0.5;
   int outputs = 10;
+  long max_steps = 200000;  // per output interval
 };
 
 RunRecord free_run(const FreeRunSpec& spec) {
@@ -177,7 +178,7 @@ RunRecord free_run(const FreeRunSpec& spec) {
   io.max_order = 2;
   io.max_step = spec.max_step;
   io.initial_step = spec.initial_step > 0.0 ? spec.initial_step : 1e-4 * T;
-  io.max_steps = 200000;
+  io.max_steps = spec.max_steps;
   const double E0 = mechanical_energy(fv.sys, fv.M, y0);
   return integrate(dae, y0, yp0, io, spec.t_end, spec.outputs,
                    [&](const VectorXd& y) { return mechanical_energy(fv.sys, fv.M, y) - E0; });
@@ -197,9 +198,13 @@ std::string rtol_name(double rtol) {
 
 // (a) for one t_end: rtol 1e-3, 1e-6, 1e-10, GGL index 2, max_order 2.
 //  1. The tolerances of MultibodyDae::absolute_tolerances with atol_position = rtol × the 1 cm
-//     amplitude: each run reaches t_end or stops cleanly. (Measured: rtol 1e-10 stops at t = 0
-//     with IDA_CONV_FAIL, h → 1.5e-10: the atol of μ, 1.5e-13, lies below the Newton round-off
-//     floor ~ε c_j of ida_integrator.hpp.)
+//     amplitude: each run reaches t_end or stops cleanly. rtol 1e-10 asks μ for 1.5e-13, below
+//     the Newton round-off floor ~ε c_j of ida_integrator.hpp: it crawls at h ~ 1e-7 s and either
+//     stops with IDA_CONV_FAIL or crawls on, as the round-off falls (measured on one host, 0.05 s:
+//     failed at t = 0.017 s after 92 860 steps with one build, reached after 176 510 steps and
+//     120 s with another whose residual sums its terms in another order). A budget of 20 000
+//     steps per output interval (what a user sets with max_steps) bounds the crawl; the
+//     other runs need at most ~3 600 steps per interval.
 //  2. atol_position = rtol × 1 m (the scale of the coordinates: rtol |q| dominates anyway) and
 //     the multipliers' atol raised to ≥ 1e-9, above that floor: all three reach t_end; the
 //     tighter tolerance is closer to the rtol 1e-10 run, and that run follows the linear modal
@@ -213,6 +218,7 @@ void tolerance_range(double t_end, int outputs) {
     FreeRunSpec spec;
     spec.rtol = rtol;
     spec.atol_position = rtol * fv.amplitude;
+    spec.max_steps = 20000;
     spec.t_end = t_end;
     spec.outputs = outputs;
     const RunRecord r = free_run(spec);
