@@ -1,5 +1,6 @@
 #include "study/run_scenario.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -171,6 +172,29 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
 
 // Input checks that need the whole scenario (exit code 2 like every input error): at most one
 // analysis of each type (one /modal and one /sweep group per file); what a lone tube cannot do.
+// Counts the model cannot supply are input errors, found before any solve: a lone tube has
+// n − 6 elastic modes (and the Lanczos iteration needs one vector to spare), a constrained
+// structure n − m.
+void check_counts_against_model(const scenario::ScenarioSpec& spec, const model::SystemModel& sys, bool system) {
+  const int n = sys.n_coordinates(), m = sys.constraints().n_equations();
+  const int available = system ? n - m : n - 7;
+  const std::string why = std::to_string(n) + " coordinates" + (system ? ", " + std::to_string(m) + " constraints" : "") +
+                          ": at most " + std::to_string(available) + " modes";
+  auto check = [&](size_t i, const char* key, int wanted) {
+    if (wanted <= available) return;
+    throw scenario::ScenarioError(spec.source_path, "analyses[" + std::to_string(i) + "]." + key,
+                                  std::to_string(wanted) + " modes asked of a model with " + why, std::nullopt,
+                                  "at most " + std::to_string(available) + ", or a finer mesh");
+  };
+  for (size_t i = 0; i < spec.analyses.size(); ++i) {
+    if (const auto* md = std::get_if<scenario::ModalAnalysisSpec>(&spec.analyses[i])) check(i, "modes", md->modes);
+    if (const auto* sw = std::get_if<scenario::SweepAnalysisSpec>(&spec.analyses[i])) {
+      check(i, "modes", sw->modes);
+      check(i, "track", sw->track > 0 ? sw->track : sw->modes + std::max(4, sw->modes / 2));
+    }
+  }
+}
+
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   int count[std::variant_size_v<scenario::AnalysisSpec>] = {};  // per alternative: modal, sweep, transient
   for (const auto& a : spec.analyses) ++count[a.index()];
@@ -229,6 +253,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   const auto t_build = Clock::now();
   const model::SystemModel sys = build_system(spec);  // every scene: a lone tube is a system with no bodies
   const double build_seconds = seconds_since(t_build);
+  check_counts_against_model(spec, sys, system);
   if (system) {
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements + " << sys.bodies().size() << " rigid bodies, " << sys.n_coordinates() << " coordinates, "

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -44,11 +45,26 @@ MaterialSpec read_material(MapReader& map) {
   return m;
 }
 
+// The largest tube a scenario may ask for (coordinates), and the most modes an analysis may
+// ask for: a shift-invert Lanczos run computes twice as many Ritz vectors, each a dense vector
+// of the model's size.
+constexpr std::int64_t kMaxTubeCoordinates = 1'500'000;
+constexpr int kMaxModes = 2000;
+
 TubeMeshSpec read_tube_mesh(MapReader& map) {
   map.expect_keys({"axial", "circumferential", "tangent_scaling", "grading"});
   TubeMeshSpec mesh;
   mesh.axial = read_int_at_least(map, "axial", 1, std::nullopt);
   mesh.circumferential = read_int_at_least(map, "circumferential", 3, std::nullopt);
+  // Bounds before work: the coordinate count 9 (axial + 1) circumferential in 64 bits, against a
+  // cap that keeps every count and index of the model within int (the stiffness matrix has
+  // ~330 non-zeros per coordinate) and its memory within reason (~4 GB at the cap).
+  const std::int64_t coordinates = 9 * (static_cast<std::int64_t>(mesh.axial) + 1) * mesh.circumferential;
+  if (coordinates > kMaxTubeCoordinates)
+    map.required("circumferential")
+        .fail("the mesh is too large: " + std::to_string(mesh.axial) + " x " + std::to_string(mesh.circumferential) +
+                  " elements make " + std::to_string(coordinates) + " coordinates",
+              "at most " + std::to_string(kMaxTubeCoordinates) + " coordinates, 9 (axial + 1) circumferential");
   using Scaling = TubeMeshSpec::TangentScaling;
   if (const auto ts = map.optional("tangent_scaling"))
     mesh.tangent_scaling = ts->as_choice<Scaling>({{"tangent4", Scaling::Tangent4}, {"arc_length", Scaling::ArcLength}},
@@ -147,6 +163,7 @@ ModalAnalysisSpec read_modal(MapReader& map) {
   if (const auto p = map.optional("pressure")) m.pressure = read_non_negative(*p, kPressureRange);
   if (const auto l = map.optional("linearization")) m.linearization = read_linearization(*l);
   m.modes = read_int_at_least(map, "modes", 1, m.modes);
+  if (m.modes > kMaxModes) map.required("modes").fail("out of range", "an integer in [1, " + std::to_string(kMaxModes) + "]");
   if (const auto solver = map.optional("solver")) m.solver = read_solver(*solver);
   if (const auto shift = map.optional("shift")) m.shift = read_shift(*shift);
   map.finish();
@@ -195,7 +212,10 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
         .fail("is the swept parameter", std::string("from/to/points or values; give the fixed ") + fixed_key);
   if (const auto fixed = map.optional(fixed_key)) w.lines = read_value_list(*fixed, spin ? kPressureRange : kSpinRange);
   w.modes = read_int_at_least(map, "modes", 1, w.modes);
+  if (w.modes > kMaxModes) map.required("modes").fail("out of range", "an integer in [1, " + std::to_string(kMaxModes) + "]");
   w.track = read_int_at_least(map, "track", 0, w.track);
+  if (w.track > 2 * kMaxModes)
+    map.required("track").fail("out of range", "0 or an integer in [modes, " + std::to_string(2 * kMaxModes) + "]");
   if (w.track != 0 && w.track < w.modes)
     map.required("track").fail("smaller than modes (" + std::to_string(w.modes) + ")", "0 (= modes + max(4, modes/2)) or >= modes");
   if (const auto l = map.optional("linearization")) w.linearization = read_linearization(*l);

@@ -66,6 +66,27 @@ TEST(Cli, BadValueGivesOneLineErrorAndNoFile) {
   EXPECT_FALSE(fs::exists(dir / "tube.h5.partial"));
 }
 
+// More modes than the model has (issue #13: Spectra's "nev must satisfy…" on the lone tube, 69 of
+// 2000 modes and exit 0 on the structure): an input error before any solve, naming the key and
+// what the model can give — the lone tube n − 7 (6 rigid modes and one Lanczos vector to
+// spare), the structure n − m.
+TEST(Cli, MoreModesThanTheModelHasIsAnInputError) {
+  const fs::path dir = temp_dir("modes");
+  const std::string tiny = " --set tube.mesh.axial=2 --set tube.mesh.circumferential=3 --set analyses.0.modes=75";
+  const auto tube = run("run '" + kSource + "/scenarios/free_tube.yaml' -o t.h5" + tiny, dir);
+  EXPECT_EQ(tube.status, 2) << tube.err;
+  EXPECT_NE(tube.err.find("analyses[0].modes: 75 modes asked of a model with 81 coordinates: at most 74 modes"),
+            std::string::npos) << tube.err;
+  const auto coupled = run("run '" + kSource + "/scenarios/coupled_tube.yaml' -o c.h5" + tiny, dir);
+  EXPECT_EQ(coupled.status, 2) << coupled.err;
+  EXPECT_NE(coupled.err.find("105 coordinates, 35 constraints: at most 70 modes"), std::string::npos) << coupled.err;
+  EXPECT_FALSE(fs::exists(dir / "t.h5"));
+  EXPECT_FALSE(fs::exists(dir / "c.h5"));
+  const auto fits = run("run '" + kSource + "/scenarios/free_tube.yaml' -o t.h5 --set tube.mesh.axial=2 "
+                        "--set tube.mesh.circumferential=3 --set analyses.0.modes=74", dir);
+  EXPECT_EQ(fits.status, 0) << fits.err;
+}
+
 TEST(Cli, MissingFileAndBadArguments) {
   const fs::path dir = temp_dir("missing");
   const auto r = run("run does_not_exist.yaml", dir);

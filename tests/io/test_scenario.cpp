@@ -453,4 +453,19 @@ TEST(ScenarioErrors, MeshGradingOutOfRange) {
   EXPECT_TRUE(Contains(e, "both (shortest at both end rings), root, tip")) << e;
 }
 
+// Bounds before work (issue #13): a mesh whose coordinate count overflows int, and mode counts
+// that overflowed the eigensolver's Ritz count, are input errors naming the key.
+TEST(ScenarioErrors, CountsAreBoundedBeforeAnythingIsBuilt) {
+  const std::string big = error_of(kBase, {"tube.mesh.axial=65536", "tube.mesh.circumferential=65536"});
+  EXPECT_TRUE(Contains(big, "tube.mesh.circumferential: the mesh is too large: 65536 x 65536 elements make "
+                            "38655295488 coordinates")) << big;
+  EXPECT_TRUE(Contains(big, "at most 1500000 coordinates")) << big;
+  const std::string wide = error_of(kBase, {"tube.mesh.axial=1431655765", "tube.mesh.circumferential=3"});
+  EXPECT_TRUE(Contains(wide, "too large")) << wide;
+  EXPECT_NO_THROW(load_scenario_string(kBase, kName, {"tube.mesh.axial=5000", "tube.mesh.circumferential=32"}));
+  const std::string modes = error_of(with("  - type: modal\n", "  - type: modal\n    modes: 1073741823\n"));
+  EXPECT_TRUE(Contains(modes, "modes: out of range")) << modes;
+  EXPECT_TRUE(Contains(modes, "[1, 2000]")) << modes;
+}
+
 }  // namespace spinflate::scenario
