@@ -112,8 +112,7 @@ void SystemModel::add_tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& l
                               TangentWorkspace& w) const {
   if (w.tube.rows() != tube_.n_coordinates() || w.tube.nonZeros() == 0) w.tube = make_matrix(tube_);
   w.extra.clear();
-  Eigen::VectorXd F;
-  assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), F, w.tube);
+  assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), w.force, w.tube);
   if (load.pressure != 0.0) {
     // K_p = −∂Q/∂q of the wall (P2) has the element connectivity: added into the tube's block.
     shell::ElementVector qe;

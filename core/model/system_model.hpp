@@ -43,6 +43,7 @@ struct LoadState {
 /// evaluation allocates. One per caller (not shared between threads).
 struct TangentWorkspace {
   SparseMatrix tube;                     ///< the tube's block, pattern of make_matrix(tube())
+  Eigen::VectorXd force;                 ///< the tube's elastic force, computed alongside (unused)
   assembly::Triplets extra;              ///< caps' pressure stiffness, Σλ∇²Φ
   assembly::FixedPatternAssembler::BlockSlots tube_slots, centrifugal_slots, euler_slots;
 };
