@@ -8,6 +8,7 @@ add_library(spinflate_core
   shell/ancf_reduced_shell.cpp
   shell/pressure_load.cpp
   mesh/tube_mesh.cpp
+  mesh/imperfection.cpp
   assembly/block_pattern.cpp
   assembly/fixed_pattern.cpp
   model/shell_model.cpp

@@ -7,6 +7,8 @@ add_library(spinflate_study
   run_sweep.cpp
   transient_cross_check.cpp
   run_transient.cpp
+  onset_estimates.cpp
+  run_onset.cpp
   run_scenario.cpp
 )
 target_include_directories(spinflate_study PUBLIC ${PROJECT_SOURCE_DIR})

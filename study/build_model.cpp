@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/body/rigid_shapes.hpp"
+#include "core/mesh/imperfection.hpp"
 
 namespace spinflate::study {
 
@@ -68,7 +69,9 @@ model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
   g.grading = spec.tube.mesh.grading;
   const shell::ShellMaterial mat{spec.tube.material.youngs_modulus, spec.tube.material.poisson_ratio,
                                  spec.tube.material.density, spec.tube.thickness};
-  return model::ShellModel(mesh::mesh_tube(g), mat, spec.element.quadrature);
+  mesh::ShellMesh m = mesh::mesh_tube(g);
+  mesh::apply_imperfection(m, spec.tube.imperfection);
+  return model::ShellModel(std::move(m), mat, spec.element.quadrature);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "modal/sweep/operating_point.hpp"
 #include "study/build_model.hpp"
 #include "study/run_sweep.hpp"
+#include "study/run_onset.hpp"
 #include "study/run_transient.hpp"
 #include "study/vis_surface.hpp"
 
@@ -196,9 +197,9 @@ void check_counts_against_model(const scenario::ScenarioSpec& spec, const model:
 }
 
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
-  int count[std::variant_size_v<scenario::AnalysisSpec>] = {};  // per alternative: modal, sweep, transient
+  int count[std::variant_size_v<scenario::AnalysisSpec>] = {};  // per alternative: modal, sweep, transient, onset
   for (const auto& a : spec.analyses) ++count[a.index()];
-  const int modal = count[0], sweep = count[1], transient = count[2];
+  const int modal = count[0], sweep = count[1], transient = count[2], onset = count[3];
   auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
     throw scenario::ScenarioError(spec.source_path, key, problem, std::nullopt, allowed);
   };
@@ -207,8 +208,12 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   if (transient > 0 && spec.analyses.size() > 1)
     fail("analyses", "a transient analysis shares its scenario with other analyses",
          "a transient alone (its file grows while it runs; put modal analyses and sweeps in another scenario)");
+  if (onset > 0 && spec.analyses.size() > 1)
+    fail("analyses", "an onset study shares its scenario with other analyses",
+         "an onset study alone (it runs its own transients and modal sweeps)");
   for (size_t i = 0; i < spec.analyses.size(); ++i) {
     const auto* tr = std::get_if<scenario::TransientAnalysisSpec>(&spec.analyses[i]);
+    if (const auto* on = std::get_if<scenario::OnsetAnalysisSpec>(&spec.analyses[i])) tr = &on->transient;
     if (!tr) continue;
     const auto& th = tr->thrusters;
     for (size_t k = 0; k < th.size(); ++k) {
@@ -230,8 +235,9 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
     const std::string key = "analyses[" + std::to_string(i) + "]";
     if (std::holds_alternative<scenario::SweepAnalysisSpec>(spec.analyses[i]))
       fail(key, "a sweep needs an equilibrium under spin or pressure, which a lone free tube has not", need);
-    if (std::holds_alternative<scenario::TransientAnalysisSpec>(spec.analyses[i]))
-      fail(key, "transient analyses are built for the supported structure", need);
+    if (std::holds_alternative<scenario::TransientAnalysisSpec>(spec.analyses[i]) ||
+        std::holds_alternative<scenario::OnsetAnalysisSpec>(spec.analyses[i]))
+      fail(key, "transient analyses and onset studies are built for the supported structure", need);
     const auto& m = std::get<scenario::ModalAnalysisSpec>(spec.analyses[i]);
     if (m.spin > 0.0) fail(key + ".spin", "a lone free tube has no relative equilibrium under spin", need);
     if (m.pressure > 0.0) fail(key + ".pressure", "a lone free tube has no equilibrium under pressure", need);
@@ -273,6 +279,19 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
                              options.resume);
       out << "wrote " << summary.h5_path << (summary.xmf_path.empty() ? "" : " and " + summary.xmf_path) << " ("
           << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
+      return summary;
+    }
+    if (const auto* onset = std::get_if<scenario::OnsetAnalysisSpec>(&spec.analyses[0])) {
+      mesh = mesh_data(sys, k);
+      summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
+      if (!options.writer) return summary;
+      output::RunInfo info;
+      info.scenario_yaml = spec.effective_yaml;
+      info.version = SPINFLATE_VERSION;
+      info.command = options.command;
+      summary.onset = run_onset_analysis(spec, *onset, sys, info, mesh, summary.h5_path, spec.output.xdmf, out, log);
+      out << "wrote " << summary.h5_path << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n"
+          << std::defaultfloat;
       return summary;
     }
     for (const auto& a : spec.analyses) {

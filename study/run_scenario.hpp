@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/output/onset_writer.hpp"
 #include "core/output/results.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "modal/sweep/sweep.hpp"
@@ -30,6 +31,7 @@ struct RunSummary {
   bool has_modal = false;
   output::ModalData modal;
   std::optional<output::SweepData> sweep;
+  std::optional<output::OnsetData> onset;  ///< `type: onset`
 };
 
 /// Runs every analysis of `spec`; the results table goes to `out`, progress to `log`.

@@ -106,7 +106,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                         const model::SystemModel& sys, const output::RunInfo& info,
                                         const output::MeshData& mesh, const std::string& h5_path,
                                         const std::string& xmf_path, std::ostream& out, std::ostream& log,
-                                        bool resume) {
+                                        bool resume, const FrameCallback& on_frame) {
   const auto t_start = Clock::now();
   const int hub = main_body(spec);
   const auto& hub_body = sys.bodies()[static_cast<size_t>(hub)];
@@ -215,7 +215,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     times.assign(saved.times.begin(), saved.times.end() - 1);
   }
   double Wp = 0.0, Wt = 0.0, Wd = 0.0, E0 = 0.0, prev_t = 0.0, prev_P = 0.0, prev_V = 0.0;
-  double prev_power = 0.0, prev_diss = 0.0, angle = follower.angle(t0), prev_torque = 0.0, Ht = 0.0, H0 = 0.0;
+  double prev_power = 0.0, prev_p_power = 0.0, prev_diss = 0.0, angle = follower.angle(t0), prev_torque = 0.0, Ht = 0.0, H0 = 0.0;
   bool first_frame = true;
   // The works, the thrusters' angular impulse and the frame angle, integrated by the trapezoidal
   // rule over sub-samples of the output interval (kSubsamples of them: the rule's error is then
@@ -226,7 +226,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const double rate = dae.spin_at(time), P = t.pressure.at(time);
     const Eigen::VectorXd Eq = spin_direction(q);
     const Eigen::VectorXd w = inertial_energy ? Eigen::VectorXd(v + rate * Eq) : v;
-    const double V = sys.caps().empty() ? 0.0 : sys.enclosed_volume(q);
+    // Pressure work: P dV where caps close the gas volume (Q_p = P ∇V); an open tube encloses no
+    // volume and its wall load is a non-conservative follower force, so there the work is the
+    // integral of its power Q_p · w.
+    const bool closed = !sys.caps().empty();
+    const double V = closed ? sys.enclosed_volume(q) : 0.0;
+    const double p_power = closed || P == 0.0 ? 0.0 : sys.pressure_load(q, P).dot(w);
     const Eigen::VectorXd Qt = dae.thrust_load(time, q);
     double power = Qt.dot(w) + dae.gravity_load(time).dot(w);
     if (!inertial_energy) power += dae.frame_power(time, q, v);
@@ -238,13 +243,14 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
       const double dt = time - prev_t;
       angle += dt / 6.0 * (dae.spin_at(prev_t) + 4.0 * dae.spin_at(0.5 * (prev_t + time)) + rate);
       Ht += 0.5 * (torque + prev_torque) * dt;
-      Wp += 0.5 * (P + prev_P) * (V - prev_V);
+      Wp += closed ? 0.5 * (P + prev_P) * (V - prev_V) : 0.5 * (p_power + prev_p_power) * dt;
       Wt += 0.5 * (power + prev_power) * dt;
       Wd += 0.5 * (diss + prev_diss) * dt;
     }
     prev_t = time;
     prev_P = P;
     prev_V = V;
+    prev_p_power = p_power;
     prev_power = power;
     prev_diss = diss;
     prev_torque = torque;
@@ -289,6 +295,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     f.velocity_constraint_norm = (sys.constraint_jacobian(f.q) * f.v).norm();
     f.spin_rate = f.frame_rate + body_spin_rate(hub_body, f.q, f.v);
     f.wrinkle_indicator = wrinkle_indicator(sys, f.q, t.wrinkle_threshold);
+    f.axis_deflection = model::axis_deflection(sys, f.q);
     const auto ms = model::most_compressive_membrane_stress(sys.tube(), f.q.head(sys.n_tube_coordinates()), f.pressure,
                                                             t.buckling_knockdown);
     f.min_membrane_stress = ms.sigma_min;
@@ -321,6 +328,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   observer.on_started = [&](const integrators::IdaIntegrator& ida) {
     last = frame_at(t0, ida.y());
     times.push_back(t0);
+    if (on_frame) on_frame(last);
     if (resume) return;  // the file has this frame already
     writer->append(last);
     if (t.modal_every > 0) modal_snapshot(t0, ida.y(), last.spin_rate);
@@ -350,6 +358,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   observer.on_output = [&](int k, const integrators::IdaIntegrator& ida) {
     const output::TransientFrame f = frame_at(ida.t(), ida.y());
     writer->append(f);
+    if (on_frame) on_frame(f);
     times.push_back(f.time);
     sum.max_spin = std::max(sum.max_spin, std::abs(f.spin_rate));
     last = f;

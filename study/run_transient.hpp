@@ -3,12 +3,15 @@
 // norms, spin rate and the wrinkle indicator written as it goes (a killed run keeps its frames).
 #pragma once
 
+#include <functional>
+
 #include <ostream>
 #include <stdexcept>
 #include <string>
 
 #include "core/model/system_model.hpp"
 #include "core/output/results.hpp"
+#include "core/output/transient_writer.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "core/model/observables.hpp"
 
@@ -32,12 +35,15 @@ struct TransientSummary {
   std::string timing;    ///< its split: residual, Jacobian, factorization, solve
 };
 
+/// Sees every frame as it is written (the onset study collects its series through it).
+using FrameCallback = std::function<void(const output::TransientFrame&)>;
+
 /// Runs the transient, writing `h5_path` (and the .xmf beside it when `xdmf`). `resume`: go on
 /// from the last frame saved in `h5_path` (a killed or stopped run), appending to it.
 TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, const scenario::TransientAnalysisSpec& t,
                                         const model::SystemModel& system, const output::RunInfo& info,
                                         const output::MeshData& mesh, const std::string& h5_path,
                                         const std::string& xmf_path, std::ostream& out, std::ostream& log,
-                                        bool resume = false);
+                                        bool resume = false, const FrameCallback& on_frame = {});
 
 }  // namespace spinflate::study

@@ -36,14 +36,31 @@ Eigen::VectorXd spin_direction(const Eigen::VectorXd& q) {
   return e;
 }
 
-double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q, double threshold) {
-  const auto& mesh = sys.tube().mesh();
+std::vector<Eigen::Vector3d> ring_centroids(const mesh::ShellMesh& mesh, const Eigen::VectorXd& q) {
   const int na = mesh.axial, nc = mesh.circumferential;
   std::vector<Eigen::Vector3d> centre(static_cast<size_t>(na + 1), Eigen::Vector3d::Zero());
   for (int i = 0; i <= na; ++i) {
     for (int j = 0; j < nc; ++j) centre[static_cast<size_t>(i)] += q.segment<3>(9 * mesh.node(i, j));
     centre[static_cast<size_t>(i)] /= nc;
   }
+  return centre;
+}
+
+double axis_deflection(const model::SystemModel& sys, const Eigen::VectorXd& q) {
+  const auto& mesh = sys.tube().mesh();
+  double worst = 0.0;
+  for (const Eigen::Vector3d& c : ring_centroids(mesh, q)) {
+    Eigen::Vector3d d = c - mesh.origin;
+    d -= d.dot(mesh.axis) * mesh.axis;
+    worst = std::max(worst, d.norm());
+  }
+  return worst;
+}
+
+double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q, double threshold) {
+  const auto& mesh = sys.tube().mesh();
+  const int na = mesh.axial, nc = mesh.circumferential;
+  const std::vector<Eigen::Vector3d> centre = ring_centroids(mesh, q);
   double worst = 0.0;
   std::vector<double> rho(static_cast<size_t>(nc));
   for (int i = 0; i <= na; ++i) {

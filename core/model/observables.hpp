@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/model/system_model.hpp"
 
@@ -19,6 +20,14 @@ double body_spin_acceleration(const model::BodyModel& body, const Eigen::VectorX
 /// ring's radius about its centroid, over the rings, divided by the ring radius and by `threshold`
 /// (≥ 1: wrinkled / ovalized beyond the threshold).
 double wrinkle_indicator(const model::SystemModel& system, const Eigen::VectorXd& q, double threshold);
+
+/// Centroids (m) of the tube's rings i = 0 … axial: the mean of each ring's node positions in q.
+std::vector<Eigen::Vector3d> ring_centroids(const mesh::ShellMesh& mesh, const Eigen::VectorXd& q);
+
+/// How far the tube's axis has moved sideways: the largest distance (m) of a ring centroid from
+/// the reference axis line (origin + s·axis), in the frame q is written in. A bowed imperfection
+/// starts at its amplitude; a column buckling or a shaft whirling grows it.
+double axis_deflection(const model::SystemModel& system, const Eigen::VectorXd& q);
 
 /// E q: every 3-vector of q turned by +90° about Z with its z part dropped (E = skew(e_z)). A
 /// frame turning at Ω sees the inertial velocity v + Ω E q (docs/theory/rotating_frame_and_linearization.md §1.1).

@@ -7,6 +7,7 @@ add_library(spinflate_output
   xdmf_writer.cpp
   transient_writer.cpp
   transient_xdmf.cpp
+  onset_writer.cpp
 )
 target_include_directories(spinflate_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # HDF5 is PUBLIC because h5_file.hpp exposes hid_t for callers that add their own datasets.

@@ -23,7 +23,9 @@ std::string innermost_message() {
 
 std::string child_where(const Object& parent, const std::string& name) { return child_path(parent.where(), name); }
 
+// No dims: a scalar (one value, rank 0).
 Handle simple_space(const std::vector<hsize_t>& dims, const std::string& where) {
+  if (dims.empty()) return Handle(check_id(H5Screate(H5S_SCALAR), "H5Screate", where), H5Sclose, "H5Sclose", where);
   return Handle(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "H5Screate_simple",
                          where),
                 H5Sclose, "H5Sclose", where);

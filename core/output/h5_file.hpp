@@ -102,7 +102,7 @@ class Dataset : public Object {
 };
 
 /// A dataset of 64-bit floats with shape `dims`, from `data` in row-major order
-/// (product(dims) values; `data` may be null when that product is 0).
+/// (product(dims) values; `data` may be null when that product is 0). No dims: a scalar.
 Dataset write_doubles(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
                       const double* data);
 /// The same for 32-bit integers.

@@ -287,6 +287,7 @@ const ScalarField kScalars[] = {
     {"constraint_norm", "m", &TransientFrame::constraint_norm},
     {"velocity_constraint_norm", "m/s", &TransientFrame::velocity_constraint_norm},
     {"wrinkle_indicator", "1", &TransientFrame::wrinkle_indicator},
+    {"axis_deflection", "m", &TransientFrame::axis_deflection},
     {"step_size", "s", &TransientFrame::step_size},
     {"frame_rate_rad_s", "rad/s", &TransientFrame::frame_rate},
     {"frame_angle_rad", "rad", &TransientFrame::frame_angle},

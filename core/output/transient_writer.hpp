@@ -33,6 +33,7 @@
 // | `/transient/constraint_norm`              | [S]       | f64    | m     | \|Φ(q)\| |
 // | `/transient/velocity_constraint_norm`     | [S]       | f64    | m/s   | \|Φ_q v\| |
 // | `/transient/wrinkle_indicator`            | [S]       | f64    | 1     | ≥ 1 means wrinkled |
+// | `/transient/axis_deflection`             | [S]       | f64    | m     | largest distance of a ring centroid from the reference axis line |
 // | `/transient/step_size`                    | [S]       | f64    | s     | integrator step size at the frame |
 // | `/transient/order`                        | [S]       | i32    | 1     | integrator order at the frame |
 // | `/transient/frame_rate_rad_s`             | [S]       | f64    | rad/s | rate of the frame q is written in (0: inertial) |
@@ -78,6 +79,7 @@ struct TransientFrame {
          balance_error = 0.0;                                ///< J
   double constraint_norm = 0.0, velocity_constraint_norm = 0.0;  ///< |Φ| (m), |Φ_q v| (m/s)
   double wrinkle_indicator = 0.0;  ///< dimensionless, ≥ 1 means wrinkled
+  double axis_deflection = 0.0;    ///< m, largest ring-centroid distance from the reference axis line
   double pressure = 0.0;           ///< Pa, the applied pressure at this time
   double step_size = 0.0;          ///< s
   int order = 0;                   ///< integrator order

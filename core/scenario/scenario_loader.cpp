@@ -87,8 +87,29 @@ TubeMeshSpec read_tube_mesh(MapReader& map) {
   return mesh;
 }
 
+// tube.imperfection, after the mesh (its harmonic and half-waves are bounded by what the mesh resolves).
+mesh::Imperfection read_imperfection(MapReader& map, const TubeSpec& tube) {
+  map.expect_keys({"amplitude", "harmonic", "axial_half_waves", "angle"});
+  mesh::Imperfection imp;
+  const ValueReader amplitude = map.required("amplitude");
+  imp.amplitude = amplitude.as_double();
+  imp.harmonic = read_int_in(map, "harmonic", 0, tube.mesh.circumferential / 2, imp.harmonic);
+  // A bow may reach a tenth of the length; a wall offset must stay well inside the radius.
+  const double limit = imp.harmonic == 1 ? 0.1 * tube.length : 0.5 * tube.radius;
+  if (!std::isfinite(imp.amplitude) || !(std::abs(imp.amplitude) <= limit))
+    amplitude.fail("out of range", "a finite offset (m) with |amplitude| <= " + number_text(limit) +
+                                        (imp.harmonic == 1 ? " (a tenth of the length, for a bow)" : " (half the radius)"));
+  imp.axial_half_waves = read_int_in(map, "axial_half_waves", 1, tube.mesh.axial, imp.axial_half_waves);
+  if (const auto angle = map.optional("angle")) {
+    imp.angle = angle->as_double();
+    if (!std::isfinite(imp.angle)) angle->fail("must be finite", "an angle (rad) from the mesh's first radial direction");
+  }
+  map.finish();
+  return imp;
+}
+
 TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
-  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh", "ends", "caps"});
+  map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh", "ends", "caps", "imperfection"});
   TubeSpec tube;
   tube.length = read_positive(map, "length", "m");
   tube.radius = read_positive(map, "radius", "m");
@@ -110,6 +131,10 @@ TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
   tube.mesh = read_tube_mesh(mesh);
   if (const auto ends = map.optional("ends")) tube.ends = read_tube_ends(*ends, bodies);
   if (const auto caps = map.optional("caps")) tube.caps = caps->as_bool();
+  if (const auto imperfection = map.optional("imperfection")) {
+    MapReader imp = imperfection->as_map();
+    tube.imperfection = read_imperfection(imp, tube);
+  }
   map.finish();
   return tube;
 }
@@ -257,12 +282,19 @@ ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negati
   return p;
 }
 
-TransientAnalysisSpec read_transient(MapReader& map) {
-  map.expect_keys({"type", "duration", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
-                   "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps", "initial",
-                   "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check", "stop_spin", "gravity"});
+// `onset_keys`: the keys of an onset analysis, read before (an onset holds the keys of its runs
+// beside its own; their duration is set per run, so it is not read here).
+TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {}) {
+  std::vector<std::string> keys{"type", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
+                                "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
+                                "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
+                                "stop_spin", "gravity"};
+  const bool onset = !onset_keys.empty();
+  if (!onset) keys.push_back("duration");
+  keys.insert(keys.end(), onset_keys.begin(), onset_keys.end());
+  map.expect_keys(keys);
   TransientAnalysisSpec t;
-  t.duration = read_positive(map, "duration", "s");
+  if (!onset) t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
   if (const auto f = map.optional("formulation")) {
     using F = TransientAnalysisSpec::Formulation;
@@ -358,6 +390,62 @@ TransientAnalysisSpec read_transient(MapReader& map) {
   return t;
 }
 
+OnsetAnalysisSpec read_onset(MapReader& map) {
+  const std::vector<std::string> own{"parameter", "from",          "to",           "ramp_durations", "criterion",
+                                     "window",    "deflection",    "modal_points", "reference"};
+  OnsetAnalysisSpec o;
+  using Parameter = OnsetAnalysisSpec::Parameter;
+  o.parameter = map.required("parameter").as_choice<Parameter>({{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}},
+                                                               "unknown onset parameter",
+                                                               "pressure (Pa), spin (rad/s, a frame turning about Z)");
+  const bool spin = o.parameter == Parameter::Spin;
+  const char* range = spin ? kSpinRange : kPressureRange;
+  if (const auto f = map.optional("from")) o.from = read_non_negative(*f, range);
+  const ValueReader to = map.required("to");
+  o.to = read_non_negative(to, range);
+  if (!(o.to > o.from)) to.fail("the ramp does not rise", std::string("a value > from (") + number_text(o.from) + ")");
+  const ValueReader durations = map.required("ramp_durations");
+  o.ramp_durations = read_value_list(durations, "ramp durations > 0 (s), one transient each");
+  for (const double d : o.ramp_durations)
+    if (!(d > 0.0) || !std::isfinite(d)) durations.fail("a ramp of zero duration", "ramp durations > 0 (s), one transient each");
+  if (o.ramp_durations.size() > 10) durations.fail("too many ramps", "1 ... 10 durations (each is a transient run)");
+  using Criterion = OnsetAnalysisSpec::Criterion;
+  if (const auto c = map.optional("criterion"))
+    o.criterion = c->as_choice<Criterion>({{"southwell", Criterion::Southwell}, {"deflection", Criterion::Deflection}},
+                                          "unknown onset criterion",
+                                          "southwell (Southwell's plot of the axis deflection), deflection (it grows by `deflection` m)");
+  if (const auto w = map.optional("window")) {
+    const std::vector<ValueReader> ends = w->as_sequence();
+    const char* allowed = "[low, high], 0 <= low < high <= 1: fractions of the modal critical value";
+    if (ends.size() != 2) w->fail("expected two numbers", allowed);
+    o.window_low = ends[0].as_double();
+    o.window_high = ends[1].as_double();
+    if (!(o.window_low >= 0.0 && o.window_low < o.window_high && o.window_high <= 1.0)) w->fail("out of range", allowed);
+  }
+  if (const auto d = map.optional("deflection")) {
+    o.deflection = d->as_double();
+    if (!(o.deflection > 0.0) || !std::isfinite(o.deflection)) d->fail("must be positive", "a length > 0 (m)");
+  } else if (o.criterion == Criterion::Deflection) {
+    map.required("deflection");  // fails: the criterion needs it
+  }
+  o.modal_points = read_int_in(map, "modal_points", 2, 1000, o.modal_points);
+  if (const auto r = map.optional("reference")) o.reference = read_non_negative(*r, range);
+  // The run's own keys; the ramp and what only a single transient means are not among them.
+  const char* ramped = spin ? "spin" : "pressure";
+  for (const char* key : {ramped, "cross_check", "stop_spin", "duration"})
+    if (const auto v = map.optional(key))
+      v->fail(std::string("not an onset key: ") +
+                  (key == ramped ? "the ramp of the onset parameter is `from`/`to`/`ramp_durations`"
+                                 : "each run's length is its ramp duration; the onset study is its own cross-check"),
+              "the keys of `type: transient` except duration, cross_check, stop_spin and the ramped parameter");
+  o.transient = read_transient(map, own);
+  if (spin && o.transient.frame != TransientAnalysisSpec::Frame::Inertial &&
+      o.transient.frame != TransientAnalysisSpec::Frame::Rotating)
+    map.required("frame").fail("a spin onset ramps a rotating frame", "rotating (or leave frame out)");
+  if (spin) o.transient.frame = TransientAnalysisSpec::Frame::Rotating;
+  return o;
+}
+
 // Analyses are tagged maps: `type` picks the alternative and the set of allowed keys.
 AnalysisSpec read_analysis(const ValueReader& item) {
   MapReader map = item.as_map();
@@ -366,7 +454,8 @@ AnalysisSpec read_analysis(const ValueReader& item) {
   if (name == "modal") return read_modal(map);
   if (name == "sweep") return read_sweep(map);
   if (name == "transient") return read_transient(map);
-  type.fail("unknown analysis type", "modal, sweep, transient");
+  if (name == "onset") return read_onset(map);
+  type.fail("unknown analysis type", "modal, sweep, transient, onset");
   return {};  // not reached: fail throws
 }
 

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/mesh/imperfection.hpp"
 #include "core/mesh/tube_mesh.hpp"
 #include "core/model/analysis_choices.hpp"
 
@@ -61,6 +62,9 @@ struct TubeSpec {
   /// close the gas volume, docs/theory/follower_pressure_and_caps.md §2). Only ends joined to a body have a cap. false: wall only
   /// (an open tube: the wall pressure then compresses the tube like a follower end load).
   bool caps = true;
+  /// A stress-free departure of the reference shape from the cylinder (core/mesh/imperfection.hpp):
+  /// `imperfection: {amplitude, harmonic, axial_half_waves, angle}`; amplitude 0 = perfect.
+  mesh::Imperfection imperfection;
 };
 
 /// How a rigid body is held: free, fixed in place, or turning about a fixed axis.
@@ -205,12 +209,35 @@ struct TransientAnalysisSpec {
   double cross_check_to = 0.0;    ///< end of the swept range (rad/s or Pa); 0: the run's final value
 };
 
-/// One entry of `analyses:`: its `type:` picks the alternative.
-using AnalysisSpec = std::variant<ModalAnalysisSpec, SweepAnalysisSpec, TransientAnalysisSpec>;
+/// `type: onset` — where does the structure go unstable in time? One transient per ramp duration,
+/// the parameter ramped (smoothly) from `from` to `to` from rest; per run an onset value from the
+/// response, extrapolated over the ramp rate to the quasi-static onset, printed beside the modal
+/// critical point of the perfect structure (both linearizations) and a closed-form reference.
+struct OnsetAnalysisSpec {
+  using Parameter = model::SweepParameter;
+  Parameter parameter = Parameter::Pressure;  ///< pressure (Pa) or spin (rad/s, a rotating frame about Z)
+  double from = 0.0, to = 0.0;                ///< the ramp, in the parameter's unit
+  std::vector<double> ramp_durations;         ///< s, one transient each, > 0
+  /// southwell: Southwell's plot of the axis deflection (w/p against w, slope 1/p_cr) over the
+  /// frames in `window` × the modal critical value; deflection: the first parameter value where
+  /// the axis deflection has grown by `deflection` (m).
+  enum class Criterion { Southwell, Deflection };
+  Criterion criterion = Criterion::Southwell;
+  double window_low = 0.3, window_high = 0.9;  ///< fractions of the modal critical value (of `to` without one)
+  double deflection = 0.0;                     ///< m, criterion deflection
+  int modal_points = 12;                       ///< points of each modal sweep over [0, to]
+  std::optional<double> reference;             ///< a closed-form critical value, same unit
+  /// The runs' keys (formulation, tolerances, damping, output_interval, …); duration and the ramped
+  /// profile are set per run.
+  TransientAnalysisSpec transient;
+};
 
-/// The `type:` word of an analysis, for messages and output: "modal", "sweep" or "transient".
+/// One entry of `analyses:`: its `type:` picks the alternative.
+using AnalysisSpec = std::variant<ModalAnalysisSpec, SweepAnalysisSpec, TransientAnalysisSpec, OnsetAnalysisSpec>;
+
+/// The `type:` word of an analysis, for messages and output: "modal", "sweep", "transient" or "onset".
 inline const char* analysis_type(const AnalysisSpec& a) {
-  static constexpr const char* kNames[] = {"modal", "sweep", "transient"};
+  static constexpr const char* kNames[] = {"modal", "sweep", "transient", "onset"};
   return kNames[a.index()];
 }
 

@@ -105,7 +105,14 @@ void normalize(Eigen::VectorXcd& v, const SparseMatrix& M) {
   if (std::abs(v(imax)) > 0.0) v *= std::conj(v(imax)) / std::abs(v(imax));
 }
 
-bool is_real(Complex r) { return std::abs(r.imag()) <= 1e-12 * std::abs(r); }
+// A real root, up to what the eigensolver's round-off leaves. A *double* real root (the two
+// bending planes of an axisymmetric tube diverging together) is returned by the real QR/Schur
+// step as a complex pair β ± iδ with δ ~ √ε · |β| (a defective-looking 2×2 block splits by the
+// square root of the perturbation); at 1e-12 such a pair counted as complex with frequency δ/2π
+// > 0, the sign test of the divergence bisection read it as stable, and the critical pressure of
+// the open tube held at both ends came out 0.7 % late on some sweep grids (15 743 instead of
+// 15 637 Pa; tests/onset). Physically a root with |Im| ≤ 1e-6 |r| is a real pair.
+bool is_real(Complex r) { return std::abs(r.imag()) <= 1e-6 * std::abs(r); }
 
 // Keeps Im ≥ 0 members. A root with Im < 0 is kept (conjugated) only if its partner is absent
 // (a real eigensolver returns partners as conjugates to rounding).

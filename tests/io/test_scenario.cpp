@@ -468,4 +468,82 @@ TEST(ScenarioErrors, CountsAreBoundedBeforeAnythingIsBuilt) {
   EXPECT_TRUE(Contains(modes, "[1, 2000]")) << modes;
 }
 
+// tube.imperfection: read with its defaults; a harmonic the mesh cannot resolve, a bow beyond a
+// tenth of the length and a wall offset beyond half the radius are errors naming the key.
+TEST(ScenarioLoad, ImperfectionIsRead) {
+  const auto spec = load_scenario_string(
+      with("analyses:\n", "  imperfection: {amplitude: 2.0e-3, harmonic: 2, axial_half_waves: 3, angle: 0.5}\nanalyses:\n"),
+      kName);
+  EXPECT_EQ(spec.tube.imperfection.amplitude, 2.0e-3);
+  EXPECT_EQ(spec.tube.imperfection.harmonic, 2);
+  EXPECT_EQ(spec.tube.imperfection.axial_half_waves, 3);
+  EXPECT_EQ(spec.tube.imperfection.angle, 0.5);
+  const auto bow = load_scenario_string(with("analyses:\n", "  imperfection: {amplitude: 1.0e-3}\nanalyses:\n"), kName);
+  EXPECT_EQ(bow.tube.imperfection.harmonic, 1);
+  EXPECT_EQ(bow.tube.imperfection.axial_half_waves, 1);
+  EXPECT_EQ(load_scenario_string(kBase, kName).tube.imperfection.amplitude, 0.0);
+}
+
+TEST(ScenarioErrors, ImperfectionOutOfRange) {
+  auto imperfection = [](const std::string& map) { return with("analyses:\n", "  imperfection: " + map + "\nanalyses:\n"); };
+  const std::string n = error_of(imperfection("{amplitude: 1.0e-3, harmonic: 4}"));
+  EXPECT_TRUE(Contains(n, "test.yaml:14:")) << n;
+  EXPECT_TRUE(Contains(n, "tube.imperfection.harmonic: out of range")) << n;
+  EXPECT_TRUE(Contains(n, "[0, 3]")) << n;  // 6 around resolve n <= 3
+  const std::string bow = error_of(imperfection("{amplitude: 0.5}"));
+  EXPECT_TRUE(Contains(bow, "tube.imperfection.amplitude: out of range")) << bow;
+  EXPECT_TRUE(Contains(bow, "a tenth of the length")) << bow;
+  const std::string wall = error_of(imperfection("{amplitude: 0.03, harmonic: 2}"));
+  EXPECT_TRUE(Contains(wall, "half the radius")) << wall;
+  const std::string waves = error_of(imperfection("{amplitude: 1.0e-3, axial_half_waves: 61}"));
+  EXPECT_TRUE(Contains(waves, "axial_half_waves: out of range")) << waves;
+  const std::string missing = error_of(imperfection("{harmonic: 1}"));
+  EXPECT_TRUE(Contains(missing, "amplitude")) << missing;
+}
+
+// type: onset: its own keys and those of its runs; the ramped parameter, a duration, a
+// cross-check and a falling ramp are errors naming the key.
+const std::string kOnset = with("  - type: modal\n",
+                                "  - type: onset\n"
+                                "    parameter: pressure\n"
+                                "    to: 40000.0\n"
+                                "    ramp_durations: [30, 60]\n"
+                                "    output_interval: 0.5\n");
+
+TEST(ScenarioLoad, OnsetIsRead) {
+  const auto spec = load_scenario_string(kOnset, kName);
+  const auto& o = std::get<OnsetAnalysisSpec>(spec.analyses[0]);
+  EXPECT_EQ(std::string(analysis_type(spec.analyses[0])), "onset");
+  EXPECT_EQ(o.parameter, OnsetAnalysisSpec::Parameter::Pressure);
+  EXPECT_EQ(o.from, 0.0);
+  EXPECT_EQ(o.to, 40000.0);
+  EXPECT_EQ(o.ramp_durations, (std::vector<double>{30.0, 60.0}));
+  EXPECT_EQ(o.criterion, OnsetAnalysisSpec::Criterion::Southwell);
+  EXPECT_EQ(o.window_low, 0.3);
+  EXPECT_EQ(o.window_high, 0.9);
+  EXPECT_FALSE(o.reference.has_value());
+  EXPECT_EQ(o.transient.output_interval, 0.5);
+  const auto spin = load_scenario_string(kOnset, kName, {"analyses.0.parameter=spin", "analyses.0.to=3"});
+  EXPECT_EQ(std::get<OnsetAnalysisSpec>(spin.analyses[0]).transient.frame, TransientAnalysisSpec::Frame::Rotating);
+}
+
+TEST(ScenarioErrors, OnsetKeys) {
+  const std::string ramped = error_of(kOnset + "    pressure: 100.0\n");
+  EXPECT_TRUE(Contains(ramped, "analyses[0].pressure: not an onset key")) << ramped;
+  const std::string duration = error_of(kOnset + "    duration: 10.0\n");
+  EXPECT_TRUE(Contains(duration, "analyses[0].duration: not an onset key")) << duration;
+  const std::string check = error_of(kOnset + "    cross_check: {points: 4}\n");
+  EXPECT_TRUE(Contains(check, "its own cross-check")) << check;
+  const std::string falling = error_of(kOnset, {"analyses.0.from=50000"});
+  EXPECT_TRUE(Contains(falling, "analyses[0].to: the ramp does not rise")) << falling;
+  const std::string zero = error_of(kOnset, {"analyses.0.ramp_durations=0"});
+  EXPECT_TRUE(Contains(zero, "ramp_durations: a ramp of zero duration")) << zero;
+  const std::string window = error_of(kOnset + "    window: [0.9, 0.3]\n");
+  EXPECT_TRUE(Contains(window, "analyses[0].window: out of range")) << window;
+  const std::string needs = error_of(kOnset + "    criterion: deflection\n");
+  EXPECT_TRUE(Contains(needs, "deflection")) << needs;
+  const std::string kind = error_of(with("  - type: modal\n", "  - type: onsets\n"));
+  EXPECT_TRUE(Contains(kind, "modal, sweep, transient, onset")) << kind;
+}
+
 }  // namespace spinflate::scenario

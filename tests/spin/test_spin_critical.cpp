@@ -209,23 +209,29 @@ TEST(SpinCritical, OpenTubeHeldAtBothEndsDivergesAtTheEffectiveEulerLoad) {
     const md::CriticalPoint* zf = first_of(r, Kind::ZeroFrequency);
     // A conservative static instability: a real pair appears (divergence).
     ASSERT_NE(dv, nullptr) << describe(r);
-    // ν = 0: N_wall = 0 and the closed form is exact up to the ~0.5 % growth of R. ν = 0.3: the
-    // pinned end rings hold the radius over a boundary layer (~√(Rt) ≈ 7 mm) that the 0.125 m
-    // elements smear over about half an element per end; there the hoop stress and hence the
-    // Poisson tension are lower, N_wall drops by ~2.5 % and the compression (amplified by
-    // 2ν/(1 − 2ν) = 1.5) rises by ~3.7 %, minus ~0.9 % from the growth of R: −3 % expected, 5 % allowed.
-    const double tol = nu == 0.0 ? 0.02 : 0.05;
+    // ν = 0: N_wall = 0; the model is 1.0 % below the closed form. ν = 0.3: 3.2 % below. Not the
+    // mesh (40 → 160 elements along: −0.2 %; 6 → 12 around: +0.2 %) but the closed form's small
+    // strain: the hoop strain at P_div (0.4 %, 0.9 %) changes R and the Poisson tension, amplified
+    // by 1/(1 − 2ν); at L = 10 m (strain 4× smaller) ν = 0.3 is 1.0 % below
+    // (docs/validation.md "Onset studies"). Allowed: 2 % and 4.5 %.
+    const double tol = nu == 0.0 ? 0.02 : 0.045;
     EXPECT_NEAR(dv->parameter, Pdiv, tol * Pdiv);
+    EXPECT_LT(dv->parameter, Pdiv);
     if (zf) {
       EXPECT_GE(zf->parameter, 0.98 * dv->parameter) << "divergence must not be reported as 0 Hz";
     }
-    // A conservative column cannot flutter. The model reports a "flutter" of the degenerate
-    // (y, z) buckling pair about 1 % below the divergence for ν = 0 (Re r small): the open tube's
-    // pressure stiffness is not exactly symmetric even with both ends held, because the end-ring
-    // gradients are free (see test_spin_tube, DISABLED_...FullNullSpace). Reported; bounded here.
-    if (const md::CriticalPoint* fl = first_of(r, Kind::Flutter)) {
-      EXPECT_GT(fl->parameter, 0.97 * dv->parameter) << "flutter far below the divergence";
-    }
+    // A conservative column cannot flutter. (The degenerate pair's double real root came back from
+    // the eigensolver as a complex pair with |Im| ~ √ε |r|; counted as complex it showed as a
+    // "flutter" 1 % below the divergence and delayed the divergence on some grids. Real is now
+    // |Im| ≤ 1e-6 |r|, modal/constrained/constrained_eigen.cpp.)
+    EXPECT_EQ(first_of(r, Kind::Flutter), nullptr) << describe(r);
+    // The located point does not depend on the grid: a coarse grid starting well below (the
+    // one that found it 0.7 % late before) agrees to the bisection tolerance.
+    so.values = linspace(0.5 * Pdiv, 1.3 * Pdiv, 5);
+    const md::SweepResult coarse = md::run_sweep(sys, so);
+    const md::CriticalPoint* dc = first_of(coarse, Kind::Divergence);
+    ASSERT_NE(dc, nullptr) << describe(coarse);
+    EXPECT_NEAR(dc->parameter, dv->parameter, 2e-3 * dv->parameter) << describe(coarse);
   }
 }
 

@@ -118,3 +118,34 @@ message(STATUS "exit code 2 as expected: ${err}${err2}")
 add_test(NAME plot_transient_fixture
          COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/plot_transient_fixture.cmake)
 set_tests_properties(plot_transient_fixture PROPERTIES LABELS unit TIMEOUT 120)
+
+# tools/plot_onset.py on a synthetic onset study (run files found beside the study's file): a PNG
+# > 10 kB; a file without /onset gives exit code 2.
+set(plot_onset ${PROJECT_SOURCE_DIR}/tools/plot_onset.py)
+set(onset_fixture ${CMAKE_CURRENT_SOURCE_DIR}/make_onset_fixture.py)
+set(onset_dir ${CMAKE_CURRENT_BINARY_DIR}/plot_onset)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/plot_onset_fixture.cmake @ONLY CONTENT [=[
+file(REMOVE_RECURSE "@onset_dir@")
+file(MAKE_DIRECTORY "@onset_dir@")
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@onset_fixture@" "@onset_dir@" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "make_onset_fixture.py failed (${rc})")
+endif()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_onset@" "@onset_dir@/study.h5" --dpi 80
+                WORKING_DIRECTORY "@onset_dir@/.." RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "plot_onset.py failed (${rc})")
+endif()
+file(SIZE "@onset_dir@/study_onset.png" size)
+if(size LESS 10240)
+  message(FATAL_ERROR "study_onset.png is only ${size} bytes")
+endif()
+execute_process(COMMAND "@SPINFLATE_PLOT_PYTHON@" "@plot_onset@" "@onset_dir@/study.ramp1.h5"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "file without /onset: exit code ${rc}, expected 2 (${err})")
+endif()
+message(STATUS "study_onset.png: ${size} bytes; exit code 2 as expected: ${err}")
+]=])
+add_test(NAME plot_onset_fixture COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/plot_onset_fixture.cmake)
+set_tests_properties(plot_onset_fixture PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,0 +1,43 @@
+#include "core/output/onset_writer.hpp"
+
+#include <stdexcept>
+
+#include "core/output/atomic_file.hpp"
+#include "core/output/h5_file.hpp"
+#include "core/output/h5_writer.hpp"
+
+namespace spinflate::output {
+
+void write_onset_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const OnsetData& o) {
+  const size_t r = o.ramp_duration.size();
+  for (const auto* v : {&o.ramp_rate, &o.run_onset, &o.southwell_imperfection})
+    if (v->size() != r) throw std::invalid_argument("write_onset_h5: per-run arrays of different lengths");
+  if (o.run_file.size() != r || o.run_status.size() != r)
+    throw std::invalid_argument("write_onset_h5: per-run names of a different length");
+  write_atomically(path, [&](const std::string& partial) {
+    h5::File file = h5::File::create(partial);
+    h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
+    h5::write_attribute(file, "version", run.version);
+    h5::write_attribute(file, "command", run.command);
+    write_mesh(file, mesh);
+    h5::Group g = h5::Group::create(file, "onset");
+    h5::write_attribute(g, "parameter", o.parameter);
+    h5::write_attribute(g, "unit", o.unit);
+    h5::write_attribute(g, "criterion", o.criterion);
+    h5::write_doubles(g, "dynamic_onset", {}, &o.dynamic_onset);
+    h5::write_doubles(g, "modal_critical", {}, &o.modal_critical);
+    h5::write_doubles(g, "modal_critical_seed", {}, &o.modal_critical_seed);
+    if (o.reference) h5::write_doubles(g, "reference", {}, &*o.reference);
+    const std::vector<hsize_t> dims{static_cast<hsize_t>(r)};
+    h5::write_doubles(g, "ramp_duration", dims, o.ramp_duration.data());
+    h5::write_doubles(g, "ramp_rate", dims, o.ramp_rate.data());
+    h5::write_doubles(g, "run_onset", dims, o.run_onset.data());
+    h5::write_doubles(g, "southwell_imperfection", dims, o.southwell_imperfection.data());
+    h5::write_strings(g, "run_file", o.run_file);
+    h5::write_strings(g, "run_status", o.run_status);
+    g.close();
+    file.close();
+  });
+}
+
+}  // namespace spinflate::output

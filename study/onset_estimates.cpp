@@ -1,0 +1,80 @@
+#include "study/onset_estimates.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace spinflate::study {
+
+namespace {
+
+// Least squares y = a + b x; false when the x are all equal.
+bool fit_line(const std::vector<double>& x, const std::vector<double>& y, double& a, double& b, double* r2) {
+  const double n = static_cast<double>(x.size());
+  double mx = 0.0, my = 0.0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    mx += x[k] / n;
+    my += y[k] / n;
+  }
+  double sxx = 0.0, sxy = 0.0, syy = 0.0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    sxx += (x[k] - mx) * (x[k] - mx);
+    sxy += (x[k] - mx) * (y[k] - my);
+    syy += (y[k] - my) * (y[k] - my);
+  }
+  if (!(sxx > 0.0)) return false;
+  b = sxy / sxx;
+  a = my - b * mx;
+  if (r2) *r2 = syy > 0.0 ? sxy * sxy / (sxx * syy) : 1.0;
+  return true;
+}
+
+}  // namespace
+
+SouthwellFit southwell_fit(const std::vector<double>& p, const std::vector<double>& w, double low, double high) {
+  SouthwellFit f;
+  std::vector<double> x, y;
+  for (size_t k = 0; k < p.size() && k < w.size(); ++k)
+    if (p[k] > 0.0 && p[k] >= low && p[k] <= high) {
+      x.push_back(w[k]);
+      y.push_back(w[k] / p[k]);
+    }
+  f.points = static_cast<int>(x.size());
+  if (f.points < 3) {
+    f.problem = "fewer than 3 frames in the window";
+    return f;
+  }
+  double a = 0.0, b = 0.0;
+  if (!fit_line(x, y, a, b, &f.r_squared) || !(b > 0.0)) {
+    f.problem = "the deflection does not grow faster than the parameter (no instability ahead)";
+    return f;
+  }
+  f.ok = true;
+  f.critical = 1.0 / b;
+  f.imperfection = a / b;
+  return f;
+}
+
+double threshold_crossing(const std::vector<double>& p, const std::vector<double>& w, double threshold) {
+  for (size_t k = 0; k < p.size() && k < w.size(); ++k) {
+    if (!(w[k] >= threshold)) continue;
+    if (k == 0) return p[0];
+    const double s = (threshold - w[k - 1]) / (w[k] - w[k - 1]);
+    return p[k - 1] + s * (p[k] - p[k - 1]);
+  }
+  return -1.0;
+}
+
+RateExtrapolation extrapolate_to_zero_rate(const std::vector<double>& rate, const std::vector<double>& value) {
+  RateExtrapolation e;
+  if (rate.empty() || rate.size() != value.size()) return e;
+  e.fitted = true;
+  if (rate.size() == 1 || !fit_line(rate, value, e.quasi_static, e.slope, nullptr)) {
+    double mean = 0.0;
+    for (const double v : value) mean += v / static_cast<double>(value.size());
+    e.quasi_static = mean;
+    e.slope = 0.0;
+  }
+  return e;
+}
+
+}  // namespace spinflate::study

@@ -1,0 +1,148 @@
+#include "study/run_onset.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "study/build_model.hpp"
+#include "study/onset_estimates.hpp"
+#include "study/run_transient.hpp"
+#include "study/transient_cross_check.hpp"
+
+namespace spinflate::study {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string value_text(double x, bool spin) {
+  if (!std::isfinite(x)) return "none";
+  std::ostringstream s;
+  s << std::setprecision(spin ? 4 : 5) << x << (spin ? " rad/s" : " Pa");
+  return s.str();
+}
+
+std::string ratio_text(double a, double b) {
+  if (!std::isfinite(a) || !std::isfinite(b) || b == 0.0) return "";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(4) << " (ratio " << a / b << ")";
+  return s.str();
+}
+
+}  // namespace
+
+scenario::TransientAnalysisSpec onset_run_spec(const scenario::OnsetAnalysisSpec& o, size_t k) {
+  scenario::TransientAnalysisSpec t = o.transient;
+  scenario::ProfileSpec ramp;
+  ramp.from = o.from;
+  ramp.to = o.to;
+  ramp.start = 0.0;
+  ramp.duration = o.ramp_durations.at(k);
+  ramp.smooth = true;  // C¹: a jump in the rate at t = 0 would ring the wall's breathing modes
+  t.duration = ramp.duration;
+  if (o.parameter == scenario::OnsetAnalysisSpec::Parameter::Pressure) {
+    t.pressure = ramp;
+  } else {
+    t.spin = ramp;
+    t.frame = scenario::TransientAnalysisSpec::Frame::Rotating;
+  }
+  return t;
+}
+
+std::string onset_run_path(const std::string& h5_path, size_t k) {
+  const auto slash = h5_path.find_last_of('/');
+  const auto dot = h5_path.find_last_of('.');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (has_ext ? h5_path.substr(0, dot) : h5_path) + ".ramp" + std::to_string(k + 1) + ".h5";
+}
+
+output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const scenario::OnsetAnalysisSpec& o,
+                                     const model::SystemModel& sys, const output::RunInfo& info,
+                                     const output::MeshData& mesh, const std::string& h5_path, bool xdmf,
+                                     std::ostream& out, std::ostream& log) {
+  const bool spin = o.parameter == scenario::OnsetAnalysisSpec::Parameter::Spin;
+  output::OnsetData d;
+  d.parameter = spin ? "spin" : "pressure";
+  d.unit = spin ? "rad/s" : "Pa";
+  d.criterion = o.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell ? "southwell" : "deflection";
+  d.reference = o.reference;
+
+  // The modal side: the perfect structure (a bifurcation; the imperfect one only bends more).
+  scenario::ScenarioSpec perfect = spec;
+  perfect.tube.imperfection.amplitude = 0.0;
+  const model::SystemModel perfect_sys = build_system(perfect);
+  const CrossCheck modal = modal_cross_check(perfect_sys, onset_run_spec(o, 0), o.to, o.modal_points, log);
+  d.modal_critical = modal.methods.size() > 0 && modal.methods[0].found ? modal.methods[0].value : kNaN;
+  d.modal_critical_seed = modal.methods.size() > 1 && modal.methods[1].found ? modal.methods[1].value : kNaN;
+  const double scale = std::isfinite(d.modal_critical) ? d.modal_critical : o.to;
+
+  std::vector<double> rates, onsets;
+  for (size_t k = 0; k < o.ramp_durations.size(); ++k) {
+    const scenario::TransientAnalysisSpec t = onset_run_spec(o, k);
+    const std::string path = onset_run_path(h5_path, k);
+    std::string xmf;
+    if (xdmf) xmf = path.substr(0, path.size() - 3) + ".xmf";
+    out << "onset: run " << k + 1 << " of " << o.ramp_durations.size() << ", " << d.parameter << " " << o.from
+        << " -> " << o.to << " " << d.unit << " over " << t.duration << " s -> " << path << "\n" << std::flush;
+    std::vector<double> p, w;
+    double w0 = 0.0;
+    auto collect = [&](const output::TransientFrame& f) {
+      if (p.empty()) w0 = f.axis_deflection;
+      p.push_back(spin ? f.spin_rate : f.pressure);
+      w.push_back(f.axis_deflection - w0);
+    };
+    std::string status = "complete";
+    try {
+      run_transient_analysis(spec, t, sys, info, mesh, path, xmf, out, log, false, collect);
+    } catch (const SolverStopped& e) {
+      status = std::string("stopped: ") + e.what();  // its frames are in its file and in p, w
+    }
+    double onset = kNaN, imperfection = kNaN;
+    if (o.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell) {
+      const SouthwellFit fit = southwell_fit(p, w, o.window_low * scale, o.window_high * scale);
+      if (fit.ok) {
+        onset = fit.critical;
+        imperfection = fit.imperfection;
+        out << "onset: run " << k + 1 << ": Southwell fit over " << fit.points << " frames, critical "
+            << value_text(fit.critical, spin) << ", imperfection " << fit.imperfection << " m, r^2 "
+            << std::setprecision(6) << fit.r_squared << "\n";
+      } else {
+        out << "onset: run " << k + 1 << ": no Southwell fit (" << fit.problem << ")\n";
+      }
+    } else {
+      const double c = threshold_crossing(p, w, o.deflection);
+      if (c >= 0.0) onset = c;
+      out << "onset: run " << k + 1 << ": axis deflection grown by " << o.deflection << " m at "
+          << value_text(onset, spin) << "\n";
+    }
+    const double rate = (o.to - o.from) / t.duration;
+    d.ramp_duration.push_back(t.duration);
+    d.ramp_rate.push_back(rate);
+    d.run_onset.push_back(onset);
+    d.southwell_imperfection.push_back(imperfection);
+    d.run_file.push_back(path);
+    d.run_status.push_back(status);
+    if (std::isfinite(onset)) {
+      rates.push_back(rate);
+      onsets.push_back(onset);
+    }
+  }
+  const RateExtrapolation ex = extrapolate_to_zero_rate(rates, onsets);
+  d.dynamic_onset = ex.fitted ? ex.quasi_static : kNaN;
+
+  out << "onset (" << d.parameter << ", criterion " << d.criterion << "):\n";
+  out << "  dynamic, extrapolated to a quasi-static ramp over " << rates.size() << " run(s): "
+      << value_text(d.dynamic_onset, spin) << "\n";
+  out << "  modal critical point, perfect structure, correct linearization: " << value_text(d.modal_critical, spin)
+      << ratio_text(d.dynamic_onset, d.modal_critical) << "\n";
+  out << "  modal critical point, seed linearization: " << value_text(d.modal_critical_seed, spin)
+      << ratio_text(d.dynamic_onset, d.modal_critical_seed) << "\n";
+  if (d.reference)
+    out << "  reference (closed form): " << value_text(*d.reference, spin) << ratio_text(d.dynamic_onset, *d.reference)
+        << "\n";
+  output::write_onset_h5(h5_path, info, mesh, d);
+  return d;
+}
+
+}  // namespace spinflate::study

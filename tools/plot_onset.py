@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Draw an onset study (type: onset): each run's axis deflection over the ramped parameter, and
+Southwell's plot (w/p against w) with the fitted lines, the modal critical point and the reference.
+
+Sample runs:
+    /usr/bin/python3 tools/plot_onset.py pressure_divergence.h5
+    /usr/bin/python3 tools/plot_onset.py pressure_divergence.h5 -o onset.png --dpi 120
+
+Input: the study's file (/onset, docs/output_format.md "Onset study") and the runs' transient
+files it names (/onset/run_file, looked up beside the study's file when the stored path is not
+found). Needs h5py, numpy and matplotlib (Debian: /usr/bin/python3 with python3-h5py,
+python3-matplotlib).
+
+Options
+  H5                   the onset study's result file.
+  -o, --output OUT.png the figure (default: the input name with "_onset.png", in its folder).
+  --dpi N              resolution of the PNG (default 150).
+  --window LOW HIGH    the Southwell window as fractions of the modal critical value (default:
+                       0.3 0.9, the study's default); the fitted line is redrawn over it.
+
+Exit codes: 0 written, 2 bad input (missing file, no /onset, a run file not found).
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import fail, open_result, require_matplotlib  # noqa: E402  (tools/plot_common.py)
+
+TOOL = "plot_onset"
+
+
+def run_path(study_path, stored):
+    if os.path.exists(stored):
+        return stored
+    beside = os.path.join(os.path.dirname(os.path.abspath(study_path)), os.path.basename(stored))
+    if os.path.exists(beside):
+        return beside
+    fail(TOOL, f"run file not found: {stored} (nor {beside})")
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(prog=TOOL, description=__doc__.split("\n\n")[0])
+    ap.add_argument("h5", help="the onset study's result file")
+    ap.add_argument("-o", "--output", help="the PNG (default: <input>_onset.png)")
+    ap.add_argument("--dpi", type=int, default=150, help="resolution of the PNG (default 150)")
+    ap.add_argument("--window", type=float, nargs=2, default=(0.3, 0.9), metavar=("LOW", "HIGH"),
+                    help="Southwell window, fractions of the modal critical value (default 0.3 0.9)")
+    a = ap.parse_args(argv)
+    f = open_result(TOOL, a.h5)
+    if "onset" not in f:
+        fail(TOOL, f"{a.h5} has no /onset group (not an onset study's file)")
+    require_matplotlib(TOOL)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    o = f["onset"]
+    unit = o.attrs["unit"]
+    unit = unit.decode() if isinstance(unit, bytes) else str(unit)
+    name = o.attrs["parameter"]
+    name = name.decode() if isinstance(name, bytes) else str(name)
+    modal = float(o["modal_critical"][()])
+    seed = float(o["modal_critical_seed"][()])
+    dyn = float(o["dynamic_onset"][()])
+    ref = float(o["reference"][()]) if "reference" in o else float("nan")
+    scale = modal if np.isfinite(modal) else None
+    files = [s.decode() if isinstance(s, bytes) else str(s) for s in o["run_file"][()]]
+    durations = o["ramp_duration"][()]
+    onsets = o["run_onset"][()]
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5))
+    key = "pressure_pa" if name == "pressure" else "spin_rate_rad_s"
+    for k, path in enumerate(files):
+        with open_result(TOOL, run_path(a.h5, path)) as r:
+            p = r["transient/" + key][()]
+            w = r["transient/axis_deflection"][()]
+        w = w - w[0]
+        line, = ax1.plot(p, w * 1e3, lw=1.4, label=f"ramp {durations[k]:g} s")
+        c = line.get_color()
+        lo, hi = (a.window[0] * scale, a.window[1] * scale) if scale else (a.window[0] * p.max(), a.window[1] * p.max())
+        sel = (p > 0) & (p >= lo) & (p <= hi)
+        ax2.plot(w[sel] * 1e3, w[sel] / p[sel] * 1e3, "o", ms=3, color=c,
+                 label=f"ramp {durations[k]:g} s: p_cr = {onsets[k]:.5g} {unit}")
+        if sel.sum() >= 2 and np.isfinite(onsets[k]):
+            slope, icpt = np.polyfit(w[sel], w[sel] / p[sel], 1)
+            x = np.linspace(0, w[sel].max(), 20)
+            ax2.plot(x * 1e3, (icpt + slope * x) * 1e3, "-", lw=0.8, color=c)
+    for value, style, label in ((modal, "k--", "modal (correct)"), (seed, "k:", "modal (seed)"),
+                                (ref, "m-.", "reference"), (dyn, "r-", "dynamic onset")):
+        if np.isfinite(value):
+            ax1.axvline(value, color=style[0], ls=style[1:], lw=1.0, label=f"{label}: {value:.5g} {unit}")
+    ax1.set_xlabel(f"{name} ({unit})")
+    ax1.set_ylabel("added axis deflection w (mm)")
+    ax1.set_title("response of each ramp")
+    ax1.legend(fontsize=8)
+    ax1.grid(alpha=0.3)
+    ax2.set_xlabel("w (mm)")
+    ax2.set_ylabel(f"w / {name} (mm / {unit})")
+    ax2.set_title("Southwell plot: slope 1 / p_cr")
+    ax2.legend(fontsize=8)
+    ax2.grid(alpha=0.3)
+    fig.suptitle(f"{os.path.basename(a.h5)}: onset in {name}")
+    fig.tight_layout()
+    out = a.output or os.path.splitext(a.h5)[0] + "_onset.png"
+    fig.savefig(out, dpi=a.dpi)
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
