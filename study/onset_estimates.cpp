@@ -1,6 +1,7 @@
 #include "study/onset_estimates.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
 
 namespace spinflate::study {
@@ -74,6 +75,32 @@ RateExtrapolation extrapolate_to_zero_rate(const std::vector<double>& rate, cons
     e.quasi_static = mean;
     e.slope = 0.0;
   }
+  return e;
+}
+
+Peak interior_peak(const std::vector<double>& p, const std::vector<double>& w, double drop) {
+  Peak pk;
+  const size_t n = std::min(p.size(), w.size());
+  if (n < 3) return pk;
+  size_t best = 0;
+  for (size_t k = 1; k < n; ++k)
+    if (w[k] > w[best]) best = k;
+  if (best == 0 || best + 1 >= n) return pk;
+  double after = w[best];
+  for (size_t k = best + 1; k < n; ++k) after = std::min(after, w[k]);
+  if (!(after <= (1.0 - drop) * w[best])) return pk;
+  pk.index = static_cast<int>(best);
+  pk.parameter = p[best];
+  pk.value = w[best];
+  return pk;
+}
+
+RateExtrapolation extrapolate_peaks_to_zero_rate(const std::vector<double>& rate, const std::vector<double>& peak) {
+  RateExtrapolation e;
+  if (rate.size() < 2 || rate.size() != peak.size()) return e;
+  std::vector<double> root(rate.size());
+  for (size_t k = 0; k < rate.size(); ++k) root[k] = std::sqrt(rate[k]);
+  e.fitted = fit_line(root, peak, e.quasi_static, e.slope, nullptr);
   return e;
 }
 

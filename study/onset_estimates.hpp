@@ -30,6 +30,15 @@ SouthwellFit southwell_fit(const std::vector<double>& p, const std::vector<doubl
 /// The parameter value where w first reaches `threshold`, linearly between frames; < 0 if never.
 double threshold_crossing(const std::vector<double>& p, const std::vector<double>& w, double threshold);
 
+/// The largest w and the parameter value where it occurs, when the run passed it: w falls after
+/// it by at least `drop` of its value (a passage through a critical speed, not the overshoot of
+/// a still growing response at the end of a ramp); index < 0 otherwise.
+struct Peak {
+  int index = -1;
+  double parameter = 0.0, value = 0.0;
+};
+Peak interior_peak(const std::vector<double>& p, const std::vector<double>& w, double drop = 0.1);
+
 /// The least-squares line value(rate) = a + b·rate over (rate_k, value_k), as a = the quasi-static
 /// value; one point gives that point. Empty input gives 0 with `fitted` false.
 struct RateExtrapolation {
@@ -38,5 +47,11 @@ struct RateExtrapolation {
   double slope = 0.0;         ///< b (value per unit rate)
 };
 RateExtrapolation extrapolate_to_zero_rate(const std::vector<double>& rate, const std::vector<double>& value);
+
+/// Passage through a resonance or a critical point at a constant rate (Lewis 1932, "Vibration
+/// during acceleration through a critical speed", Trans. ASME APM-54): the response peaks past the
+/// critical value by an amount ∝ √rate (and its height ∝ 1/√rate); the line a + b √rate through
+/// the peaks' positions gives a = the quasi-static critical value. Needs 2 or more points.
+RateExtrapolation extrapolate_peaks_to_zero_rate(const std::vector<double>& rate, const std::vector<double>& peak);
 
 }  // namespace spinflate::study

@@ -77,7 +77,7 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
   d.modal_critical_seed = modal.methods.size() > 1 && modal.methods[1].found ? modal.methods[1].value : kNaN;
   const double scale = std::isfinite(d.modal_critical) ? d.modal_critical : o.to;
 
-  std::vector<double> rates, onsets;
+  std::vector<double> rates, onsets, peak_rates, peaks;
   for (size_t k = 0; k < o.ramp_durations.size(); ++k) {
     const scenario::TransientAnalysisSpec t = onset_run_spec(o, k);
     const std::string path = onset_run_path(h5_path, k);
@@ -100,12 +100,21 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     }
     double onset = kNaN, imperfection = kNaN;
     if (o.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell) {
-      const SouthwellFit fit = southwell_fit(p, w, o.window_low * scale, o.window_high * scale);
+      // The load of a spin is centrifugal, ∝ Ω²: Southwell's line is drawn in Ω² (for an
+      // unbalanced rotor it is Jeffcott's w = e (Ω/ω)² / (1 − (Ω/ω)²) seen in the turning frame).
+      std::vector<double> load = p;
+      double lo = o.window_low * scale, hi = o.window_high * scale;
+      if (spin) {
+        for (double& x : load) x *= x;
+        lo *= lo;
+        hi *= hi;
+      }
+      const SouthwellFit fit = southwell_fit(load, w, lo, hi);
       if (fit.ok) {
-        onset = fit.critical;
+        onset = spin ? std::sqrt(fit.critical) : fit.critical;
         imperfection = fit.imperfection;
-        out << "onset: run " << k + 1 << ": Southwell fit over " << fit.points << " frames, critical "
-            << value_text(fit.critical, spin) << ", imperfection " << fit.imperfection << " m, r^2 "
+        out << "onset: run " << k + 1 << ": Southwell fit" << (spin ? " in spin^2" : "") << " over " << fit.points
+            << " frames, critical " << value_text(onset, spin) << ", imperfection " << fit.imperfection << " m, r^2 "
             << std::setprecision(6) << fit.r_squared << "\n";
       } else {
         out << "onset: run " << k + 1 << ": no Southwell fit (" << fit.problem << ")\n";
@@ -117,6 +126,15 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
           << value_text(onset, spin) << "\n";
     }
     const double rate = (o.to - o.from) / t.duration;
+    const Peak pk = interior_peak(p, w);
+    if (pk.index >= 0) {
+      out << "onset: run " << k + 1 << ": the axis deflection peaks at " << value_text(pk.parameter, spin) << ", "
+          << pk.value << " m\n";
+      peak_rates.push_back(rate);
+      peaks.push_back(pk.parameter);
+    }
+    d.peak_parameter.push_back(pk.index >= 0 ? pk.parameter : kNaN);
+    d.peak_deflection.push_back(pk.index >= 0 ? pk.value : kNaN);
     d.ramp_duration.push_back(t.duration);
     d.ramp_rate.push_back(rate);
     d.run_onset.push_back(onset);
@@ -130,10 +148,19 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
   }
   const RateExtrapolation ex = extrapolate_to_zero_rate(rates, onsets);
   d.dynamic_onset = ex.fitted ? ex.quasi_static : kNaN;
+  const RateExtrapolation px = extrapolate_peaks_to_zero_rate(peak_rates, peaks);
+  d.peak_quasi_static = px.fitted ? px.quasi_static : kNaN;
 
   out << "onset (" << d.parameter << ", criterion " << d.criterion << "):\n";
   out << "  dynamic, extrapolated to a quasi-static ramp over " << rates.size() << " run(s): "
       << value_text(d.dynamic_onset, spin) << "\n";
+  if (peaks.size() == 1)
+    out << "  the deflection peaked in one run only, at " << value_text(peaks[0], spin)
+        << " (a + b sqrt(rate) needs two)\n";
+  if (peaks.size() > 1)
+    out << "  the deflection's peaks (passage through the critical point, a + b sqrt(rate) over " << peaks.size()
+        << " run(s)): " << value_text(d.peak_quasi_static, spin) << ratio_text(d.peak_quasi_static, d.modal_critical)
+        << " against the modal value\n";
   out << "  modal critical point, perfect structure, correct linearization: " << value_text(d.modal_critical, spin)
       << ratio_text(d.dynamic_onset, d.modal_critical) << "\n";
   out << "  modal critical point, seed linearization: " << value_text(d.modal_critical_seed, spin)

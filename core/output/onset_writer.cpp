@@ -10,7 +10,7 @@ namespace spinflate::output {
 
 void write_onset_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const OnsetData& o) {
   const size_t r = o.ramp_duration.size();
-  for (const auto* v : {&o.ramp_rate, &o.run_onset, &o.southwell_imperfection})
+  for (const auto* v : {&o.ramp_rate, &o.run_onset, &o.southwell_imperfection, &o.peak_parameter, &o.peak_deflection})
     if (v->size() != r) throw std::invalid_argument("write_onset_h5: per-run arrays of different lengths");
   if (o.run_file.size() != r || o.run_status.size() != r)
     throw std::invalid_argument("write_onset_h5: per-run names of a different length");
@@ -33,6 +33,9 @@ void write_onset_h5(const std::string& path, const RunInfo& run, const MeshData&
     h5::write_doubles(g, "ramp_rate", dims, o.ramp_rate.data());
     h5::write_doubles(g, "run_onset", dims, o.run_onset.data());
     h5::write_doubles(g, "southwell_imperfection", dims, o.southwell_imperfection.data());
+    h5::write_doubles(g, "peak_parameter", dims, o.peak_parameter.data());
+    h5::write_doubles(g, "peak_deflection", dims, o.peak_deflection.data());
+    h5::write_doubles(g, "peak_quasi_static", {}, &o.peak_quasi_static);
     h5::write_strings(g, "run_file", o.run_file);
     h5::write_strings(g, "run_status", o.run_status);
     g.close();

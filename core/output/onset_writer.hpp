@@ -12,6 +12,9 @@
 // | `/onset/ramp_rate`                | [R]   | f64    | unit/s            | (to − from) / duration |
 // | `/onset/run_onset`                | [R]   | f64    | parameter's unit  | the criterion's value in that run (NaN: none) |
 // | `/onset/southwell_imperfection`   | [R]   | f64    | m                 | δ₀ of the fit (NaN: other criterion or no fit) |
+// | `/onset/peak_parameter`           | [R]   | f64    | parameter's unit  | where the axis deflection peaked within the run (NaN: still growing at its end) |
+// | `/onset/peak_deflection`          | [R]   | f64    | m                 | that peak's added deflection |
+// | `/onset/peak_quasi_static`        | []    | f64    | parameter's unit  | the peaks extrapolated as a + b √rate to zero rate (NaN: fewer than 2 peaks) |
 // | `/onset/run_file`                 | [R]   | string | –                 | the run's own transient file |
 // | `/onset/run_status`               | [R]   | string | –                 | `complete` or why the run stopped |
 #pragma once
@@ -27,8 +30,9 @@ namespace spinflate::output {
 struct OnsetData {
   std::string parameter, unit, criterion;
   double dynamic_onset = 0.0, modal_critical = 0.0, modal_critical_seed = 0.0;  ///< NaN: none
+  double peak_quasi_static = 0.0;                                                ///< NaN: none
   std::optional<double> reference;
-  std::vector<double> ramp_duration, ramp_rate, run_onset, southwell_imperfection;
+  std::vector<double> ramp_duration, ramp_rate, run_onset, southwell_imperfection, peak_parameter, peak_deflection;
   std::vector<std::string> run_file, run_status;
 };
 

@@ -218,8 +218,8 @@ struct OnsetAnalysisSpec {
   Parameter parameter = Parameter::Pressure;  ///< pressure (Pa) or spin (rad/s, a rotating frame about Z)
   double from = 0.0, to = 0.0;                ///< the ramp, in the parameter's unit
   std::vector<double> ramp_durations;         ///< s, one transient each, > 0
-  /// southwell: Southwell's plot of the axis deflection (w/p against w, slope 1/p_cr) over the
-  /// frames in `window` × the modal critical value; deflection: the first parameter value where
+  /// southwell: Southwell's plot of the axis deflection (w/p against w, slope 1/p_cr; p = Ω² for
+  /// spin, the centrifugal load) over the frames in `window` × the modal critical value; deflection: the first parameter value where
   /// the axis deflection has grown by `deflection` (m).
   enum class Criterion { Southwell, Deflection };
   Criterion criterion = Criterion::Southwell;

@@ -1,4 +1,4 @@
-// The command-line contract of `type: transient` (tools/spinflate/run_transient.cpp) through the
+// The command-line contract of `type: transient` (study/run_transient.cpp, run by tools/spinflate) through the
 // binary: a short inflation completes and writes /transient at the output interval with an .xmf;
 // bad transient input exits 2 with one line naming the key; a run killed with SIGKILL leaves a
 // readable journal with status "running", and --resume completes it; a run the integrator cannot continue exits 3 with the

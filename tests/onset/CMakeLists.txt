@@ -1,4 +1,4 @@
 # Onset studies (study/run_onset.hpp): estimators on closed-form responses (unit) and the positive
 # cases of docs/validation.md "Onset studies" (validation, about a minute each).
 spinflate_test(test_onset_estimates SOURCES test_onset_estimates.cpp LIBS spinflate_study)
-spinflate_test(test_onset_pressure_divergence SOURCES test_pressure_divergence.cpp LIBS spinflate_study LABELS "validation")
+spinflate_test(test_onset_cases SOURCES test_onset_cases.cpp LIBS spinflate_study LABELS "validation")

@@ -79,3 +79,29 @@ TEST(OnsetEstimates, AxisDeflectionOfABowIsItsAmplitude) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace spinflate::study;
+
+TEST(OnsetEstimates, PeaksExtrapolateInTheSquareRootOfTheRate) {
+  // Ω_peak = 2.16 + 1.7 √rate: the intercept is the critical value.
+  std::vector<double> rate{0.04, 0.01, 0.0025}, peak;
+  for (const double r : rate) peak.push_back(2.16 + 1.7 * std::sqrt(r));
+  const RateExtrapolation e = extrapolate_peaks_to_zero_rate(rate, peak);
+  ASSERT_TRUE(e.fitted);
+  EXPECT_NEAR(e.quasi_static, 2.16, 1e-12);
+  EXPECT_NEAR(e.slope, 1.7, 1e-12);
+  EXPECT_FALSE(extrapolate_peaks_to_zero_rate({0.01}, {2.2}).fitted);
+  // Only a peak the run passed counts.
+  const Peak inside = interior_peak({0, 1, 2, 3, 4}, {0, 1, 5, 2, 1});
+  EXPECT_EQ(inside.index, 2);
+  EXPECT_DOUBLE_EQ(inside.parameter, 2.0);
+  EXPECT_DOUBLE_EQ(inside.value, 5.0);
+  EXPECT_LT(interior_peak({0, 1, 2, 3}, {0, 1, 2, 3}).index, 0);
+  // An overshoot at the end of a ramp that falls back by less than 10 % is no passage.
+  EXPECT_LT(interior_peak({0, 1, 2, 3, 4}, {0, 1, 2, 5, 4.9}).index, 0);
+  EXPECT_EQ(interior_peak({0, 1, 2, 3, 4}, {0, 1, 2, 5, 4.9}, 0.01).index, 3);
+}
+
+}  // namespace

@@ -1,0 +1,127 @@
+// The positive onset cases of docs/validation.md "Onset studies": shipped scenarios
+// (scenarios/onset/) run as onset studies, each located three ways — a closed form, the modal
+// critical point of the perfect structure, and the dynamic onset of the imperfect one in slow
+// ramps (Southwell's line, limit at zero ramp rate; study/onset_estimates.hpp).
+// validation: ~1 min per case on 2 cores.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "core/scenario/scenario_loader.hpp"
+#include "study/run_scenario.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const double kPi = std::acos(-1.0);
+
+// Runs scenarios/onset/NAME.yaml with `overrides` in a fresh folder; the study's result.
+spinflate::output::OnsetData run_study(const std::string& name, const std::string& tag,
+                                       std::vector<std::string> overrides) {
+  const fs::path dir = fs::temp_directory_path() / ("spinflate_onset_" + tag + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  overrides.push_back("output.xdmf=false");
+  const auto spec = spinflate::scenario::load_scenario_file(
+      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/" + name + ".yaml", overrides);
+  spinflate::study::RunOptions ro;
+  ro.output_path = (dir / "onset.h5").string();
+  std::ostringstream out, log;
+  const auto summary = spinflate::study::run_scenario(spec, ro, out, log);
+  std::printf("%s", out.str().c_str());
+  EXPECT_TRUE(fs::exists(dir / "onset.h5"));
+  EXPECT_TRUE(fs::exists(dir / "onset.ramp1.h5"));
+  fs::remove_all(dir);
+  if (!summary.onset) {
+    ADD_FAILURE() << "no onset result";
+    return {};
+  }
+  for (const auto& status : summary.onset->run_status) EXPECT_EQ(status, "complete");
+  return *summary.onset;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pressure divergence of an open tube held at both ends, bowed by 1 mm
+// (scenarios/onset/pressure_divergence.yaml): P_div = 4π² EI / ((1 − 2ν) π R² L²), small strain;
+// the effective axial force −(1 − 2ν) P π R² of an open tube with held ends.
+struct Outcome {
+  double dynamic, modal, closed_form;
+};
+
+Outcome run(double nu, const std::string& tag) {
+  const double R = 0.05, t = 1e-3, L = 5.0, E = 2e8;
+  const double EI = E * kPi * R * R * R * t;
+  const double closed = 4 * kPi * kPi * EI / ((1 - 2 * nu) * kPi * R * R * L * L);
+  std::ostringstream to;
+  to.precision(10);
+  to << "analyses.0.to=" << 1.2 * closed;
+  // Two ramps (60 s, 120 s) instead of the scenario's three: the 30 s ramp moves the limit by 0.1 %.
+  const auto o = run_study("pressure_divergence", tag,
+                           {"tube.material.poisson_ratio=" + std::to_string(nu), to.str(),
+                            "analyses.0.ramp_durations=[60, 120]"});
+  return {o.dynamic_onset, o.modal_critical, closed};
+}
+
+// ν = 0: no Poisson tension. The modal value is 1.0 % below the small-strain closed form (the
+// hoop strain at P_div is 0.4 %; 40 → 160 elements along move it by 0.2 %, 6 → 12 around by
+// +0.2 %). Tolerances: modal vs closed 2 %; dynamic vs modal 1 % (Southwell's line bends with the
+// bow's components along higher modes and the ramps lag; measured +0.3 … +0.4 %).
+TEST(OnsetPressureDivergence, NoPoissonAllThreeAgree) {
+  const Outcome r = run(0.0, "nu0");
+  EXPECT_NEAR(r.modal, r.closed_form, 0.02 * r.closed_form);
+  EXPECT_NEAR(r.dynamic, r.modal, 0.01 * r.modal);
+  EXPECT_NEAR(r.dynamic, r.closed_form, 0.02 * r.closed_form);
+}
+
+// ν = 0.3 (the seed's wall): the Poisson tension 2ν P π R² offsets most of the compression, so
+// the finite hoop strain at P_div (0.9 %) enters amplified by 1/(1 − 2ν) = 2.5: the model's
+// critical pressure lies 3.2 % below the small-strain closed form. The same section at L = 10 m
+// (hoop strain 4× smaller) is 1.0 % below: the gap follows the pre-buckling strain, not the mesh
+// (docs/validation.md "Onset studies"). Dynamic vs modal: 1 % as above; vs closed form: 4 %.
+TEST(OnsetPressureDivergence, SeedWallDivergesBelowTheSmallStrainFormula) {
+  const Outcome r = run(0.3, "nu3");
+  EXPECT_NEAR(r.dynamic, r.modal, 0.01 * r.modal);
+  EXPECT_NEAR(r.modal, r.closed_form, 0.04 * r.closed_form);
+  EXPECT_LT(r.modal, r.closed_form);
+  EXPECT_NEAR(r.dynamic, r.closed_form, 0.04 * r.closed_form);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Whirl through a critical speed (scenarios/onset/whirl_critical_speed.yaml): a tube along the spin
+// axis on a driven hub, a tip body of the tube's mass 1 mm off the axis. Closed form: the
+// cantilever-with-tip-mass bending frequency (α = 1, j = 7.4e-6; tests/spin/closed_form_spin.hpp)
+// 2.1629 rad/s. Ramps of 240 s and 480 s (the scenario adds 120 s).
+TEST(OnsetWhirl, SpinUpThroughTheCriticalSpeed) {
+  const auto o = run_study("whirl_critical_speed", "whirl", {"analyses.0.ramp_durations=[240, 480]"});
+  ASSERT_TRUE(o.reference.has_value());
+  const double closed = *o.reference;
+  // Modal: 24 elements along, the model's own bending frequency; −0.2 % measured, 1 % allowed.
+  EXPECT_NEAR(o.modal_critical, closed, 0.01 * closed);
+  // Dynamic (Southwell in Ω² of the tip deflection, 0.3 … 0.9 Ω_cr, linear in the ramp rate to 0):
+  // −0.4 % of modal measured. Near Ω_cr the rotating-frame frequency tends to 0, so the response
+  // lags any ramp; the lag is linear in the rate (halving it halves the Southwell error) and the
+  // extrapolation removes it to ~0.5 %. 1.5 % allowed.
+  EXPECT_NEAR(o.dynamic_onset, o.modal_critical, 0.015 * o.modal_critical);
+  // Passage through the critical speed (Lewis 1932): the deflection peaks after it, the later and
+  // the lower the faster the ramp, both ∝ √rate. Halving the rate: the delay by 2^−½ = 0.71 and the
+  // height by 2^½ = 1.41 (measured 0.74 and 1.40); allowed: exponents 0.3 … 0.7.
+  ASSERT_EQ(o.peak_parameter.size(), 2u);
+  ASSERT_TRUE(std::isfinite(o.peak_parameter[0]) && std::isfinite(o.peak_parameter[1]));
+  EXPECT_GT(o.peak_parameter[1], o.modal_critical);
+  EXPECT_GT(o.peak_parameter[0], o.peak_parameter[1]);
+  const double delay = std::log2((o.peak_parameter[0] - o.modal_critical) / (o.peak_parameter[1] - o.modal_critical));
+  const double height = std::log2(o.peak_deflection[1] / o.peak_deflection[0]);
+  std::printf("[whirl] delay exponent %.3f, height exponent %.3f (classical 0.5)\n", delay, height);
+  EXPECT_GT(delay, 0.3);
+  EXPECT_LT(delay, 0.7);
+  EXPECT_GT(height, 0.3);
+  EXPECT_LT(height, 0.7);
+  // The peaks' line in √rate lands on the critical speed (+1.1 % measured, 3 % allowed: two runs,
+  // the smooth ramp's rate varies ±20 % over the passage).
+  EXPECT_NEAR(o.peak_quasi_static, o.modal_critical, 0.03 * o.modal_critical);
+}
+
+}  // namespace
