@@ -60,7 +60,7 @@ std::string onset_run_path(const std::string& h5_path, size_t k) {
 output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const scenario::OnsetAnalysisSpec& o,
                                      const model::SystemModel& sys, const output::RunInfo& info,
                                      const output::MeshData& mesh, const std::string& h5_path, bool xdmf,
-                                     std::ostream& out, std::ostream& log) {
+                                     std::ostream& out, std::ostream& log, const std::atomic<int>* interrupt) {
   const bool spin = o.parameter == scenario::OnsetAnalysisSpec::Parameter::Spin;
   output::OnsetData d;
   d.parameter = spin ? "spin" : "pressure";
@@ -94,7 +94,10 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     };
     std::string status = "complete";
     try {
-      run_transient_analysis(spec, t, sys, info, mesh, path, xmf, out, log, false, collect);
+      TransientHooks hooks;
+      hooks.on_frame = collect;
+      hooks.interrupt = interrupt;
+      run_transient_analysis(spec, t, sys, info, mesh, path, xmf, out, log, false, hooks);
     } catch (const SolverStopped& e) {
       status = std::string("stopped: ") + e.what();  // its frames are in its file and in p, w
     }

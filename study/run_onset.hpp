@@ -6,6 +6,7 @@
 // and the scenario's closed-form reference. docs/scenario_reference.md "type: onset".
 #pragma once
 
+#include <atomic>
 #include <ostream>
 #include <string>
 
@@ -24,10 +25,13 @@ scenario::TransientAnalysisSpec onset_run_spec(const scenario::OnsetAnalysisSpec
 std::string onset_run_path(const std::string& h5_path, size_t k);
 
 /// Runs the study and writes `h5_path` (/onset, docs/output_format.md) after the runs; a run that
-/// stops (an integrator failure past the onset) keeps its frames and counts with what it saw.
+/// stops (an integrator failure past the onset) keeps its frames and counts with what it saw; an
+/// interrupt (`interrupt`, as for run_transient_analysis) ends the study with Interrupted, the
+/// finished runs' files complete and the current one's frames kept.
 output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const scenario::OnsetAnalysisSpec& onset,
                                      const model::SystemModel& system, const output::RunInfo& info,
                                      const output::MeshData& mesh, const std::string& h5_path, bool xdmf,
-                                     std::ostream& out, std::ostream& log);
+                                     std::ostream& out, std::ostream& log,
+                                     const std::atomic<int>* interrupt = nullptr);
 
 }  // namespace spinflate::study

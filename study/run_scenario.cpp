@@ -275,8 +275,10 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       info.scenario_yaml = spec.effective_yaml;
       info.version = SPINFLATE_VERSION;
       info.command = options.command;
+      TransientHooks hooks;
+      hooks.interrupt = options.interrupt;
       run_transient_analysis(spec, *transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
-                             options.resume);
+                             options.resume, hooks);
       out << "wrote " << summary.h5_path << (summary.xmf_path.empty() ? "" : " and " + summary.xmf_path) << " ("
           << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
       return summary;
@@ -289,7 +291,8 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       info.scenario_yaml = spec.effective_yaml;
       info.version = SPINFLATE_VERSION;
       info.command = options.command;
-      summary.onset = run_onset_analysis(spec, *onset, sys, info, mesh, summary.h5_path, spec.output.xdmf, out, log);
+      summary.onset = run_onset_analysis(spec, *onset, sys, info, mesh, summary.h5_path, spec.output.xdmf, out, log,
+                                         options.interrupt);
       out << "wrote " << summary.h5_path << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n"
           << std::defaultfloat;
       return summary;

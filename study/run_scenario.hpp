@@ -3,6 +3,7 @@
 // run_scenario directly.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <ostream>
@@ -24,6 +25,9 @@ struct RunOptions {
   bool writer = true;
   /// A transient scenario goes on from the last frame of its output file (killed or stopped runs).
   bool resume = false;
+  /// Transient and onset runs poll it between steps; non-zero (the signal number, set by the
+  /// CLI's signal handler) ends them cleanly with study::Interrupted, frames kept.
+  const std::atomic<int>* interrupt = nullptr;
 };
 
 struct RunSummary {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -34,6 +35,15 @@ using model::spin_direction;
 using model::wrinkle_indicator;
 
 namespace {
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "a signal";
+  }
+}
 
 using Clock = std::chrono::steady_clock;
 using Frame = scenario::TransientAnalysisSpec::Frame;
@@ -106,7 +116,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                         const model::SystemModel& sys, const output::RunInfo& info,
                                         const output::MeshData& mesh, const std::string& h5_path,
                                         const std::string& xmf_path, std::ostream& out, std::ostream& log,
-                                        bool resume, const FrameCallback& on_frame) {
+                                        bool resume, const TransientHooks& hooks) {
+  const FrameCallback& on_frame = hooks.on_frame;
   const auto t_start = Clock::now();
   const int hub = main_body(spec);
   const auto& hub_body = sys.bodies()[static_cast<size_t>(hub)];
@@ -186,7 +197,17 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   // sequences at an instability are visible as they happen).
   const bool tty = isatty(STDERR_FILENO);
   auto last_note = Clock::now();
+  // A requested stop (a signal) is honoured between steps: the driver's loop, not IDAS, sees the
+  // exception, and the frames written so far stay in the file.
+  struct StopRequest {
+    int signal;
+    double time;
+  };
   driver.on_step = [&](double time, double h, int order) {
+    if (hooks.interrupt) {
+      const int sig = hooks.interrupt->load();
+      if (sig != 0) throw StopRequest{sig, time};
+    }
     if (std::chrono::duration<double>(Clock::now() - last_note).count() < 2.0) return;
     last_note = Clock::now();
     std::ostringstream line;
@@ -383,6 +404,13 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   };
   try {
     driver.run(observer);
+  } catch (const StopRequest& r) {
+    const std::string why = std::string("interrupted: ") + signal_name(r.signal) + " at t = " + std::to_string(r.time) +
+                            " s (frames to t = " + std::to_string(last.time) + " s kept)";
+    writer->finish(why);
+    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+    if (tty) log << "\n";
+    throw Interrupted(why, r.signal, last.time);
   } catch (const integrators::IntegrationStopped& e) {
     writer->finish(std::string("stopped: ") + e.what());
     if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);

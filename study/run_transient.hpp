@@ -3,6 +3,7 @@
 // norms, spin rate and the wrinkle indicator written as it goes (a killed run keeps its frames).
 #pragma once
 
+#include <atomic>
 #include <functional>
 
 #include <ostream>
@@ -38,12 +39,28 @@ struct TransientSummary {
 /// Sees every frame as it is written (the onset study collects its series through it).
 using FrameCallback = std::function<void(const output::TransientFrame&)>;
 
+/// The run was asked to stop (a signal; spinflate exits with 128 + signal): every frame up to
+/// `time` is in the file, its /transient@status "interrupted: <signal> at t = …"; --resume goes on.
+struct Interrupted : std::runtime_error {
+  Interrupted(const std::string& what, int sig, double t) : std::runtime_error(what), signal(sig), time(t) {}
+  int signal;
+  double time;
+};
+
+/// What a caller may hang on a run besides its spec.
+struct TransientHooks {
+  FrameCallback on_frame;
+  /// Polled between integrator steps; a non-zero value (the signal number) ends the run cleanly
+  /// with Interrupted. Written by a signal handler: hence the lock-free atomic.
+  const std::atomic<int>* interrupt = nullptr;
+};
+
 /// Runs the transient, writing `h5_path` (and the .xmf beside it when `xdmf`). `resume`: go on
 /// from the last frame saved in `h5_path` (a killed or stopped run), appending to it.
 TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, const scenario::TransientAnalysisSpec& t,
                                         const model::SystemModel& system, const output::RunInfo& info,
                                         const output::MeshData& mesh, const std::string& h5_path,
                                         const std::string& xmf_path, std::ostream& out, std::ostream& log,
-                                        bool resume = false, const FrameCallback& on_frame = {});
+                                        bool resume = false, const TransientHooks& hooks = {});
 
 }  // namespace spinflate::study

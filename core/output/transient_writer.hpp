@@ -14,7 +14,7 @@
 // | ---                                       | ---       | ---    | ---   | --- |
 // | `/` attributes `scenario_yaml`, `version`, `command` | – | string | – | as for every result file |
 // | `/mesh/...`                               |           |        |       | as for every result file (write_mesh) |
-// | `/transient` attribute `status`           | –         | string | –     | `running` (also after a crash), `complete`, or `stopped: <reason>` |
+// | `/transient` attribute `status`           | –         | string | –     | `running` (also after a crash), `complete`, `stopped: <reason>` or `interrupted: <signal> at t = …` |
 // | `/transient` attributes `n_coordinates`, `nodes`, `coords_per_node` | – | int | – | C, N, and 9 ([r, r_x, r_y]) |
 // | `/transient` attribute `restarts`         | –         | int    | –     | how often the file was reopened for a restart (0 if never) |
 // | `/transient` other attributes             | –         | string | –     | whatever the integrator records (set_attribute: formulation, tolerances, ...) |

@@ -1,7 +1,8 @@
 // The command-line contract of `type: transient` (study/run_transient.cpp, run by tools/spinflate) through the
 // binary: a short inflation completes and writes /transient at the output interval with an .xmf;
 // bad transient input exits 2 with one line naming the key; a run killed with SIGKILL leaves a
-// readable journal with status "running", and --resume completes it; a run the integrator cannot continue exits 3 with the
+// readable journal with status "running", and --resume completes it; SIGTERM/SIGINT/SIGHUP stop
+// it cleanly with exit 128 + signal and status "interrupted"; a run the integrator cannot continue exits 3 with the
 // frames before it kept.
 #include <gtest/gtest.h>
 
@@ -194,31 +195,33 @@ TEST(CliTransient, ThrusterOnUnknownBodyIsAnInputError) {
   EXPECT_FALSE(fs::exists(dir / "x.h5"));
 }
 
-// (c) SIGKILL once the journal holds frames: the file stays readable, status "running".
-TEST(CliTransient, KilledRunLeavesReadableJournal) {
-  const fs::path dir = temp_dir("killed");
-  const std::string h5 = (dir / "k.h5").string();
+// Starts a 30 s inflation writing `name` in `dir` with frames every 0.01 s (flushed every 10),
+// and returns its pid once the file holds at least two frames (their count in `frames_seen`;
+// 0 if none came within 25 s).
+pid_t start_inflation_until_frames(const fs::path& dir, const std::string& name, int& frames_seen) {
+  const std::string h5 = (dir / name).string();
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
-    // the child: a 30 s inflation with frames every 0.01 s (flushed every 10 frames)
     if (::chdir(dir.c_str()) != 0) ::_exit(99);
     std::FILE* devnull = std::fopen("/dev/null", "w");
     if (devnull != nullptr) {
       ::dup2(::fileno(devnull), STDOUT_FILENO);
       ::dup2(::fileno(devnull), STDERR_FILENO);
     }
-    ::execl(kBinary.c_str(), kBinary.c_str(), "run", kInflation.c_str(), "-o", "k.h5", "--set",
+    ::execl(kBinary.c_str(), kBinary.c_str(), "run", kInflation.c_str(), "-o", name.c_str(), "--set",
             "tube.mesh={axial: 10, circumferential: 6}", "--set", "analyses.0.output_interval=0.01",
             static_cast<char*>(nullptr));
     ::_exit(98);
   }
-  int frames_seen = 0;
+  frames_seen = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 25.0) {
+  while (pid > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 25.0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     int st = 0;
-    if (::waitpid(pid, &st, WNOHANG) == pid) FAIL() << "the run ended before it was killed, status " << st;
+    if (::waitpid(pid, &st, WNOHANG) == pid) {
+      ADD_FAILURE() << "the run ended before it was signalled, status " << st;
+      return -1;
+    }
     if (!fs::exists(h5)) continue;
     try {
       const auto s = spinflate::output::read_last_frame(h5);
@@ -230,6 +233,16 @@ TEST(CliTransient, KilledRunLeavesReadableJournal) {
       // no frames flushed yet
     }
   }
+  return pid;
+}
+
+// (c) SIGKILL once the journal holds frames: the file stays readable, status "running".
+TEST(CliTransient, KilledRunLeavesReadableJournal) {
+  const fs::path dir = temp_dir("killed");
+  const std::string h5 = (dir / "k.h5").string();
+  int frames_seen = 0;
+  const pid_t pid = start_inflation_until_frames(dir, "k.h5", frames_seen);
+  ASSERT_GT(pid, 0);
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   int st = 0;
   ASSERT_EQ(::waitpid(pid, &st, 0), pid);
@@ -257,6 +270,37 @@ TEST(CliTransient, KilledRunLeavesReadableJournal) {
   for (size_t k = 1; k < e.times.size(); ++k) EXPECT_GT(e.times[k], e.times[k - 1]);
   EXPECT_TRUE(e.q.allFinite());
   EXPECT_EQ(read_events(dir / "k.h5", "restart").size(), 1u);
+}
+
+// (c') SIGTERM, SIGINT, SIGHUP: a clean stop between steps — exit 128 + signal, one line naming
+// it, status "interrupted: <signal> …", every frame written so far kept (the last flush included
+// the frames after it: the writer's finish flushes), the .xmf written; --resume completes it.
+TEST(CliTransient, SignalledRunStopsCleanlyAndResumes) {
+  for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    SCOPED_TRACE(sig);
+    const fs::path dir = temp_dir("signalled" + std::to_string(sig));
+    const std::string h5 = (dir / "s.h5").string();
+    int frames_seen = 0;
+    const pid_t pid = start_inflation_until_frames(dir, "s.h5", frames_seen);
+    ASSERT_GT(pid, 0);
+    ASSERT_EQ(::kill(pid, sig), 0);
+    int st = 0;
+    ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+    ASSERT_TRUE(WIFEXITED(st)) << "died of signal " << (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    EXPECT_EQ(WEXITSTATUS(st), 128 + sig);
+    const auto s = spinflate::output::read_last_frame(h5);
+    const std::string name = sig == SIGTERM ? "SIGTERM" : sig == SIGINT ? "SIGINT" : "SIGHUP";
+    EXPECT_EQ(s.status.rfind("interrupted: " + name + " at t = ", 0), 0u) << s.status;
+    EXPECT_GE(s.frames, frames_seen);
+    EXPECT_TRUE(fs::exists(dir / "s.xmf"));
+    const auto r = run("run '" + kInflation + "' -o s.h5" + kCoarse + " --set analyses.0.output_interval=0.01" +
+                           " --set analyses.0.duration=" + std::to_string(s.time + 0.05) + " --resume",
+                       dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto e = spinflate::output::read_last_frame(h5);
+    EXPECT_EQ(e.status, "complete");
+    EXPECT_EQ(e.frames, s.frames + 5);
+  }
 }
 
 // (d) A run the integrator cannot continue: exit 3, "stopped" on stderr, the frames before kept.

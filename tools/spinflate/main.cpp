@@ -7,13 +7,39 @@
 //   spinflate run scenarios/spinup.yaml --resume          (after a kill: goes on from spinup.h5)
 //
 // Exit status: 0 on success, 2 for bad input (scenario or command line), 1 for a failed run, 3 when
-// a transient integration stopped (at an instability; the frames up to then are saved); the reason is one line on stderr.
+// a transient integration stopped (at an instability; the frames up to then are saved), 128 + the
+// signal (130 SIGINT, 143 SIGTERM, 129 SIGHUP) when a transient or onset run was interrupted
+// (frames kept, status "interrupted: …", --resume goes on; a second signal kills at once); the
+// reason is one line on stderr.
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <iostream>
+#include <variant>
 
 #include "core/scenario/scenario_loader.hpp"
 #include "study/run_scenario.hpp"
 #include "study/run_transient.hpp"
+
+namespace {
+
+// Set by the signal handler, polled by the transient between steps. Lock-free, so the store is
+// async-signal-safe.
+std::atomic<int> g_interrupt{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_signal(int sig) { g_interrupt.store(sig); }
+
+// SA_RESETHAND: the first signal asks for a clean stop, a second one acts as usual.
+void catch_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"spinflate " SPINFLATE_VERSION " — inflatable spinning structures: ANCF shell tubes, modal analysis"};
@@ -48,10 +74,21 @@ int main(int argc, char** argv) {
     opt.output_path = output_path;
     opt.command = command;
     opt.resume = resume;
+    // Only a run that writes as it goes can stop cleanly; the others die as usual (their files
+    // are written atomically at the end, so nothing half-written is left).
+    for (const auto& a : spec.analyses)
+      if (std::holds_alternative<spinflate::scenario::TransientAnalysisSpec>(a) ||
+          std::holds_alternative<spinflate::scenario::OnsetAnalysisSpec>(a)) {
+        catch_stop_signals();
+        opt.interrupt = &g_interrupt;
+      }
     spinflate::study::run_scenario(spec, opt, std::cout, std::cerr);
   } catch (const spinflate::scenario::ScenarioError& e) {
     std::cerr << "spinflate: error: " << e.what() << "\n";
     return 2;
+  } catch (const spinflate::study::Interrupted& e) {
+    std::cerr << "spinflate: " << e.what() << "; the frames are saved, --resume goes on\n";
+    return 128 + e.signal;
   } catch (const spinflate::study::SolverStopped& e) {
     std::cerr << "spinflate: stopped: " << e.what() << " (results up to then are saved)\n";
     return 3;
