@@ -129,16 +129,20 @@ void check_consistent(const MeshData& mesh, const ModalData& modal) {
   }
 }
 
+void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& mesh) {
+  h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
+  h5::write_attribute(file, "version", run.version);
+  h5::write_attribute(file, "command", run.command);
+  write_mesh(file, mesh);
+}
+
 void write_results_h5(const std::string& path, const RunInfo& run, const MeshData& mesh, const ModalData* modal,
                       const SweepData* sweep) {
   if (modal) check_consistent(mesh, *modal);
   if (sweep) check_consistent(mesh, *sweep);
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
-    h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
-    h5::write_attribute(file, "version", run.version);
-    h5::write_attribute(file, "command", run.command);
-    write_mesh(file, mesh);
+    write_run_header(file, run, mesh);
     if (modal) write_modal(file, mesh, *modal);
     if (sweep) write_sweep(file, *sweep);
     file.close();

@@ -29,6 +29,10 @@ class File;
 /// Writes /mesh (nodes, quads, viewing surface) into an open file.
 void write_mesh(const h5::File& file, const MeshData& mesh);
 
+/// What every result file starts with: the root attributes of `run` (scenario_yaml, version,
+/// command) and /mesh.
+void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& mesh);
+
 /// Checks that the sizes of `mesh` and `modal` agree with each other (see write_modal_h5).
 /// Throws std::invalid_argument naming the first mismatch.
 void check_consistent(const MeshData& mesh, const ModalData& modal);

@@ -309,10 +309,7 @@ std::string number(double x) {
 // Creates the file with everything but frames; closed again before the writer opens it.
 void create_transient_file(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates) {
   h5::File file = h5::File::create(path);
-  h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
-  h5::write_attribute(file, "version", run.version);
-  h5::write_attribute(file, "command", run.command);
-  write_mesh(file, mesh);
+  write_run_header(file, run, mesh);
   h5::Group transient = h5::Group::create(file, "transient");
   h5::write_attribute(transient, "status", std::string("running"));
   h5::write_attribute(transient, "n_coordinates", n_coordinates);
