@@ -1,5 +1,7 @@
 #include "study/run_scenario.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "modal/structure_mode_labels.hpp"
 #include "modal/tube_mode_labels.hpp"
 #include "modal/sweep/operating_point.hpp"
+#include "core/output/atomic_file.hpp"
 #include "study/build_model.hpp"
 #include "study/run_sweep.hpp"
 #include "study/run_onset.hpp"
@@ -160,13 +163,22 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
   info.scenario_yaml = spec.effective_yaml;
   info.version = SPINFLATE_VERSION;
   info.command = options.command;
-  output::write_results_h5(s.h5_path, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
-  if (!spec.output.xdmf || !s.has_modal) return;  // the XDMF describes mode shapes
+  const bool xdmf = spec.output.xdmf && s.has_modal;  // the XDMF describes mode shapes
+  if (!xdmf) {
+    output::write_results_h5(s.h5_path, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
+    return;
+  }
+  // Both files or neither: the .h5 is staged under a partial name until the .xmf is written, so
+  // a failed .xmf leaves the earlier .h5 (and .xmf) as they were.
+  output::check_replaceable(s.h5_path);
+  const std::string staged = output::partial_name(s.h5_path);
   s.xmf_path = replace_extension(s.h5_path, ".xmf");
   try {
+    output::write_results_h5(staged, info, mesh, &s.modal, s.sweep ? &*s.sweep : nullptr);
     output::write_modal_xdmf(s.xmf_path, base_name(s.h5_path), mesh, s.modal);
+    output::commit_partial(staged, s.h5_path);
   } catch (...) {
-    std::remove(s.h5_path.c_str());  // nothing half-written stays behind
+    std::remove(staged.c_str());
     throw;
   }
 }
@@ -248,8 +260,25 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
 
 }  // namespace
 
+namespace {
+
+// Results never overwrite the scenario they come from (`-o` pointing at it by mistake).
+void check_output_path(const scenario::ScenarioSpec& spec, const std::string& h5) {
+  if (h5.find('\0') != std::string::npos)
+    throw scenario::ScenarioError(spec.source_path, "output.file", "contains a NUL character", std::nullopt,
+                                  "a file name, e.g. run.h5");
+  std::error_code ec;
+  for (const std::string& p : {h5, replace_extension(h5, ".xmf")})
+    if (std::filesystem::exists(p, ec) && std::filesystem::equivalent(p, spec.source_path, ec))
+      throw scenario::ScenarioError(spec.source_path, "output.file", "the output would overwrite the scenario file",
+                                    p, "another path (-o or output.file)");
+}
+
+}  // namespace
+
 RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options, std::ostream& out,
                         std::ostream& log) {
+  check_output_path(spec, options.output_path.empty() ? spec.output.file : options.output_path);
   const auto t0 = Clock::now();
   const int k = spec.output.vis_subdivision;
   RunSummary summary;

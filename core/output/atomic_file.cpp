@@ -1,5 +1,8 @@
 #include "core/output/atomic_file.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <fstream>
 
 #include <cerrno>
@@ -10,6 +13,30 @@
 
 namespace spinflate::output {
 
+std::string partial_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".partial." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+void check_replaceable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (ec || !fs::exists(st) || fs::is_regular_file(st)) return;
+  const char* what = fs::is_symlink(st)     ? "a symbolic link"
+                     : fs::is_directory(st) ? "a directory"
+                     : fs::is_fifo(st)      ? "a FIFO"
+                     : fs::is_character_file(st) || fs::is_block_file(st) ? "a device"
+                                                                          : "not a regular file";
+  throw std::runtime_error("will not write '" + path + "': it exists and is " + what +
+                           " (results replace regular files only)");
+}
+
+void commit_partial(const std::string& partial, const std::string& path) {
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename '" + partial + "' to '" + path + "': " + std::strerror(errno));
+}
+
 void write_atomically(const std::string& path, const std::function<void(const std::string& partial)>& write) {
   // Checked up front because the libraries' own messages for this case are obscure.
   const std::filesystem::path directory = std::filesystem::path(path).parent_path();
@@ -17,12 +44,11 @@ void write_atomically(const std::string& path, const std::function<void(const st
   if (!directory.empty() && !std::filesystem::is_directory(directory, ec)) {
     throw std::runtime_error("cannot write '" + path + "': directory '" + directory.string() + "' does not exist");
   }
-  const std::string partial = path + ".partial";
+  check_replaceable(path);
+  const std::string partial = partial_name(path);
   try {
     write(partial);
-    if (std::rename(partial.c_str(), path.c_str()) != 0) {
-      throw std::runtime_error("cannot rename '" + partial + "' to '" + path + "': " + std::strerror(errno));
-    }
+    commit_partial(partial, path);
   } catch (...) {
     std::remove(partial.c_str());
     throw;

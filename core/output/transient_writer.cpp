@@ -1,6 +1,7 @@
 #include "core/output/transient_writer.hpp"
 
 #include "core/output/h5_file.hpp"
+#include "core/output/atomic_file.hpp"
 #include "core/output/h5_writer.hpp"
 
 #include <hdf5.h>
@@ -308,6 +309,7 @@ std::string number(double x) {
 
 // Creates the file with everything but frames; closed again before the writer opens it.
 void create_transient_file(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates) {
+  check_replaceable(path);
   h5::File file = h5::File::create(path);
   write_run_header(file, run, mesh);
   h5::Group transient = h5::Group::create(file, "transient");

@@ -282,6 +282,18 @@ ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negati
   return p;
 }
 
+// Bounds before work (issue #13): the frame count ceil(duration / output_interval) was cast to int
+// (3e9 s or an interval of 1e-10 s ran zero steps and reported "complete"), and an interval longer
+// than the run wrote one frame at t = 0.
+constexpr double kMaxFrames = 1e7;
+void check_frame_count(const ValueReader& interval, double duration, double output_interval) {
+  const std::string allowed = "an interval in [duration / " + number_text(kMaxFrames) + ", duration] (duration " +
+                              number_text(duration) + " s)";
+  if (output_interval > duration) interval.fail("longer than the run", allowed);
+  if (duration / output_interval > kMaxFrames)
+    interval.fail("too many frames: " + number_text(std::ceil(duration / output_interval)), allowed);
+}
+
 // `onset_keys`: the keys of an onset analysis, read before (an onset holds the keys of its runs
 // beside its own; their duration is set per run, so it is not read here).
 TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {}) {
@@ -296,6 +308,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
   TransientAnalysisSpec t;
   if (!onset) t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
+  if (!onset) check_frame_count(map.required("output_interval"), t.duration, t.output_interval);
   if (const auto f = map.optional("formulation")) {
     using F = TransientAnalysisSpec::Formulation;
     t.formulation = f->as_choice<F>({{"index2", F::Index2}, {"index3", F::Index3}}, "unknown formulation",
@@ -439,6 +452,7 @@ OnsetAnalysisSpec read_onset(MapReader& map) {
                                  : "each run's length is its ramp duration; the onset study is its own cross-check"),
               "the keys of `type: transient` except duration, cross_check, stop_spin and the ramped parameter");
   o.transient = read_transient(map, own);
+  for (const double d : o.ramp_durations) check_frame_count(map.required("output_interval"), d, o.transient.output_interval);
   if (spin && o.transient.frame != TransientAnalysisSpec::Frame::Inertial &&
       o.transient.frame != TransientAnalysisSpec::Frame::Rotating)
     map.required("frame").fail("a spin onset ramps a rotating frame", "rotating (or leave frame out)");
@@ -474,6 +488,8 @@ OutputSpec read_output(MapReader& map, const std::string& scenario_name) {
   if (const auto file = map.optional("file")) {
     o.file = file->as_string();
     if (o.file.empty()) file->fail("must not be empty", "a file name, e.g. run.h5");
+    // A NUL cuts the name short for the system: the file written would not be the one named.
+    if (o.file.find('\0') != std::string::npos) file->fail("contains a NUL character", "a file name, e.g. run.h5");
   }
   if (const auto xdmf = map.optional("xdmf")) o.xdmf = xdmf->as_bool();
   o.vis_subdivision = read_int_in(map, "vis_subdivision", 1, 16, o.vis_subdivision);

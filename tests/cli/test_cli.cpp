@@ -6,10 +6,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
+#include <fstream>
 #include <sstream>
 
 #include <hdf5.h>
 
+#include "support/partial_files.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "study/run_scenario.hpp"
 
@@ -51,9 +55,32 @@ TEST(Cli, FreeTubeRunsEndToEnd) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "tube.h5"));
   EXPECT_TRUE(fs::exists(dir / "tube.xmf"));
-  EXPECT_FALSE(fs::exists(dir / "tube.h5.partial"));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
   EXPECT_NE(r.out.find("rigid-body modes: 6"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bending"), std::string::npos) << r.out;
+}
+
+// `-o` never replaces the scenario itself (exit 2, naming output.file) or a symbolic link
+// (exit 1, "will not write"); a NUL in output.file is an input error (issue #13).
+TEST(Cli, OutputNeverReplacesTheScenarioOrALink) {
+  const fs::path dir = temp_dir("outpath");
+  fs::copy_file(kSource + "/scenarios/free_tube.yaml", dir / "s.yaml");
+  const auto self = run("run s.yaml -o s.yaml --set tube.mesh.axial=10", dir);
+  EXPECT_EQ(self.status, 2) << self.err;
+  EXPECT_NE(self.err.find("output.file: the output would overwrite the scenario file"), std::string::npos) << self.err;
+  std::ifstream kept(dir / "s.yaml");
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(kept), {}).find("free_tube"), std::string::npos);
+  std::ofstream(dir / "other.h5") << "not ours";
+  fs::create_symlink(dir / "other.h5", dir / "link.h5");
+  const auto link = run("run s.yaml -o link.h5 --set tube.mesh.axial=10", dir);
+  EXPECT_EQ(link.status, 1) << link.err;
+  EXPECT_NE(link.err.find("will not write"), std::string::npos) << link.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.h5"));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
+  const auto nul = run("run s.yaml --set 'output.file=\"x\\0y.h5\"' --set tube.mesh.axial=10", dir);
+  EXPECT_EQ(nul.status, 2) << nul.err;
+  EXPECT_NE(nul.err.find("NUL"), std::string::npos) << nul.err;
+  EXPECT_FALSE(fs::exists(dir / "x"));
 }
 
 TEST(Cli, BadValueGivesOneLineErrorAndNoFile) {
@@ -63,7 +90,7 @@ TEST(Cli, BadValueGivesOneLineErrorAndNoFile) {
   EXPECT_NE(r.err.find("tube.thickness"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir / "tube.h5"));
-  EXPECT_FALSE(fs::exists(dir / "tube.h5.partial"));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
 }
 
 // More modes than the model has (issue #13: Spectra's "nev must satisfy…" on the lone tube, 69 of
@@ -222,7 +249,7 @@ TEST(CliSweep, CoarseSpinSweepWritesSweepGroup) {
   const auto r = run("run '" + kSource + "/scenarios/spin_sweep.yaml' -o s.h5" + kCoarseSweep, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "s.h5"));
-  EXPECT_FALSE(fs::exists(dir / "s.h5.partial"));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
   EXPECT_FALSE(fs::exists(dir / "s.xmf"));  // the XDMF describes /modal mode shapes only
   EXPECT_NE(r.out.find("sweep: "), std::string::npos) << r.out;
   const bool critical_reported = r.out.find("no critical point") != std::string::npos ||
@@ -275,7 +302,7 @@ TEST(CliSweep, SweepOnALoneTubeFailsWithOneLine) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_FALSE(fs::exists(dir / "l.h5"));
-  EXPECT_FALSE(fs::exists(dir / "l.h5.partial"));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
 }
 
 TEST(CliSweep, SweepOnALoneTubeIsAnInputError) {

@@ -24,6 +24,7 @@
 
 #include <hdf5.h>
 
+#include "support/partial_files.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/sweep/operating_point.hpp"
@@ -137,7 +138,7 @@ TEST(CliTransient, ShortInflationCompletesWithFramesAtTheOutputInterval) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "inf.h5"));
   EXPECT_TRUE(fs::exists(dir / "inf.xmf"));
-  EXPECT_FALSE(fs::exists(dir / "inf.h5.partial"));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
   EXPECT_NE(r.out.find("transient: 11 frames to t = 1 s"), std::string::npos) << r.out;
 
   const auto last = spinflate::output::read_last_frame((dir / "inf.h5").string());

@@ -1,11 +1,15 @@
 // HDF5 and XDMF writers: write small synthetic results, read them back with the plain HDF5
 // C API (independent of the writer's wrappers) and compare element by element.
+#include "core/output/atomic_file.hpp"
 #include "core/output/h5_file.hpp"
 #include "core/output/h5_writer.hpp"
 #include "core/output/xdmf_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -350,4 +354,38 @@ TEST_F(OutputTest, XdmfFallsBackToNodes) {
 }
 
 }  // namespace
+// Results replace regular files only (issue #13: `-o` onto a symlink, a FIFO or a device replaced
+// it with a regular file): each is refused with a message naming what it is, and left as it was.
+TEST_F(OutputTest, OnlyRegularFilesAreReplaced) {
+  std::ofstream(path("target.h5")) << "keep";
+  fs::create_symlink(path("target.h5"), path("link.h5"));
+  ASSERT_EQ(::mkfifo(path("fifo.h5").c_str(), 0600), 0);
+  fs::create_directories(path("dir.h5"));
+  for (const char* name : {"link.h5", "fifo.h5", "dir.h5"}) {
+    SCOPED_TRACE(name);
+    try {
+      write_modal_h5(path(name), synthetic_run(), synthetic_mesh(), synthetic_modes());
+      ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_TRUE(Contains(e.what(), "will not write")) << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_symlink(path("link.h5")));
+  EXPECT_TRUE(fs::is_fifo(path("fifo.h5")));
+  std::ifstream kept(path("target.h5"));
+  std::string text;
+  kept >> text;
+  EXPECT_EQ(text, "keep");
+  EXPECT_THROW(check_replaceable("/dev/null"), std::runtime_error);
+  EXPECT_NO_THROW(check_replaceable(path("target.h5")));
+  EXPECT_NO_THROW(check_replaceable(path("absent.h5")));
+}
+
+// Two writers of one file (two runs with the same -o) never share a partial name.
+TEST(AtomicFile, PartialNamesAreUniquePerProcessAndWrite) {
+  const std::string a = partial_name("out.h5"), b = partial_name("out.h5");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a.rfind("out.h5.partial." + std::to_string(::getpid()) + ".", 0), 0u) << a;
+}
+
 }  // namespace spinflate::output

@@ -546,4 +546,22 @@ TEST(ScenarioErrors, OnsetKeys) {
   EXPECT_TRUE(Contains(kind, "modal, sweep, transient, onset")) << kind;
 }
 
+// Bounds before work (issue #13): the frame count duration / output_interval is bounded and an
+// interval longer than the run is an error, for a transient and for every ramp of an onset study.
+TEST(ScenarioErrors, FrameCountIsBounded) {
+  auto transient = [](const std::string& duration, const std::string& interval) {
+    return with("  - type: modal\n", "  - type: transient\n    duration: " + duration + "\n    output_interval: " + interval + "\n");
+  };
+  const std::string many = error_of(transient("3.0e9", "0.5"));
+  EXPECT_TRUE(Contains(many, "analyses[0].output_interval: too many frames: 6e+09")) << many;
+  EXPECT_TRUE(Contains(many, "[duration / 1e+07, duration]")) << many;
+  const std::string fine = error_of(transient("30.0", "1.0e-10"));
+  EXPECT_TRUE(Contains(fine, "too many frames")) << fine;
+  const std::string longer = error_of(transient("30.0", "1.0e300"));
+  EXPECT_TRUE(Contains(longer, "analyses[0].output_interval: longer than the run")) << longer;
+  EXPECT_NO_THROW(load_scenario_string(transient("30.0", "30.0"), kName));
+  const std::string ramp = error_of(kOnset, {"analyses.0.ramp_durations=[30, 0.1]"});
+  EXPECT_TRUE(Contains(ramp, "longer than the run")) << ramp;
+}
+
 }  // namespace spinflate::scenario

@@ -1,6 +1,7 @@
 // Transient writer: frames appended to /transient, read back with the plain HDF5 C API
 // (independent of the writer's wrappers); flush-and-kill readability (a forked child that exits
 // without finish()); read_last_frame; restart by reopen_transient; the transient XDMF.
+#include "support/partial_files.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/output/transient_xdmf.hpp"
 
@@ -613,7 +614,7 @@ TEST_F(TransientTest, XdmfParsesAndReferencesExistingDatasets) {
     w.finish("complete");
   }
   write_transient_xdmf(path("run.xmf"), "run.h5", synthetic_mesh(), times);
-  EXPECT_FALSE(fs::exists(path("run.xmf.partial")));
+  EXPECT_TRUE(spinflate::testing::partial_files(dir_).empty());
   const std::string x = read_text(path("run.xmf"));
   EXPECT_TRUE(WellFormedXml(x));
   EXPECT_TRUE(Contains(x, "<Xdmf Version=\"3.0\""));
