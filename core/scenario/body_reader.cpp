@@ -85,7 +85,7 @@ BodySpec read_body(const ValueReader& item) {
   if (b.name.empty() || b.name == "free") name.fail("not a usable body name", "a non-empty name other than 'free'");
   const ValueReader shape = map.required("shape");
   const std::string s = shape.as_string();
-  b.mass = read_positive(map, "mass", "kg");
+  b.mass = read_in_scope(map, "mass", "kg", 1e-9, 1e12);
   if (s == "hexagonal_prism") {
     b.shape = BodySpec::Shape::HexagonalPrism;
     b.side = read_positive(map, "side", "m");

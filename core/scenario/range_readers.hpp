@@ -23,6 +23,19 @@ inline double read_positive(MapReader& map, const std::string& key, const std::s
   return x;
 }
 
+/// A required number in [lowest, highest] (unit for the message). The bounds are the physical
+/// scope of the program, checked before anything is built (issue #13: a length or a modulus of
+/// 1e300 failed later with solver text, a 1e-12 m tube "worked" at 3e18 Hz).
+inline double read_in_scope(MapReader& map, const std::string& key, const std::string& unit, double lowest,
+                            double highest) {
+  const ValueReader v = map.required(key);
+  const double x = v.as_double();
+  if (!(x >= lowest && x <= highest))
+    v.fail(x > 0.0 ? "outside the range this program is built for" : "must be positive",
+           "a number in [" + number_text(lowest) + ", " + number_text(highest) + "] (" + unit + ")");
+  return x;
+}
+
 inline int read_int_at_least(MapReader& map, const std::string& key, int lowest, std::optional<int> fallback) {
   const std::optional<ValueReader> v = fallback ? map.optional(key) : std::optional<ValueReader>(map.required(key));
   if (!v) return *fallback;

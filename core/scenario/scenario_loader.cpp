@@ -34,13 +34,13 @@ std::string read_scenario_name(MapReader& root) {
 MaterialSpec read_material(MapReader& map) {
   map.expect_keys({"youngs_modulus", "poisson_ratio", "density"});
   MaterialSpec m;
-  m.youngs_modulus = read_positive(map, "youngs_modulus", "Pa");
+  m.youngs_modulus = read_in_scope(map, "youngs_modulus", "Pa", 1e3, 1e13);
   const ValueReader nu = map.required("poisson_ratio");
   m.poisson_ratio = nu.as_double();
   if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) {
     nu.fail("outside the range of an isotropic elastic material", "-1 < poisson_ratio < 0.5");
   }
-  m.density = read_positive(map, "density", "kg/m^3");
+  m.density = read_in_scope(map, "density", "kg/m^3", 1e-2, 1e5);
   map.finish();
   return m;
 }
@@ -111,12 +111,13 @@ mesh::Imperfection read_imperfection(MapReader& map, const TubeSpec& tube) {
 TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
   map.expect_keys({"length", "radius", "thickness", "origin", "axis", "material", "mesh", "ends", "caps", "imperfection"});
   TubeSpec tube;
-  tube.length = read_positive(map, "length", "m");
-  tube.radius = read_positive(map, "radius", "m");
+  tube.length = read_in_scope(map, "length", "m", 1e-3, 1e4);
+  tube.radius = read_in_scope(map, "radius", "m", 1e-4, 1e3);
   const ValueReader thickness = map.required("thickness");
   tube.thickness = thickness.as_double();
   const std::string thickness_range = "0 < thickness < radius (" + number_text(tube.radius) + " m)";
   if (!(tube.thickness > 0.0)) thickness.fail("must be positive", thickness_range);
+  if (!(tube.thickness >= 1e-7)) thickness.fail("outside the range this program is built for", "at least 1e-07 m");
   if (!(tube.thickness < tube.radius)) thickness.fail("must be smaller than the radius", thickness_range);
   if (const auto origin = map.optional("origin")) tube.origin = origin->as_vector3();
   if (const auto axis = map.optional("axis")) {
@@ -147,12 +148,16 @@ ElementSpec read_element(MapReader& map) {
   return e;
 }
 
-const char* const kSpinRange = "a spin speed >= 0 (rad/s) about Z";
-const char* const kPressureRange = "a gauge pressure >= 0 (Pa)";
+const char* const kSpinRange = "a spin speed in [0, 1e4] (rad/s) about Z";
+const char* const kPressureRange = "a gauge pressure in [0, 1e10] (Pa)";
+constexpr double kMaxSpin = 1e4, kMaxPressure = 1e10;  // rad/s, Pa: the program's physical scope
 
 double read_non_negative(const ValueReader& v, const char* allowed) {
   const double x = v.as_double();
   if (!std::isfinite(x) || !(x >= 0.0)) v.fail("must be finite and not negative", allowed);
+  // Spin and pressure have an upper end (their texts name it).
+  const double highest = allowed == kSpinRange ? kMaxSpin : allowed == kPressureRange ? kMaxPressure : HUGE_VAL;
+  if (x > highest) v.fail("outside the range this program is built for", allowed);
   return x;
 }
 
@@ -170,6 +175,7 @@ std::optional<double> read_shift(const ValueReader& shift) {
     alpha = shift.parse_number();
     if (!alpha) shift.fail("expected 'auto' or a number", allowed);
     if (!std::isfinite(*alpha) || !(*alpha > 0.0)) shift.fail("must be a finite positive number", allowed);
+    if (*alpha > 1e8) shift.fail("outside the range this program is built for", "a shift in (0, 1e8] (1/s)");
   }
   shift.as_string();  // records where the value came from
   return alpha;
@@ -257,11 +263,14 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
 }
 
 // A number (constant) or {from, to, start, duration, shape: smooth | linear}.
-ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negative) {
+ProfileSpec read_profile(const ValueReader& v, const char* unit, bool non_negative, double highest = HUGE_VAL) {
   auto check = [&](const ValueReader& x) {
     const double d = x.as_double();
     if (!std::isfinite(d) || (non_negative && d < 0.0))
       x.fail(non_negative ? "must be finite and not negative" : "must be finite", std::string("a number (") + unit + ")");
+    if (std::abs(d) > highest)
+      x.fail("outside the range this program is built for",
+             std::string("a number of magnitude <= ") + number_text(highest) + " (" + unit + ")");
     return d;
   };
   if (!v.is_map()) return ProfileSpec::constant(check(v));
@@ -314,7 +323,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.formulation = f->as_choice<F>({{"index2", F::Index2}, {"index3", F::Index3}}, "unknown formulation",
                                     "index2 (stabilized GGL), index3");
   }
-  if (const auto spin = map.optional("spin")) t.spin = read_profile(*spin, "rad/s", true);
+  if (const auto spin = map.optional("spin")) t.spin = read_profile(*spin, "rad/s", true, kMaxSpin);
   const bool spinning = t.spin.from != 0.0 || t.spin.to != 0.0;
   t.frame = spinning ? TransientAnalysisSpec::Frame::Rotating : TransientAnalysisSpec::Frame::Inertial;
   if (const auto f = map.optional("frame")) {
@@ -331,7 +340,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.frame_tolerance = ft->as_double();
     if (!(t.frame_tolerance > 0.0 && t.frame_tolerance <= 10.0)) ft->fail("out of range", "a spin rate in (0, 10] (rad/s)");
   }
-  if (const auto p = map.optional("pressure")) t.pressure = read_profile(*p, "Pa", true);
+  if (const auto p = map.optional("pressure")) t.pressure = read_profile(*p, "Pa", true, kMaxPressure);
   if (const auto list = map.optional("thrusters")) {
     for (const ValueReader& item : list->as_sequence()) {
       MapReader m = item.as_map();

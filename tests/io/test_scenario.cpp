@@ -301,7 +301,11 @@ TEST(ScenarioErrors, ThicknessNotPositive) {
 
 TEST(ScenarioErrors, LengthNotPositive) {
   const std::string m = error_of(with("length: 3.0", "length: -3.0"));
-  EXPECT_TRUE(Contains(m, "test.yaml:4:11: tube.length: must be positive; got '-3.0'; allowed: a number > 0 (m)"));
+  EXPECT_TRUE(Contains(m, "test.yaml:4:11: tube.length: must be positive; got '-3.0'; allowed: a number in [0.001, 10000] (m)")) << m;
+  // The program's physical scope (issue #13): 1e300 failed later in the solver, 1e-12 m ran at 3e18 Hz.
+  EXPECT_TRUE(Contains(error_of(with("length: 3.0", "length: 1.0e300")),
+                       "tube.length: outside the range this program is built for; got '1.0e300'"));
+  EXPECT_TRUE(Contains(error_of(with("length: 3.0", "length: 1.0e-12")), "outside the range"));
 }
 
 TEST(ScenarioErrors, PoissonRatioOutOfRange) {
@@ -313,9 +317,11 @@ TEST(ScenarioErrors, PoissonRatioOutOfRange) {
 
 TEST(ScenarioErrors, DensityAndModulusPositive) {
   EXPECT_TRUE(Contains(error_of(with("density: 1600.0", "density: 0.0")),
-              "test.yaml:10:14: tube.material.density: must be positive; got '0.0'; allowed: a number > 0 (kg/m^3)"));
+              "test.yaml:10:14: tube.material.density: must be positive; got '0.0'; allowed: a number in [0.01, 100000] (kg/m^3)"));
   EXPECT_TRUE(Contains(error_of(with("youngs_modulus: 2.0e8", "youngs_modulus: -2.0e8")),
-              "test.yaml:8:21: tube.material.youngs_modulus: must be positive; got '-2.0e8'; allowed: a number > 0 (Pa)"));
+              "test.yaml:8:21: tube.material.youngs_modulus: must be positive; got '-2.0e8'; allowed: a number in [1000, 1e+13] (Pa)"));
+  EXPECT_TRUE(Contains(error_of(with("youngs_modulus: 2.0e8", "youngs_modulus: 1.0e300")), "outside the range"));
+  EXPECT_TRUE(Contains(error_of(with("density: 1600.0", "density: 1.0e300")), "outside the range"));
 }
 
 TEST(ScenarioErrors, MeshCounts) {

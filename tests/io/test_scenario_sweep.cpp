@@ -92,12 +92,12 @@ TEST(ScenarioSweep, FromToPointsGivesEvenlySpacedValues) {
 }
 
 TEST(ScenarioSweep, EndpointsAreExact) {
-  const ScenarioSpec s = load_scenario_string(swept("    from: 0.3\n    to: 2.5e5\n    points: 7\n"), kName);
+  const ScenarioSpec s = load_scenario_string(swept("    from: 0.3\n    to: 2.5e3\n    points: 7\n"), kName);
   const SweepAnalysisSpec& w = sweep_of(s);
   ASSERT_EQ(w.values.size(), 7u);
   EXPECT_EQ(w.values.front(), 0.3);
-  EXPECT_DOUBLE_EQ(w.values.back(), 2.5e5);  // from + (to - from)·k/(points - 1): within round-off of `to`
-  EXPECT_DOUBLE_EQ(w.values[3], 0.3 + (2.5e5 - 0.3) / 2);
+  EXPECT_DOUBLE_EQ(w.values.back(), 2.5e3);  // from + (to - from)·k/(points - 1): within round-off of `to`
+  EXPECT_DOUBLE_EQ(w.values[3], 0.3 + (2.5e3 - 0.3) / 2);
   for (size_t k = 1; k < w.values.size(); ++k) EXPECT_GT(w.values[k], w.values[k - 1]);
 }
 
@@ -257,9 +257,13 @@ TEST(ScenarioModal, PressureAndLinearizationDefaults) {
 
 TEST(ScenarioModal, Errors) {
   EXPECT_TRUE(Contains(error_of(kModal + "    pressure: -1.0\n"),
-                       "s.yaml:24:15: analyses[0].pressure: must be finite and not negative; got '-1.0'; allowed: a gauge pressure >= 0 (Pa)"));
+                       "s.yaml:24:15: analyses[0].pressure: must be finite and not negative; got '-1.0'; allowed: a gauge pressure in [0, 1e10] (Pa)"));
   EXPECT_TRUE(Contains(error_of(kModal + "    spin: -2\n"),
-                       "s.yaml:24:11: analyses[0].spin: must be finite and not negative; got '-2'; allowed: a spin speed >= 0 (rad/s) about Z"));
+                       "s.yaml:24:11: analyses[0].spin: must be finite and not negative; got '-2'; allowed: a spin speed in [0, 1e4] (rad/s) about Z"));
+  // The program's physical scope (issue #13): 1e300 rad/s was accepted and failed in the solver.
+  EXPECT_TRUE(Contains(error_of(kModal + "    spin: 1.0e300\n"),
+                       "analyses[0].spin: outside the range this program is built for; got '1.0e300'"));
+  EXPECT_TRUE(Contains(error_of(kModal + "    shift: 1.0e154\n"), "a shift in (0, 1e8] (1/s)"));
   EXPECT_TRUE(Contains(error_of(kModal + "    linearization: exact\n"),
                        "s.yaml:24:20: analyses[0].linearization: unknown linearization; got 'exact'; allowed: correct"));
   EXPECT_TRUE(Contains(error_of(kModal + "    linearization: exact\n"), "seed"));
@@ -315,7 +319,7 @@ TEST(ScenarioSweepErrors, ValuesNotIncreasing) {
 TEST(ScenarioSweepErrors, ValuesEmptyOrNegative) {
   EXPECT_TRUE(Contains(error_of(swept("    values: []\n")), "s.yaml:25:13: analyses[0].values: the list is empty"));
   EXPECT_TRUE(Contains(error_of(swept("    values: [0.0, -1.0]\n")),
-                       "analyses[0].values[1]: must be finite and not negative; got '-1.0'; allowed: a spin speed >= 0 (rad/s)"));
+                       "analyses[0].values[1]: must be finite and not negative; got '-1.0'; allowed: a spin speed in [0, 1e4] (rad/s)"));
 }
 
 TEST(ScenarioSweepErrors, ValuesTogetherWithFromTo) {
@@ -369,18 +373,18 @@ TEST(ScenarioSweepErrors, CriticalToleranceOutOfRange) {
 TEST(ScenarioSweepErrors, NegativeFixedOrSweptValues) {
   EXPECT_TRUE(Contains(error_of(kSweep + "    pressure: -5\n"),
                        "s.yaml:28:15: analyses[0].pressure: must be finite and not negative; got '-5'; "
-                       "allowed: a gauge pressure >= 0 (Pa)"));
+                       "allowed: a gauge pressure in [0, 1e10] (Pa)"));
   EXPECT_TRUE(Contains(error_of(kSweep + "    pressure: [0.0, -5.0]\n"),
                        "analyses[0].pressure[1]: must be finite and not negative; got '-5.0'"));
   EXPECT_TRUE(Contains(error_of(kSweep + "    pressure: []\n"), "analyses[0].pressure: the list is empty"));
   EXPECT_TRUE(Contains(error_of(with("from: 0.0", "from: -1.0")),
                        "s.yaml:25:11: analyses[0].from: must be finite and not negative; got '-1.0'; "
-                       "allowed: a spin speed >= 0 (rad/s) about Z"));
+                       "allowed: a spin speed in [0, 1e4] (rad/s) about Z"));
   const std::string pressure_sweep = with("parameter: spin", "parameter: pressure");
   EXPECT_TRUE(Contains(error_of(pressure_sweep + "    spin: -0.5\n"),
-                       "analyses[0].spin: must be finite and not negative; got '-0.5'; allowed: a spin speed >= 0 (rad/s) about Z"));
+                       "analyses[0].spin: must be finite and not negative; got '-0.5'; allowed: a spin speed in [0, 1e4] (rad/s) about Z"));
   EXPECT_TRUE(Contains(error_of(with("from: 0.0", "from: -1.0", pressure_sweep)),
-                       "analyses[0].from: must be finite and not negative; got '-1.0'; allowed: a gauge pressure >= 0 (Pa)"));
+                       "analyses[0].from: must be finite and not negative; got '-1.0'; allowed: a gauge pressure in [0, 1e10] (Pa)"));
 }
 
 // ------------------------------------------------------------------------------ --set with list indices
