@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Draw an onset study (type: onset): each run's axis deflection over the ramped parameter, and
-Southwell's plot (w/p against w) with the fitted lines, the modal critical point and the reference.
+"""Draw an onset study (type: onset): each run's axis deflection over the ramped parameter (its
+peak marked where the run passed one), and Southwell's plot (w/p against w, p = spin² for a spin
+study) with the fitted lines, the modal critical point and the reference.
 
 Sample runs:
     /usr/bin/python3 tools/plot_onset.py pressure_divergence.h5
@@ -69,6 +70,9 @@ def main(argv):
     files = [s.decode() if isinstance(s, bytes) else str(s) for s in o["run_file"][()]]
     durations = o["ramp_duration"][()]
     onsets = o["run_onset"][()]
+    nan = np.full(len(files), np.nan)
+    peak_p = o["peak_parameter"][()] if "peak_parameter" in o else nan
+    peak_w = o["peak_deflection"][()] if "peak_deflection" in o else nan
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5))
     key = "pressure_pa" if name == "pressure" else "spin_rate_rad_s"
@@ -81,10 +85,13 @@ def main(argv):
         c = line.get_color()
         lo, hi = (a.window[0] * scale, a.window[1] * scale) if scale else (a.window[0] * p.max(), a.window[1] * p.max())
         sel = (p > 0) & (p >= lo) & (p <= hi)
-        ax2.plot(w[sel] * 1e3, w[sel] / p[sel] * 1e3, "o", ms=3, color=c,
+        load = p * p if name == "spin" else p  # a spin's load is centrifugal, ∝ Ω² (as the study fits)
+        ax2.plot(w[sel] * 1e3, w[sel] / load[sel] * 1e3, "o", ms=3, color=c,
                  label=f"ramp {durations[k]:g} s: p_cr = {onsets[k]:.5g} {unit}")
+        if np.isfinite(peak_p[k]):
+            ax1.plot([peak_p[k]], [peak_w[k] * 1e3], "v", color=c, ms=7)
         if sel.sum() >= 2 and np.isfinite(onsets[k]):
-            slope, icpt = np.polyfit(w[sel], w[sel] / p[sel], 1)
+            slope, icpt = np.polyfit(w[sel], w[sel] / load[sel], 1)
             x = np.linspace(0, w[sel].max(), 20)
             ax2.plot(x * 1e3, (icpt + slope * x) * 1e3, "-", lw=0.8, color=c)
     for value, style, label in ((modal, "k--", "modal (correct)"), (seed, "k:", "modal (seed)"),
@@ -97,8 +104,12 @@ def main(argv):
     ax1.legend(fontsize=8)
     ax1.grid(alpha=0.3)
     ax2.set_xlabel("w (mm)")
-    ax2.set_ylabel(f"w / {name} (mm / {unit})")
-    ax2.set_title("Southwell plot: slope 1 / p_cr")
+    if name == "spin":
+        ax2.set_ylabel(f"w / spin² (mm / ({unit})²)")
+        ax2.set_title("Southwell plot in spin²: slope 1 / Ω_cr²")
+    else:
+        ax2.set_ylabel(f"w / {name} (mm / {unit})")
+        ax2.set_title("Southwell plot: slope 1 / p_cr")
     ax2.legend(fontsize=8)
     ax2.grid(alpha=0.3)
     fig.suptitle(f"{os.path.basename(a.h5)}: onset in {name}")
