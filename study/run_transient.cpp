@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iomanip>
 #include <memory>
@@ -35,6 +36,31 @@ using model::spin_direction;
 using model::wrinkle_indicator;
 
 namespace {
+
+// What a resumed run must share with the file it continues: the model. FNV-1a (64 bit) over the
+// reference coordinates (mesh, geometry, imperfection), the mass matrix (densities, thickness,
+// bodies' masses and inertias), the wall's modulus and Poisson ratio and the constraint count. A
+// file of another scenario with the same coordinate count used to be resumed with a warning and
+// then crawled (issue #13).
+std::string model_fingerprint(const model::SystemModel& sys) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  const Eigen::VectorXd& q0 = sys.reference_coordinates();
+  mix(q0.data(), sizeof(double) * static_cast<size_t>(q0.size()));
+  const auto& M = sys.mass_matrix();
+  mix(M.valuePtr(), sizeof(double) * static_cast<size_t>(M.nonZeros()));
+  const auto& mat = sys.tube().material();
+  mix(&mat.youngs_modulus, sizeof(double));
+  mix(&mat.poisson_ratio, sizeof(double));
+  const int m = sys.constraints().n_equations();
+  mix(&m, sizeof m);
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
 
 const char* signal_name(int sig) {
   switch (sig) {
@@ -135,6 +161,13 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     if (saved.q.size() != sys.n_coordinates())
       throw std::runtime_error("resume: '" + h5_path + "' holds " + std::to_string(saved.q.size()) +
                                " coordinates, this scenario has " + std::to_string(sys.n_coordinates()));
+    // The same model, or nothing (the file is not touched): another model's state would be
+    // integrated as if it were this one's.
+    const std::string fp = model_fingerprint(sys);
+    if (!saved.model_fingerprint.empty() && saved.model_fingerprint != fp)
+      throw std::runtime_error("resume: '" + h5_path + "' was written by another model (fingerprint " +
+                               saved.model_fingerprint + ", this scenario's " + fp +
+                               ": the mesh, geometry, material or bodies differ); run without --resume to start afresh");
     if (!saved.scenario_yaml.empty() && saved.scenario_yaml != info.scenario_yaml)
       log << "spinflate: warning: the scenario differs from the one stored in " << h5_path << "; resuming anyway\n";
     if (saved.time >= t.duration) throw std::runtime_error("resume: '" + h5_path + "' already reaches t = " +
@@ -222,6 +255,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   std::unique_ptr<output::TransientWriter> writer =
       resume ? output::reopen_transient(h5_path, t0) : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10);
   writer->set_attribute("formulation", t.formulation == model::DaeFormulation::Index3 ? "index3" : "index2");
+  writer->set_attribute("model_fingerprint", model_fingerprint(sys));
   writer->set_attribute("frame", frame_name(t.frame));
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
                                                   : "rotating frame: kinetic of the relative velocities, strain minus "

@@ -563,6 +563,8 @@ TransientState read_last_frame(const std::string& path) {
     }
     s.status = has_attribute(transient, "status") ? read_string_attribute(transient, "status") : "";
     s.scenario_yaml = has_attribute(file, "scenario_yaml") ? read_string_attribute(file, "scenario_yaml") : "";
+    s.model_fingerprint =
+        has_attribute(transient, "model_fingerprint") ? read_string_attribute(transient, "model_fingerprint") : "";
     return s;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("read_last_frame: cannot read a transient frame from '" + path + "': " + e.what());

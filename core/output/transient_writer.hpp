@@ -147,6 +147,7 @@ struct TransientState {
   int frames = 0;          ///< frames in the file
   std::string status;      ///< /transient@status
   std::string scenario_yaml;  ///< root attribute scenario_yaml ("" if absent)
+  std::string model_fingerprint;  ///< /transient@model_fingerprint ("" if absent: an older file)
   TransientFrame last;     ///< the last frame's scalars (time, q, v too)
   std::vector<double> times;  ///< every frame's time
 };

@@ -304,6 +304,24 @@ TEST(CliTransient, SignalledRunStopsCleanlyAndResumes) {
   }
 }
 
+// --resume on a file another model wrote (same coordinate count, another density) is refused
+// before the file is touched (issue #13: it warned, rewrote the file and crawled).
+TEST(CliTransient, ResumeRefusesAnotherModelsFile) {
+  const fs::path dir = temp_dir("othermodel");
+  const std::string base = "run '" + kInflation + "' -o m.h5" + kCoarse + " --set analyses.0.output_interval=0.1";
+  const auto first = run(base + " --set analyses.0.duration=0.2", dir);
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto before = spinflate::output::read_last_frame((dir / "m.h5").string());
+  const auto other = run(base + " --set analyses.0.duration=0.4 --set tube.material.density=1700 --resume", dir);
+  EXPECT_EQ(other.status, 1);
+  EXPECT_NE(other.err.find("was written by another model"), std::string::npos) << other.err;
+  const auto after = spinflate::output::read_last_frame((dir / "m.h5").string());
+  EXPECT_EQ(after.frames, before.frames);
+  EXPECT_EQ(after.status, "complete");
+  const auto same = run(base + " --set analyses.0.duration=0.4 --resume", dir);
+  EXPECT_EQ(same.status, 0) << same.err;
+}
+
 // (d) A run the integrator cannot continue: exit 3, "stopped" on stderr, the frames before kept.
 // Trigger: a pressure step 0 → 2000 Pa at t = 0.01 s (the integrator is restarted there, docs/theory/dae_formulations.md
 // §3) with the work bounded by max_steps: the ringing after the step needs more steps per
