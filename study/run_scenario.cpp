@@ -72,8 +72,9 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
   const model::ShellModel& model = sys.tube();
   const model::SparseMatrix& K = sys.reference_stiffness();
   const model::SparseMatrix& M = sys.mass_matrix();
-  log << "spinflate: assembled M and K (" << model.n_coordinates() << " coordinates, " << K.nonZeros()
-      << " non-zeros) in " << std::fixed << std::setprecision(3) << build_seconds << " s\n";
+  // The model assembles M and K when it is built: the time is the build's (mesh, element data, M, K).
+  log << "spinflate: model built with M and K (" << model.n_coordinates() << " coordinates, " << K.nonZeros()
+      << " non-zeros in K) in " << std::fixed << std::setprecision(3) << build_seconds << " s\n";
 
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;

@@ -256,6 +256,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
       resume ? output::reopen_transient(h5_path, t0) : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10);
   writer->set_attribute("formulation", t.formulation == model::DaeFormulation::Index3 ? "index3" : "index2");
   writer->set_attribute("model_fingerprint", model_fingerprint(sys));
+  {
+    std::ostringstream tol;
+    tol.precision(15);  // round-trips what a scenario writes (at most 15 digits)
+    tol << "rtol " << t.rtol << ", atol_position " << t.atol_position << " m, max_order " << t.max_order;
+    writer->set_attribute("tolerances", tol.str());
+  }
   writer->set_attribute("frame", frame_name(t.frame));
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
                                                   : "rotating frame: kinetic of the relative velocities, strain minus "

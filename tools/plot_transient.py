@@ -35,7 +35,7 @@ The time-history figure (-o): five panels over time t (s), six with modal snapsh
     balance error (dashed);
   * constraint norms, log scale: |Φ| (m) and |Φ_q v| (m/s) (zeros are left out);
   * constraint norms also carry the relative angular-momentum balance error |H_z − H_z(0) −
-    ∫torque| / max H_z when stored;
+    ∫torque| / max H_z when stored and the run spins (without spin H_z is round-off);
   * wrinkle indicator with the threshold 1 (dashed; above it shaded: wrinkled), and the
     most compressive membrane stress over the local buckling stress (buckling_ratio);
   * modal snapshots (/transient/modes): the lowest frequencies about the computed states.
@@ -70,7 +70,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 ENERGY_STYLES = [
     ("kinetic", "kinetic", "#1f77b4", "-"),
     ("strain", "strain", "#ff7f0e", "-"),
-    ("pressure_work", "pressure work", "#2ca02c", "-"),
+    ("pressure_work", "pressure work", "#2ca02c", (0, (4, 2))),  # dashed: it often equals the strain energy
     ("external_work", "external work", "#9467bd", "-"),
     ("dissipated", "dissipated", "#8c564b", "-"),
     ("balance_error", "balance error", "#d62728", (0, (5, 2))),
@@ -91,10 +91,13 @@ def parse_args(argv):
     p.add_argument("--snapshots", type=float, nargs="+", metavar="T",
                    help="also draw the tube at these times (s)")
     p.add_argument("--snapshots-out", help="PNG of the snapshots (default: <output>_snapshots.png)")
-    p.add_argument("--frame", choices=["rotating", "inertial"], default="rotating")
-    p.add_argument("--scale", type=float, default=1.0)
-    p.add_argument("--dpi", type=int, default=150)
-    p.add_argument("--title")
+    p.add_argument("--frame", choices=["rotating", "inertial"], default="rotating",
+                   help="snapshots in the frame q is written in (rotating, the default) or turned back "
+                        "by /transient/frame_angle_rad into inertial axes")
+    p.add_argument("--scale", type=float, default=1.0,
+                   help="factor on the displacement from the reference in the snapshots (default 1: true scale)")
+    p.add_argument("--dpi", type=int, default=150, help="resolution of the PNGs (default 150)")
+    p.add_argument("--title", help="the histories figure's title (default: file name and status)")
     return p.parse_args(argv)   # argparse exits with 2 on a bad option
 
 
@@ -219,6 +222,12 @@ def draw_histories(tr, args, out):
     ax = axes[0]
     if not plot(ax, "spin_rate_rad_s", color="#1f77b4", lw=1.6):
         ax.text(0.5, 0.5, "no spin_rate_rad_s", transform=ax.transAxes, ha="center")
+    spin = tr.series.get("spin_rate_rad_s")
+    spinning = spin is not None and len(spin) and float(np.nanmax(np.abs(spin))) > 1e-6
+    if spin is not None and len(spin) and not spinning:
+        # a non-spinning run: Ω is round-off (~1e-14); don't let the axis zoom onto it
+        ax.set_ylim(-1.0, 1.0)
+        ax.text(0.02, 0.85, "not spinning (|Ω| < 1e-6 rad/s)", transform=ax.transAxes, fontsize=8)
     ax.set_ylabel("spin rate Ω (rad/s)")
 
     ax = axes[1]
@@ -277,7 +286,7 @@ def draw_histories(tr, args, out):
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8)
     h_err = tr.series.get("angular_momentum_error")
     h = tr.series.get("angular_momentum_z")
-    if h_err is not None and h is not None and np.any(h):
+    if h_err is not None and h is not None and np.any(h) and spinning:  # H_z is round-off without spin
         # relative angular momentum balance error beside the constraint norms
         rel = np.abs(h_err) / max(float(np.nanmax(np.abs(h))), 1e-300)
         mask = rel > 0

@@ -48,7 +48,7 @@ void write_point_displacement(const h5::Object& group, const std::string& name, 
   const auto rm = row_major(m);
   const std::vector<hsize_t> dims = {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols() / 3), 3};
   h5::Dataset d = h5::write_doubles(group, name, dims, rm.data());
-  h5::write_attribute(d, "units", std::string("m"));
+  h5::write_attribute(d, "units", std::string("kg^-1/2 (mass-normalized)"));  // parts of mass-normalized shapes
   d.close();
 }
 
@@ -66,7 +66,7 @@ void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& mo
     d.close();
   }
   if (modal.label_fraction.size() > 0) write_vector(g, "label_fraction", modal.label_fraction, "1");
-  write_matrix(g, "shape", modal.shape, "m (mass-normalized)");
+  write_matrix(g, "shape", modal.shape, "kg^-1/2 (mass-normalized)");
 
   // The position part r of every node's [r, r_x, r_y]: what a viewer of the coarse mesh moves.
   const Eigen::Index nodes = mesh.nodes.rows();
@@ -78,7 +78,7 @@ void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& mo
   if (modal.vis_displacement.size() > 0) write_point_displacement(g, "vis_displacement", modal.vis_displacement);
 
   write_vector(g, "rigid_frequency_hz", modal.rigid_frequency_hz, "Hz");
-  write_matrix(g, "rigid_shape", modal.rigid_shape, "m (mass-normalized)");
+  write_matrix(g, "rigid_shape", modal.rigid_shape, "kg^-1/2 (mass-normalized)");
   g.close();
 }
 

@@ -59,7 +59,7 @@ void write_sweep(const h5::File& file, const SweepData& s) {
   h5::write_index_vector(g, "newton_iterations", s.newton_iterations);
   h5::write_vector(g, "residual", s.residual, "1");
   if (s.node_displacement.size() > 0)
-    h5::write_matrix(g, "node_displacement", s.node_displacement, "m (mass-normalized)",
+    h5::write_matrix(g, "node_displacement", s.node_displacement, "kg^-1/2 (mass-normalized)",
                      {static_cast<hsize_t>(points), static_cast<hsize_t>(s.modes),
                       static_cast<hsize_t>(s.node_displacement.cols() / 3), 3});
   h5::write_string_vector(g, "line_message", s.line_message);

@@ -151,6 +151,10 @@ TEST(CliTransient, ShortInflationCompletesWithFramesAtTheOutputInterval) {
   ASSERT_GE(f, 0);
   EXPECT_EQ(read_string_attr(f, "/transient", "status"), "complete");
   EXPECT_EQ(read_string_attr(f, "/transient", "formulation"), "index2");
+  // The tolerances are recorded with the run (issue #14: the doc said so, the file had none).
+  EXPECT_EQ(read_string_attr(f, "/transient", "tolerances").rfind("rtol 1e-06, atol_position 1e-07 m, max_order ", 0), 0u)
+      << read_string_attr(f, "/transient", "tolerances");
+  EXPECT_EQ(read_string_attr(f, "/transient", "model_fingerprint").size(), 16u);
   const std::vector<double> t = read_vector(f, "/transient/time");
   ASSERT_EQ(t.size(), 11u);
   for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], 0.1 * static_cast<double>(k), 1e-12) << k;

@@ -253,11 +253,11 @@ TEST_F(H5Output, UnitsOnEveryDataset) {
       {"/modal/frequency_hz", "Hz"},
       {"/modal/eigenvalue", "1/s"},
       {"/modal/label", "1"},
-      {"/modal/shape", "m (mass-normalized)"},
-      {"/modal/vis_displacement", "m"},
-      {"/modal/node_displacement", "m"},
+      {"/modal/shape", "kg^-1/2 (mass-normalized)"},
+      {"/modal/vis_displacement", "kg^-1/2 (mass-normalized)"},
+      {"/modal/node_displacement", "kg^-1/2 (mass-normalized)"},
       {"/modal/rigid_frequency_hz", "Hz"},
-      {"/modal/rigid_shape", "m (mass-normalized)"},
+      {"/modal/rigid_shape", "kg^-1/2 (mass-normalized)"},
   };
   for (const auto& [dataset, units] : expected) {
     EXPECT_EQ(read_string_attribute(file_, dataset, "units"), units) << dataset;

@@ -392,7 +392,7 @@ TEST_F(H5Sweep, UnitsOnEveryDataset) {
       {"/sweep/point_label", "1"},
       {"/sweep/newton_iterations", "1"},
       {"/sweep/residual", "1"},
-      {"/sweep/node_displacement", "m (mass-normalized)"},
+      {"/sweep/node_displacement", "kg^-1/2 (mass-normalized)"},
       {"/sweep/line_message", "1"},
       {"/sweep/events/kind", "1"},
       {"/sweep/events/mode_a", "1"},
