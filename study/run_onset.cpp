@@ -7,6 +7,7 @@
 
 #include "study/build_model.hpp"
 #include "study/onset_estimates.hpp"
+#include "study/output_paths.hpp"
 #include "study/run_transient.hpp"
 #include "study/transient_cross_check.hpp"
 
@@ -51,10 +52,7 @@ scenario::TransientAnalysisSpec onset_run_spec(const scenario::OnsetAnalysisSpec
 }
 
 std::string onset_run_path(const std::string& h5_path, size_t k) {
-  const auto slash = h5_path.find_last_of('/');
-  const auto dot = h5_path.find_last_of('.');
-  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
-  return (has_ext ? h5_path.substr(0, dot) : h5_path) + ".ramp" + std::to_string(k + 1) + ".h5";
+  return replace_extension(h5_path, ".ramp" + std::to_string(k + 1) + ".h5");
 }
 
 output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const scenario::OnsetAnalysisSpec& o,
@@ -82,7 +80,7 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     const scenario::TransientAnalysisSpec t = onset_run_spec(o, k);
     const std::string path = onset_run_path(h5_path, k);
     std::string xmf;
-    if (xdmf) xmf = path.substr(0, path.size() - 3) + ".xmf";
+    if (xdmf) xmf = replace_extension(path, ".xmf");
     out << "onset: run " << k + 1 << " of " << o.ramp_durations.size() << ", " << d.parameter << " " << o.from
         << " -> " << o.to << " " << d.unit << " over " << t.duration << " s -> " << path << "\n" << std::flush;
     std::vector<double> p, w;

@@ -20,6 +20,7 @@
 #include "modal/sweep/operating_point.hpp"
 #include "core/output/atomic_file.hpp"
 #include "study/build_model.hpp"
+#include "study/output_paths.hpp"
 #include "study/run_sweep.hpp"
 #include "study/run_onset.hpp"
 #include "study/run_transient.hpp"
@@ -32,16 +33,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string replace_extension(const std::string& path, const std::string& ext) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + ext;
-  return path.substr(0, dot) + ext;
-}
-
-std::string base_name(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
+// What every result file records of the run that wrote it.
+output::RunInfo run_info(const scenario::ScenarioSpec& spec, const RunOptions& options) {
+  output::RunInfo info;
+  info.scenario_yaml = spec.effective_yaml;
+  info.version = SPINFLATE_VERSION;
+  info.command = options.command;
+  return info;
 }
 
 // One progress line per eigensolve; the shift and the solve count only mean something for Krylov.
@@ -160,28 +158,19 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
 void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options, const output::MeshData& mesh,
                    RunSummary& s) {
   s.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
-  output::RunInfo info;
-  info.scenario_yaml = spec.effective_yaml;
-  info.version = SPINFLATE_VERSION;
-  info.command = options.command;
+  const output::RunInfo info = run_info(spec, options);
   const bool xdmf = spec.output.xdmf && s.has_modal;  // the XDMF describes mode shapes
   if (!xdmf) {
     output::write_results_h5(s.h5_path, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
     return;
   }
-  // Both files or neither: the .h5 is staged under a partial name until the .xmf is written, so
-  // a failed .xmf leaves the earlier .h5 (and .xmf) as they were.
-  output::check_replaceable(s.h5_path);
-  const std::string staged = output::partial_name(s.h5_path);
+  // Both files or neither: the .h5 is the atomic write's partial file until the .xmf is written,
+  // so a failed .xmf leaves the earlier .h5 (and .xmf) as they were.
   s.xmf_path = replace_extension(s.h5_path, ".xmf");
-  try {
+  output::write_atomically(s.h5_path, [&](const std::string& staged) {
     output::write_results_h5(staged, info, mesh, &s.modal, s.sweep ? &*s.sweep : nullptr);
     output::write_modal_xdmf(s.xmf_path, base_name(s.h5_path), mesh, s.modal);
-    output::commit_partial(staged, s.h5_path);
-  } catch (...) {
-    std::remove(staged.c_str());
-    throw;
-  }
+  });
 }
 
 // Input checks that need the whole scenario (exit code 2 like every input error): at most one
@@ -259,10 +248,6 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Results never overwrite the scenario they come from (`-o` pointing at it by mistake).
 void check_output_path(const scenario::ScenarioSpec& spec, const std::string& h5) {
   if (h5.find('\0') != std::string::npos)
@@ -301,10 +286,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
       if (spec.output.xdmf) summary.xmf_path = replace_extension(summary.h5_path, ".xmf");
       if (!options.writer) return summary;
-      output::RunInfo info;
-      info.scenario_yaml = spec.effective_yaml;
-      info.version = SPINFLATE_VERSION;
-      info.command = options.command;
+      const output::RunInfo info = run_info(spec, options);
       TransientHooks hooks;
       hooks.interrupt = options.interrupt;
       run_transient_analysis(spec, *transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
@@ -317,10 +299,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       mesh = mesh_data(sys, k);
       summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
       if (!options.writer) return summary;
-      output::RunInfo info;
-      info.scenario_yaml = spec.effective_yaml;
-      info.version = SPINFLATE_VERSION;
-      info.command = options.command;
+      const output::RunInfo info = run_info(spec, options);
       summary.onset = run_onset_analysis(spec, *onset, sys, info, mesh, summary.h5_path, spec.output.xdmf, out, log,
                                          options.interrupt);
       out << "wrote " << summary.h5_path << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n"

@@ -24,6 +24,7 @@
 #include "integrators/transient_driver.hpp"
 #include "modal/sweep/operating_point.hpp"
 #include "integrators/dae/co_rotating_frame.hpp"
+#include "study/output_paths.hpp"
 #include "study/transient_cross_check.hpp"
 #include "core/model/observables.hpp"
 
@@ -156,6 +157,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   integrators::CoRotation rotation;
   rotation.rate0 = t.spin.at(0.0);
   output::TransientState saved;
+  const std::string fingerprint = model_fingerprint(sys);
   if (resume) {
     saved = output::read_last_frame(h5_path);
     if (saved.q.size() != sys.n_coordinates())
@@ -163,10 +165,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                                " coordinates, this scenario has " + std::to_string(sys.n_coordinates()));
     // The same model, or nothing (the file is not touched): another model's state would be
     // integrated as if it were this one's.
-    const std::string fp = model_fingerprint(sys);
-    if (!saved.model_fingerprint.empty() && saved.model_fingerprint != fp)
+    if (!saved.model_fingerprint.empty() && saved.model_fingerprint != fingerprint)
       throw std::runtime_error("resume: '" + h5_path + "' was written by another model (fingerprint " +
-                               saved.model_fingerprint + ", this scenario's " + fp +
+                               saved.model_fingerprint + ", this scenario's " + fingerprint +
                                ": the mesh, geometry, material or bodies differ); run without --resume to start afresh");
     if (!saved.scenario_yaml.empty() && saved.scenario_yaml != info.scenario_yaml)
       log << "spinflate: warning: the scenario differs from the one stored in " << h5_path << "; resuming anyway\n";
@@ -255,7 +256,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   std::unique_ptr<output::TransientWriter> writer =
       resume ? output::reopen_transient(h5_path, t0) : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10);
   writer->set_attribute("formulation", t.formulation == model::DaeFormulation::Index3 ? "index3" : "index2");
-  writer->set_attribute("model_fingerprint", model_fingerprint(sys));
+  writer->set_attribute("model_fingerprint", fingerprint);
   {
     std::ostringstream tol;
     tol.precision(15);  // round-trips what a scenario writes (at most 15 digits)
@@ -442,18 +443,21 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
     return true;
   };
+  // Ends the journal with its final status and writes the .xmf of the frames it holds.
+  auto close_journal = [&](const std::string& status) {
+    writer->finish(status);
+    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, base_name(h5_path), mesh, times);
+  };
   try {
     driver.run(observer);
   } catch (const StopRequest& r) {
     const std::string why = std::string("interrupted: ") + signal_name(r.signal) + " at t = " + std::to_string(r.time) +
                             " s (frames to t = " + std::to_string(last.time) + " s kept)";
-    writer->finish(why);
-    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+    close_journal(why);
     if (tty) log << "\n";
     throw Interrupted(why, r.signal, last.time);
   } catch (const integrators::IntegrationStopped& e) {
-    writer->finish(std::string("stopped: ") + e.what());
-    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+    close_journal(std::string("stopped: ") + e.what());
     if (tty) log << "\n";
     throw SolverStopped("the integrator stopped at t = " + std::to_string(e.time) + " s: " + e.what(), e.time);
   }
@@ -512,8 +516,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                             mth.found ? mth.kind + " at " + std::to_string(mth.value) : "none up to " + std::to_string(c.to));
     out << "  (modal sweeps " << std::fixed << std::setprecision(1) << c.seconds << " s)\n" << std::defaultfloat;
   }
-  writer->finish("complete");
-  if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, h5_path.substr(h5_path.find_last_of('/') + 1), mesh, times);
+  close_journal("complete");
   return sum;
 }
 

@@ -32,10 +32,6 @@ void check_replaceable(const std::string& path) {
                            " (results replace regular files only)");
 }
 
-void commit_partial(const std::string& partial, const std::string& path) {
-  if (std::rename(partial.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename '" + partial + "' to '" + path + "': " + std::strerror(errno));
-}
 
 void write_atomically(const std::string& path, const std::function<void(const std::string& partial)>& write) {
   // Checked up front because the libraries' own messages for this case are obscure.
@@ -48,7 +44,8 @@ void write_atomically(const std::string& path, const std::function<void(const st
   const std::string partial = partial_name(path);
   try {
     write(partial);
-    commit_partial(partial, path);
+    if (std::rename(partial.c_str(), path.c_str()) != 0)
+      throw std::runtime_error("cannot rename '" + partial + "' to '" + path + "': " + std::strerror(errno));
   } catch (...) {
     std::remove(partial.c_str());
     throw;

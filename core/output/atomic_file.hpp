@@ -21,9 +21,6 @@ std::string partial_name(const std::string& path);
 /// device, a FIFO, a directory): results never replace those.
 void check_replaceable(const std::string& path);
 
-/// Renames `partial` to `path`; throws std::runtime_error with the system's reason.
-void commit_partial(const std::string& partial, const std::string& path);
-
 /// `text` into `path` through write_atomically (the XDMF writers' output).
 void write_text_atomically(const std::string& path, const std::string& text);
 

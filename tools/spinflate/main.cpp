@@ -12,6 +12,7 @@
 // (frames kept, status "interrupted: …", --resume goes on; a second signal kills at once); the
 // reason is one line on stderr.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -76,12 +77,15 @@ int main(int argc, char** argv) {
     opt.resume = resume;
     // Only a run that writes as it goes can stop cleanly; the others die as usual (their files
     // are written atomically at the end, so nothing half-written is left).
-    for (const auto& a : spec.analyses)
-      if (std::holds_alternative<spinflate::scenario::TransientAnalysisSpec>(a) ||
-          std::holds_alternative<spinflate::scenario::OnsetAnalysisSpec>(a)) {
-        catch_stop_signals();
-        opt.interrupt = &g_interrupt;
-      }
+    const bool writes_as_it_goes =
+        std::any_of(spec.analyses.begin(), spec.analyses.end(), [](const spinflate::scenario::AnalysisSpec& a) {
+          return std::holds_alternative<spinflate::scenario::TransientAnalysisSpec>(a) ||
+                 std::holds_alternative<spinflate::scenario::OnsetAnalysisSpec>(a);
+        });
+    if (writes_as_it_goes) {
+      catch_stop_signals();
+      opt.interrupt = &g_interrupt;
+    }
     spinflate::study::run_scenario(spec, opt, std::cout, std::cerr);
   } catch (const spinflate::scenario::ScenarioError& e) {
     std::cerr << "spinflate: error: " << e.what() << "\n";
