@@ -1,5 +1,6 @@
 #include "study/run_onset.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -55,25 +56,34 @@ std::string onset_run_path(const std::string& h5_path, size_t k) {
   return replace_extension(h5_path, ".ramp" + std::to_string(k + 1) + ".h5");
 }
 
-output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const scenario::OnsetAnalysisSpec& o,
+output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const scenario::OnsetAnalysisSpec& onset,
                                      const model::SystemModel& sys, const output::RunInfo& info,
                                      const output::MeshData& mesh, const std::string& h5_path, bool xdmf,
                                      std::ostream& out, std::ostream& log, const std::atomic<int>* interrupt) {
-  const bool spin = o.parameter == scenario::OnsetAnalysisSpec::Parameter::Spin;
+  const bool spin = onset.parameter == scenario::OnsetAnalysisSpec::Parameter::Spin;
   output::OnsetData d;
   d.parameter = spin ? "spin" : "pressure";
   d.unit = spin ? "rad/s" : "Pa";
-  d.criterion = o.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell ? "southwell" : "deflection";
-  d.reference = o.reference;
+  d.criterion = onset.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell ? "southwell" : "deflection";
+  d.reference = onset.reference;
 
   // The modal side: the perfect structure (a bifurcation; the imperfect one only bends more).
   scenario::ScenarioSpec perfect = spec;
   perfect.tube.imperfection.amplitude = 0.0;
   const model::SystemModel perfect_sys = build_system(perfect);
-  const CrossCheck modal = modal_cross_check(perfect_sys, onset_run_spec(o, 0), o.to, o.modal_points, log);
+  const CrossCheck modal = modal_cross_check(perfect_sys, onset_run_spec(onset, 0), onset.to, onset.modal_points, log);
   d.modal_critical = modal.methods.size() > 0 && modal.methods[0].found ? modal.methods[0].value : kNaN;
   d.modal_critical_seed = modal.methods.size() > 1 && modal.methods[1].found ? modal.methods[1].value : kNaN;
-  const double scale = std::isfinite(d.modal_critical) ? d.modal_critical : o.to;
+  const double scale = std::isfinite(d.modal_critical) ? d.modal_critical : onset.to;
+  // stop_at: the runs end a little past the modal critical point, at the ramp rates of the full
+  // ramp (the rate, not the end, is what the extrapolation to a quasi-static ramp is over).
+  scenario::OnsetAnalysisSpec o = onset;
+  if (o.stop_at > 0.0 && std::isfinite(d.modal_critical) && o.stop_at * d.modal_critical < o.to) {
+    const double to = std::max(o.from + 1e-9 * (o.to - o.from), o.stop_at * d.modal_critical);
+    for (double& duration : o.ramp_durations) duration *= (to - o.from) / (o.to - o.from);
+    out << "onset: the runs end at " << value_text(to, spin) << " (" << o.stop_at << " x the modal critical point)\n";
+    o.to = to;
+  }
 
   std::vector<double> rates, onsets, peak_rates, peaks;
   for (size_t k = 0; k < o.ramp_durations.size(); ++k) {
@@ -99,7 +109,7 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     } catch (const SolverStopped& e) {
       status = std::string("stopped: ") + e.what();  // its frames are in its file and in p, w
     }
-    double onset = kNaN, imperfection = kNaN;
+    double found = kNaN, imperfection = kNaN;
     if (o.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell) {
       // The load of a spin is centrifugal, ∝ Ω²: Southwell's line is drawn in Ω² (for an
       // unbalanced rotor it is Jeffcott's w = e (Ω/ω)² / (1 − (Ω/ω)²) seen in the turning frame).
@@ -112,19 +122,19 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
       }
       const SouthwellFit fit = southwell_fit(load, w, lo, hi);
       if (fit.ok) {
-        onset = spin ? std::sqrt(fit.critical) : fit.critical;
+        found = spin ? std::sqrt(fit.critical) : fit.critical;
         imperfection = fit.imperfection;
         out << "onset: run " << k + 1 << ": Southwell fit" << (spin ? " in spin^2" : "") << " over " << fit.points
-            << " frames, critical " << value_text(onset, spin) << ", imperfection " << fit.imperfection << " m, r^2 "
+            << " frames, critical " << value_text(found, spin) << ", imperfection " << fit.imperfection << " m, r^2 "
             << std::setprecision(6) << fit.r_squared << "\n";
       } else {
         out << "onset: run " << k + 1 << ": no Southwell fit (" << fit.problem << ")\n";
       }
     } else {
       const double c = threshold_crossing(p, w, o.deflection);
-      if (c >= 0.0) onset = c;
+      if (c >= 0.0) found = c;
       out << "onset: run " << k + 1 << ": axis deflection grown by " << o.deflection << " m at "
-          << value_text(onset, spin) << "\n";
+          << value_text(found, spin) << "\n";
     }
     const double rate = (o.to - o.from) / t.duration;
     const Peak pk = interior_peak(p, w);
@@ -138,13 +148,13 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     d.peak_deflection.push_back(pk.index >= 0 ? pk.value : kNaN);
     d.ramp_duration.push_back(t.duration);
     d.ramp_rate.push_back(rate);
-    d.run_onset.push_back(onset);
+    d.run_onset.push_back(found);
     d.southwell_imperfection.push_back(imperfection);
     d.run_file.push_back(path);
     d.run_status.push_back(status);
-    if (std::isfinite(onset)) {
+    if (std::isfinite(found)) {
       rates.push_back(rate);
-      onsets.push_back(onset);
+      onsets.push_back(found);
     }
   }
   const RateExtrapolation ex = extrapolate_to_zero_rate(rates, onsets);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/model/rotating_frame.hpp"
@@ -23,6 +24,7 @@
 #include "study/output_paths.hpp"
 #include "study/run_sweep.hpp"
 #include "study/run_onset.hpp"
+#include "study/run_stability_map.hpp"
 #include "study/run_transient.hpp"
 #include "study/vis_surface.hpp"
 
@@ -199,9 +201,9 @@ void check_counts_against_model(const scenario::ScenarioSpec& spec, const model:
 }
 
 void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
-  int count[std::variant_size_v<scenario::AnalysisSpec>] = {};  // per alternative: modal, sweep, transient, onset
+  int count[std::variant_size_v<scenario::AnalysisSpec>] = {};  // per alternative: modal, sweep, transient, onset, map
   for (const auto& a : spec.analyses) ++count[a.index()];
-  const int modal = count[0], sweep = count[1], transient = count[2], onset = count[3];
+  const int modal = count[0], sweep = count[1], transient = count[2], onset = count[3] + count[4];
   auto fail = [&](const std::string& key, const std::string& problem, const std::string& allowed) {
     throw scenario::ScenarioError(spec.source_path, key, problem, std::nullopt, allowed);
   };
@@ -216,6 +218,7 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
   for (size_t i = 0; i < spec.analyses.size(); ++i) {
     const auto* tr = std::get_if<scenario::TransientAnalysisSpec>(&spec.analyses[i]);
     if (const auto* on = std::get_if<scenario::OnsetAnalysisSpec>(&spec.analyses[i])) tr = &on->transient;
+    if (const auto* mp = std::get_if<scenario::StabilityMapSpec>(&spec.analyses[i])) tr = &mp->onset.transient;
     if (!tr) continue;
     const auto& th = tr->thrusters;
     for (size_t k = 0; k < th.size(); ++k) {
@@ -238,7 +241,8 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
     if (std::holds_alternative<scenario::SweepAnalysisSpec>(spec.analyses[i]))
       fail(key, "a sweep needs an equilibrium under spin or pressure, which a lone free tube has not", need);
     if (std::holds_alternative<scenario::TransientAnalysisSpec>(spec.analyses[i]) ||
-        std::holds_alternative<scenario::OnsetAnalysisSpec>(spec.analyses[i]))
+        std::holds_alternative<scenario::OnsetAnalysisSpec>(spec.analyses[i]) ||
+        std::holds_alternative<scenario::StabilityMapSpec>(spec.analyses[i]))
       fail(key, "transient analyses and onset studies are built for the supported structure", need);
     const auto& m = std::get<scenario::ModalAnalysisSpec>(spec.analyses[i]);
     if (m.spin > 0.0) fail(key + ".spin", "a lone free tube has no relative equilibrium under spin", need);
@@ -304,6 +308,21 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
                                          options.interrupt);
       out << "wrote " << summary.h5_path << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n"
           << std::defaultfloat;
+      return summary;
+    }
+    if (const auto* map = std::get_if<scenario::StabilityMapSpec>(&spec.analyses[0])) {
+      // Every MPI rank computes its share of the points (each point writes its own files); only
+      // the writer prints the table and writes the map's file.
+      mesh = mesh_data(sys, k);
+      summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
+      const output::RunInfo info = run_info(spec, options);
+      std::ostringstream quiet;
+      summary.stability_map = run_stability_map(spec, *map, sys, info, mesh, summary.h5_path, spec.output.xdmf,
+                                                options.writer ? out : quiet, options.interrupt, options.map_runner,
+                                                options.writer);
+      if (options.writer)
+        out << "wrote " << summary.h5_path << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n"
+            << std::defaultfloat;
       return summary;
     }
     for (const auto& a : spec.analyses) {

@@ -13,6 +13,7 @@
 #include "core/output/results.hpp"
 #include "core/scenario/scenario_spec.hpp"
 #include "modal/sweep/sweep.hpp"
+#include "study/run_stability_map.hpp"
 
 namespace spinflate::study {
 
@@ -21,6 +22,9 @@ struct RunOptions {
   std::string command;      ///< stored as the root attribute `command`
   /// Runs a sweep; empty: modal::run_sweep in this process. spinflate-mpi passes the task farm.
   std::function<modal::SweepResult(const model::SystemModel&, const modal::SweepOptions&)> sweep_runner;
+  /// Deals out the points of a stability map; empty: threads in this process
+  /// (run_points_on_threads). spinflate-mpi passes the MPI farm.
+  MapPointRunner map_runner;
   /// false on the MPI ranks other than 0: compute, but write no file and print nothing.
   bool writer = true;
   /// A transient scenario goes on from the last frame of its output file (killed or stopped runs).
@@ -36,6 +40,7 @@ struct RunSummary {
   output::ModalData modal;
   std::optional<output::SweepData> sweep;
   std::optional<output::OnsetData> onset;  ///< `type: onset`
+  std::optional<output::StabilityMapData> stability_map;  ///< `type: stability_map`
 };
 
 /// Runs every analysis of `spec`; the results table goes to `out`, progress to `log`.

@@ -4,5 +4,5 @@ target_link_libraries(spinflate PRIVATE spinflate_study CLI11::CLI11 spinflate_w
 
 if(SPINFLATE_HAVE_MPI)
   add_executable(spinflate-mpi spinflate/main_mpi.cpp)
-  target_link_libraries(spinflate-mpi PRIVATE spinflate_study spinflate_sweep_mpi CLI11::CLI11 spinflate_warnings)
+  target_link_libraries(spinflate-mpi PRIVATE spinflate_study spinflate_sweep_mpi spinflate_study_mpi CLI11::CLI11 spinflate_warnings)
 endif()

@@ -8,6 +8,7 @@ add_library(spinflate_output
   transient_writer.cpp
   transient_xdmf.cpp
   onset_writer.cpp
+  stability_map_writer.cpp
 )
 target_include_directories(spinflate_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # HDF5 is PUBLIC because h5_file.hpp exposes hid_t for callers that add their own datasets.

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <functional>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -148,18 +149,22 @@ ElementSpec read_element(MapReader& map) {
   return e;
 }
 
-const char* const kSpinRange = "a spin speed in [0, 1e4] (rad/s) about Z";
-const char* const kPressureRange = "a gauge pressure in [0, 1e10] (Pa)";
-constexpr double kMaxSpin = 1e4, kMaxPressure = 1e10;  // rad/s, Pa: the program's physical scope
+// A quantity's allowed values for messages, with the upper end of the program's physical scope.
+struct Range {
+  const char* allowed;
+  double highest = HUGE_VAL;
+};
+constexpr Range kSpin{"a spin speed in [0, 1e4] (rad/s) about Z", 1e4};
+constexpr Range kPressure{"a gauge pressure in [0, 1e10] (Pa)", 1e10};
 
-double read_non_negative(const ValueReader& v, const char* allowed) {
+double read_non_negative(const ValueReader& v, Range range) {
   const double x = v.as_double();
-  if (!std::isfinite(x) || !(x >= 0.0)) v.fail("must be finite and not negative", allowed);
-  // Spin and pressure have an upper end (their texts name it).
-  const double highest = allowed == kSpinRange ? kMaxSpin : allowed == kPressureRange ? kMaxPressure : HUGE_VAL;
-  if (x > highest) v.fail("outside the range this program is built for", allowed);
+  if (!std::isfinite(x) || !(x >= 0.0)) v.fail("must be finite and not negative", range.allowed);
+  if (x > range.highest) v.fail("outside the range this program is built for", range.allowed);
   return x;
 }
+
+double read_non_negative(const ValueReader& v, const char* allowed) { return read_non_negative(v, Range{allowed}); }
 
 ModalAnalysisSpec::Solver read_solver(const ValueReader& solver) {
   using Solver = ModalAnalysisSpec::Solver;
@@ -190,8 +195,8 @@ LinearizationSpec read_linearization(const ValueReader& v) {
 ModalAnalysisSpec read_modal(MapReader& map) {
   map.expect_keys({"type", "modes", "solver", "shift", "spin", "pressure", "linearization"});
   ModalAnalysisSpec m;
-  if (const auto spin = map.optional("spin")) m.spin = read_non_negative(*spin, kSpinRange);
-  if (const auto p = map.optional("pressure")) m.pressure = read_non_negative(*p, kPressureRange);
+  if (const auto spin = map.optional("spin")) m.spin = read_non_negative(*spin, kSpin);
+  if (const auto p = map.optional("pressure")) m.pressure = read_non_negative(*p, kPressure);
   if (const auto l = map.optional("linearization")) m.linearization = read_linearization(*l);
   m.modes = read_int_at_least(map, "modes", 1, m.modes);
   if (m.modes > kMaxModes) map.required("modes").fail("out of range", "an integer in [1, " + std::to_string(kMaxModes) + "]");
@@ -202,11 +207,11 @@ ModalAnalysisSpec read_modal(MapReader& map) {
 }
 
 // A number or a non-empty list of numbers, each >= 0.
-std::vector<double> read_value_list(const ValueReader& v, const char* allowed) {
-  if (!v.is_sequence()) return {read_non_negative(v, allowed)};
+std::vector<double> read_value_list(const ValueReader& v, Range range) {
+  if (!v.is_sequence()) return {read_non_negative(v, range)};
   std::vector<double> out;
-  for (const ValueReader& item : v.as_sequence()) out.push_back(read_non_negative(item, allowed));
-  if (out.empty()) v.fail("the list is empty", allowed);
+  for (const ValueReader& item : v.as_sequence()) out.push_back(read_non_negative(item, range));
+  if (out.empty()) v.fail("the list is empty", range.allowed);
   return out;
 }
 
@@ -219,7 +224,7 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
   w.parameter = parameter.as_choice<Parameter>({{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}},
                                                "unknown sweep parameter", "spin (rad/s), pressure (Pa)");
   const bool spin = w.parameter == SweepAnalysisSpec::Parameter::Spin;
-  const char* swept_range = spin ? kSpinRange : kPressureRange;
+  const Range swept_range = spin ? kSpin : kPressure;
   if (const auto values = map.optional("values")) {
     if (map.optional("from") || map.optional("to") || map.optional("points"))
       values->fail("given together with from/to/points", "either values: [...] or from, to and points");
@@ -241,7 +246,7 @@ SweepAnalysisSpec read_sweep(MapReader& map) {
   if (map.optional(spin ? "spin" : "pressure"))
     map.required(spin ? "spin" : "pressure")
         .fail("is the swept parameter", std::string("from/to/points or values; give the fixed ") + fixed_key);
-  if (const auto fixed = map.optional(fixed_key)) w.lines = read_value_list(*fixed, spin ? kPressureRange : kSpinRange);
+  if (const auto fixed = map.optional(fixed_key)) w.lines = read_value_list(*fixed, spin ? kPressure : kSpin);
   w.modes = read_int_at_least(map, "modes", 1, w.modes);
   if (w.modes > kMaxModes) map.required("modes").fail("out of range", "an integer in [1, " + std::to_string(kMaxModes) + "]");
   w.track = read_int_at_least(map, "track", 0, w.track);
@@ -305,15 +310,19 @@ void check_frame_count(const ValueReader& interval, double duration, double outp
 
 // `onset_keys`: the keys of an onset analysis, read before (an onset holds the keys of its runs
 // beside its own; their duration is set per run, so it is not read here).
-TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {}) {
+std::vector<std::string> transient_keys(const std::vector<std::string>& onset_keys) {
   std::vector<std::string> keys{"type", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
                                 "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
                                 "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
                                 "stop_spin", "gravity"};
-  const bool onset = !onset_keys.empty();
-  if (!onset) keys.push_back("duration");
+  if (onset_keys.empty()) keys.push_back("duration");
   keys.insert(keys.end(), onset_keys.begin(), onset_keys.end());
-  map.expect_keys(keys);
+  return keys;
+}
+
+TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {}) {
+  const bool onset = !onset_keys.empty();
+  map.expect_keys(transient_keys(onset_keys));
   TransientAnalysisSpec t;
   if (!onset) t.duration = read_positive(map, "duration", "s");
   t.output_interval = read_positive(map, "output_interval", "s");
@@ -323,7 +332,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.formulation = f->as_choice<F>({{"index2", F::Index2}, {"index3", F::Index3}}, "unknown formulation",
                                     "index2 (stabilized GGL), index3");
   }
-  if (const auto spin = map.optional("spin")) t.spin = read_profile(*spin, "rad/s", true, kMaxSpin);
+  if (const auto spin = map.optional("spin")) t.spin = read_profile(*spin, "rad/s", true, kSpin.highest);
   const bool spinning = t.spin.from != 0.0 || t.spin.to != 0.0;
   t.frame = spinning ? TransientAnalysisSpec::Frame::Rotating : TransientAnalysisSpec::Frame::Inertial;
   if (const auto f = map.optional("frame")) {
@@ -340,7 +349,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.frame_tolerance = ft->as_double();
     if (!(t.frame_tolerance > 0.0 && t.frame_tolerance <= 10.0)) ft->fail("out of range", "a spin rate in (0, 10] (rad/s)");
   }
-  if (const auto p = map.optional("pressure")) t.pressure = read_profile(*p, "Pa", true, kMaxPressure);
+  if (const auto p = map.optional("pressure")) t.pressure = read_profile(*p, "Pa", true, kPressure.highest);
   if (const auto list = map.optional("thrusters")) {
     for (const ValueReader& item : list->as_sequence()) {
       MapReader m = item.as_map();
@@ -412,22 +421,34 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
   return t;
 }
 
-OnsetAnalysisSpec read_onset(MapReader& map) {
-  const std::vector<std::string> own{"parameter", "from",          "to",           "ramp_durations", "criterion",
-                                     "window",    "deflection",    "modal_points", "reference"};
+// `map_keys`: the keys of a stability map around the onset study, read by its caller; a map
+// holds its own per-point references and the held parameter, so neither is an onset key there.
+OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map_keys = {},
+                             const std::function<void(const OnsetAnalysisSpec&)>& read_map_keys = {}) {
+  std::vector<std::string> own{"parameter", "from",         "to",        "ramp_durations", "criterion",
+                               "window",    "deflection",   "modal_points", "stop_at"};
+  const bool in_map = !map_keys.empty();
+  if (!in_map) own.push_back("reference");
+  own.insert(own.end(), map_keys.begin(), map_keys.end());
+  // A misspelt key is named before anything else is read; keys that are a transient's or an
+  // onset's but not this analysis's are let through here to get their own message below.
+  std::vector<std::string> known = transient_keys(own);
+  known.push_back("duration");
+  if (in_map) known.push_back("reference");
+  map.expect_keys(known);
   OnsetAnalysisSpec o;
   using Parameter = OnsetAnalysisSpec::Parameter;
   o.parameter = map.required("parameter").as_choice<Parameter>({{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}},
                                                                "unknown onset parameter",
                                                                "pressure (Pa), spin (rad/s, a frame turning about Z)");
   const bool spin = o.parameter == Parameter::Spin;
-  const char* range = spin ? kSpinRange : kPressureRange;
+  const Range range = spin ? kSpin : kPressure;
   if (const auto f = map.optional("from")) o.from = read_non_negative(*f, range);
   const ValueReader to = map.required("to");
   o.to = read_non_negative(to, range);
   if (!(o.to > o.from)) to.fail("the ramp does not rise", std::string("a value > from (") + number_text(o.from) + ")");
   const ValueReader durations = map.required("ramp_durations");
-  o.ramp_durations = read_value_list(durations, "ramp durations > 0 (s), one transient each");
+  o.ramp_durations = read_value_list(durations, Range{"ramp durations > 0 (s), one transient each"});
   for (const double d : o.ramp_durations)
     if (!(d > 0.0) || !std::isfinite(d)) durations.fail("a ramp of zero duration", "ramp durations > 0 (s), one transient each");
   if (o.ramp_durations.size() > 10) durations.fail("too many ramps", "1 ... 10 durations (each is a transient run)");
@@ -451,15 +472,29 @@ OnsetAnalysisSpec read_onset(MapReader& map) {
     map.required("deflection");  // fails: the criterion needs it
   }
   o.modal_points = read_int_in(map, "modal_points", 2, 1000, o.modal_points);
-  if (const auto r = map.optional("reference")) o.reference = read_non_negative(*r, range);
+  if (!in_map)
+    if (const auto r = map.optional("reference")) o.reference = read_non_negative(*r, range);
+  if (const auto st = map.optional("stop_at")) {
+    o.stop_at = st->as_double();
+    if (!(o.stop_at == 0.0 || (o.stop_at >= 1.0 && o.stop_at <= 10.0)))
+      st->fail("out of range", "0 (each run ramps to `to`) or a factor in [1, 10] on the modal critical value");
+  }
   // The run's own keys; the ramp and what only a single transient means are not among them.
   const char* ramped = spin ? "spin" : "pressure";
-  for (const char* key : {ramped, "cross_check", "stop_spin", "duration"})
-    if (const auto v = map.optional(key))
-      v->fail(std::string("not an onset key: ") +
-                  (key == ramped ? "the ramp of the onset parameter is `from`/`to`/`ramp_durations`"
-                                 : "each run's length is its ramp duration; the onset study is its own cross-check"),
+  const char* held = spin ? "pressure" : "spin";
+  std::vector<const char*> not_here{ramped, "cross_check", "stop_spin", "duration"};
+  if (in_map) not_here.insert(not_here.end(), {held, "reference"});
+  for (const char* key : not_here)
+    if (const auto v = map.optional(key)) {
+      const std::string why = key == ramped ? "the ramp of the onset parameter is `from`/`to`/`ramp_durations`"
+                              : key == held ? "a stability map holds it at each of its `held` values"
+                              : key == std::string("reference")
+                                  ? "a stability map gives one per point, `references`"
+                                  : "each run's length is its ramp duration; the onset study is its own cross-check";
+      v->fail(std::string(in_map ? "not a stability map key: " : "not an onset key: ") + why,
               "the keys of `type: transient` except duration, cross_check, stop_spin and the ramped parameter");
+    }
+  if (read_map_keys) read_map_keys(o);  // before the runs' keys, whose reader checks that all were read
   o.transient = read_transient(map, own);
   for (const double d : o.ramp_durations) check_frame_count(map.required("output_interval"), d, o.transient.output_interval);
   if (spin && o.transient.frame != TransientAnalysisSpec::Frame::Inertial &&
@@ -467,6 +502,39 @@ OnsetAnalysisSpec read_onset(MapReader& map) {
     map.required("frame").fail("a spin onset ramps a rotating frame", "rotating (or leave frame out)");
   if (spin) o.transient.frame = TransientAnalysisSpec::Frame::Rotating;
   return o;
+}
+
+StabilityMapSpec read_stability_map(MapReader& map) {
+  StabilityMapSpec s;
+  s.onset = read_onset(map, {"held", "references", "threads"}, [&](const OnsetAnalysisSpec& o) {
+    const bool spin = o.parameter == OnsetAnalysisSpec::Parameter::Spin;
+    const ValueReader held = map.required("held");
+    s.held = read_value_list(held, spin ? kPressure : kSpin);  // the parameter that is not ramped
+    if (s.held.size() > StabilityMapSpec::kMaxMapPoints)
+      held.fail("too many points (" + std::to_string(s.held.size()) + ")",
+                "1 ... " + std::to_string(StabilityMapSpec::kMaxMapPoints) + " values (each is an onset study)");
+    for (size_t k = 1; k < s.held.size(); ++k)
+      if (!(s.held[k] > s.held[k - 1])) held.fail("the values do not increase", "increasing values");
+    if (const auto r = map.optional("references")) {
+      s.references = read_value_list(*r, spin ? kSpin : kPressure);
+      if (s.references.size() != s.held.size())
+        r->fail(std::to_string(s.references.size()) + " references for " + std::to_string(s.held.size()) + " points",
+                "one closed-form critical value per `held` value, in the ramped parameter's unit");
+    }
+    s.threads = read_int_in(map, "threads", 0, 1024, s.threads);
+  });
+  // The transient's initial state: every point starts from its equilibrium at the held value.
+  if (const auto i = map.optional("initial"))
+    if (s.onset.transient.initial != TransientAnalysisSpec::Initial::Equilibrium)
+      i->fail("a stability map starts each point from its equilibrium", "equilibrium (or leave initial out)");
+  s.onset.transient.initial = TransientAnalysisSpec::Initial::Equilibrium;
+  if (s.onset.parameter == OnsetAnalysisSpec::Parameter::Pressure) {
+    if (s.onset.transient.frame == TransientAnalysisSpec::Frame::CoRotating)
+      map.required("frame").fail("a stability map over spin holds a frame turning at each `held` rate",
+                                 "rotating (or leave frame out)");
+    s.onset.transient.frame = TransientAnalysisSpec::Frame::Rotating;
+  }
+  return s;
 }
 
 // Analyses are tagged maps: `type` picks the alternative and the set of allowed keys.
@@ -478,7 +546,8 @@ AnalysisSpec read_analysis(const ValueReader& item) {
   if (name == "sweep") return read_sweep(map);
   if (name == "transient") return read_transient(map);
   if (name == "onset") return read_onset(map);
-  type.fail("unknown analysis type", "modal, sweep, transient, onset");
+  if (name == "stability_map") return read_stability_map(map);
+  type.fail("unknown analysis type", "modal, sweep, transient, onset, stability_map");
   return {};  // not reached: fail throws
 }
 

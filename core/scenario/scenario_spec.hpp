@@ -227,17 +227,35 @@ struct OnsetAnalysisSpec {
   double deflection = 0.0;                     ///< m, criterion deflection
   int modal_points = 12;                       ///< points of each modal sweep over [0, to]
   std::optional<double> reference;             ///< a closed-form critical value, same unit
+  /// > 0: each run ends at min(to, stop_at × the modal critical value), its duration shortened
+  /// in proportion so that the ramp rate stays (time is not spent far past the onset); 0: at `to`.
+  double stop_at = 0.0;
   /// The runs' keys (formulation, tolerances, damping, output_interval, …); duration and the ramped
   /// profile are set per run.
   TransientAnalysisSpec transient;
 };
 
-/// One entry of `analyses:`: its `type:` picks the alternative.
-using AnalysisSpec = std::variant<ModalAnalysisSpec, SweepAnalysisSpec, TransientAnalysisSpec, OnsetAnalysisSpec>;
+/// `type: stability_map` — onset studies over a second parameter: at each `held` value of the
+/// parameter that is not ramped (pressure when spin is ramped, spin when pressure is), one onset
+/// study from the equilibrium at that value; the onsets and the modal critical points of all of
+/// them draw the stability boundary in the (held, ramped) plane. The points are independent and
+/// run on `threads` threads (and over MPI ranks in spinflate-mpi).
+struct StabilityMapSpec {
+  OnsetAnalysisSpec onset;             ///< the ramp, criterion and runs of every point
+  std::vector<double> held;            ///< the held parameter's values (Pa or rad/s), 1 … kMaxMapPoints
+  std::vector<double> references;      ///< closed-form critical values per point (empty: none)
+  int threads = 0;                     ///< 0: one per core (at most one per point)
+  static constexpr size_t kMaxMapPoints = 100;
+};
 
-/// The `type:` word of an analysis, for messages and output: "modal", "sweep", "transient" or "onset".
+/// One entry of `analyses:`: its `type:` picks the alternative.
+using AnalysisSpec =
+    std::variant<ModalAnalysisSpec, SweepAnalysisSpec, TransientAnalysisSpec, OnsetAnalysisSpec, StabilityMapSpec>;
+
+/// The `type:` word of an analysis, for messages and output: "modal", "sweep", "transient",
+/// "onset" or "stability_map".
 inline const char* analysis_type(const AnalysisSpec& a) {
-  static constexpr const char* kNames[] = {"modal", "sweep", "transient", "onset"};
+  static constexpr const char* kNames[] = {"modal", "sweep", "transient", "onset", "stability_map"};
   return kNames[a.index()];
 }
 

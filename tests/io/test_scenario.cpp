@@ -550,6 +550,62 @@ TEST(ScenarioErrors, OnsetKeys) {
   EXPECT_TRUE(Contains(needs, "deflection")) << needs;
   const std::string kind = error_of(with("  - type: modal\n", "  - type: onsets\n"));
   EXPECT_TRUE(Contains(kind, "modal, sweep, transient, onset")) << kind;
+  EXPECT_EQ(std::get<OnsetAnalysisSpec>(load_scenario_string(kOnset + "    reference: 4.0e4\n", kName).analyses[0]).reference, 4.0e4);
+  const std::string stop = error_of(kOnset + "    stop_at: 0.5\n");
+  EXPECT_TRUE(Contains(stop, "analyses[0].stop_at: out of range")) << stop;
+  EXPECT_EQ(std::get<OnsetAnalysisSpec>(load_scenario_string(kOnset + "    stop_at: 1.2\n", kName).analyses[0]).stop_at, 1.2);
+}
+
+// type: stability_map: the onset keys, `held` values of the other parameter, one reference per
+// point; every point starts from its equilibrium, a held spin turns the frame.
+const std::string kMap = with("  - type: modal\n",
+                              "  - type: stability_map\n"
+                              "    parameter: spin\n"
+                              "    to: 12.0\n"
+                              "    held: [0, 10000, 20000]\n"
+                              "    ramp_durations: [40, 80]\n"
+                              "    output_interval: 0.5\n");
+
+TEST(ScenarioLoad, StabilityMapIsRead) {
+  const auto spec = load_scenario_string(kMap + "    references: [11, 9.7, 7.9]\n    threads: 2\n", kName);
+  EXPECT_EQ(std::string(analysis_type(spec.analyses[0])), "stability_map");
+  const auto& m = std::get<StabilityMapSpec>(spec.analyses[0]);
+  EXPECT_EQ(m.held, (std::vector<double>{0.0, 10000.0, 20000.0}));
+  EXPECT_EQ(m.references, (std::vector<double>{11.0, 9.7, 7.9}));
+  EXPECT_EQ(m.threads, 2);
+  EXPECT_EQ(m.onset.parameter, OnsetAnalysisSpec::Parameter::Spin);
+  EXPECT_EQ(m.onset.to, 12.0);
+  EXPECT_EQ(m.onset.transient.frame, TransientAnalysisSpec::Frame::Rotating);
+  EXPECT_EQ(m.onset.transient.initial, TransientAnalysisSpec::Initial::Equilibrium);
+  const auto over_spin = load_scenario_string(
+      kMap, kName, {"analyses.0.parameter=pressure", "analyses.0.to=40000", "analyses.0.held=[0, 2, 4]"});
+  const auto& p = std::get<StabilityMapSpec>(over_spin.analyses[0]);
+  EXPECT_EQ(p.onset.transient.frame, TransientAnalysisSpec::Frame::Rotating);  // the held spin turns the frame
+  EXPECT_TRUE(p.references.empty());
+}
+
+TEST(ScenarioErrors, StabilityMapKeys) {
+  const std::string held = error_of(kMap + "    pressure: 100.0\n");
+  EXPECT_TRUE(Contains(held, "analyses[0].pressure: not a stability map key: a stability map holds it")) << held;
+  const std::string one = error_of(kMap + "    reference: 11.0\n");
+  EXPECT_TRUE(Contains(one, "one per point, `references`")) << one;
+  const std::string count = error_of(kMap + "    references: [11, 9.7]\n");
+  EXPECT_TRUE(Contains(count, "analyses[0].references: 2 references for 3 points")) << count;
+  const std::string order = error_of(kMap, {"analyses.0.held=[0, 20000, 10000]"});
+  EXPECT_TRUE(Contains(order, "analyses[0].held: the values do not increase")) << order;
+  const std::string range = error_of(kMap, {"analyses.0.held=[0, 2e10]"});
+  EXPECT_TRUE(Contains(range, "a gauge pressure in [0, 1e10] (Pa)")) << range;
+  const std::string missing = error_of(with("  - type: modal\n", "  - type: stability_map\n    parameter: spin\n"
+                                            "    to: 12.0\n    ramp_durations: [40]\n    output_interval: 0.5\n"));
+  EXPECT_TRUE(Contains(missing, "held")) << missing;
+  const std::string rest = error_of(kMap + "    initial: rest\n");
+  EXPECT_TRUE(Contains(rest, "analyses[0].initial: a stability map starts each point from its equilibrium")) << rest;
+  const std::string typo = error_of(kMap + "    helds: [1]\n");
+  EXPECT_TRUE(Contains(typo, "helds")) << typo;
+  std::string many = "[";
+  for (int k = 0; k <= 100; ++k) many += (k ? ", " : "") + std::to_string(k);
+  const std::string big = error_of(kMap, {"analyses.0.held=" + many + "]"});
+  EXPECT_TRUE(Contains(big, "analyses[0].held: too many points (101)")) << big;
 }
 
 // Bounds before work (issue #13): the frame count duration / output_interval is bounded and an

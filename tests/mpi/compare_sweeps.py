@@ -1,6 +1,10 @@
 #!/usr/bin/python3
 """Exit 0 if two result files hold the same /sweep and /mesh (every dataset equal bit for bit,
-every attribute equal); print the first difference and exit 1 otherwise."""
+every attribute equal); print the first difference and exit 1 otherwise.
+
+    compare_sweeps.py A.h5 B.h5                       /sweep and /mesh
+    compare_sweeps.py A.h5 B.h5 stability_map         /stability_map and /mesh; its wall times
+                                                      and the point files' folders may differ"""
 import sys
 
 import h5py
@@ -18,12 +22,18 @@ def walk(g, prefix=""):
 def same(a, b):
     if a.dtype.kind in "OSU" or b.dtype.kind in "OSU":
         return a.shape == b.shape and [str(x) for x in a.ravel()] == [str(x) for x in b.ravel()]
-    return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a, b)
+    return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a, b, equal_nan=a.dtype.kind == "f")
 
 
-def main(pa, pb):
+# Datasets that legitimately differ between two runs of a stability map: wall times, and file
+# names that carry the output's own name (compared by their point suffix).
+SKIP = {"/stability_map/seconds"}
+SUFFIX = {"/stability_map/point_file"}
+
+
+def main(pa, pb, group="sweep"):
     with h5py.File(pa, "r") as fa, h5py.File(pb, "r") as fb:
-        for top in ("sweep", "mesh"):
+        for top in (group, "mesh"):
             items_a, items_b = dict(walk(fa[top], "/" + top)), dict(walk(fb[top], "/" + top))
             if set(items_a) != set(items_b):
                 print(f"objects differ: {sorted(set(items_a) ^ set(items_b))}")
@@ -34,6 +44,14 @@ def main(pa, pb):
                     if name not in va.attrs or name not in vb.attrs or str(va.attrs[name]) != str(vb.attrs[name]):
                         print(f"{path} attribute {name} differs")
                         return 1
+                if path in SKIP:
+                    continue
+                if path in SUFFIX:
+                    ends = lambda d: [str(x).rsplit(".point", 1)[-1] for x in d[()].ravel()]  # noqa: E731
+                    if ends(va) != ends(vb):
+                        print(f"{path} differs")
+                        return 1
+                    continue
                 if isinstance(va, h5py.Dataset) and not same(va[()], vb[()]):
                     print(f"{path} differs")
                     return 1
@@ -41,9 +59,12 @@ def main(pa, pb):
                 if str(fa[top].attrs.get(name)) != str(fb[top].attrs.get(name)):
                     print(f"/{top} attribute {name} differs")
                     return 1
-        print(f"identical: /sweep ({fa['sweep/frequency_hz'].shape[0]} points, {fa['sweep'].attrs['lines']} lines) and /mesh")
+        if group == "sweep":
+            print(f"identical: /sweep ({fa['sweep/frequency_hz'].shape[0]} points, {fa['sweep'].attrs['lines']} lines) and /mesh")
+        else:
+            print(f"identical: /{group} and /mesh")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(*sys.argv[1:4]))

@@ -2,3 +2,6 @@
 # cases of docs/validation.md "Onset studies" (validation, about a minute each).
 spinflate_test(test_onset_estimates SOURCES test_onset_estimates.cpp LIBS spinflate_study)
 spinflate_test(test_onset_cases SOURCES test_onset_cases.cpp LIBS spinflate_study LABELS "validation")
+spinflate_test(test_map_points SOURCES test_map_points.cpp LIBS spinflate_study)
+# The stability map of scenarios/onset/spinning_tube_map.yaml (~105 s on 2 cores).
+spinflate_test(test_stability_map_case SOURCES test_stability_map_case.cpp LIBS spinflate_study LABELS "validation")

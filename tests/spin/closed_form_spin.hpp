@@ -223,4 +223,32 @@ inline double ring_mode_omega2(double E, double nu, double rho, double t, double
   return n2 * (n2 - 1) * (D * (n2 - 1) / (R * R * R) + P) / (rho * t * R * (n2 + 1));
 }
 
+// ---------------------------------------------------------------------------------------------
+// (h) Clamped–clamped beam-column spinning about its own axis, seen in the turning frame.
+//
+// A static bend w(x) of a shaft turning at Ω about its straight axis, compressed by N, is held by
+// its own centrifugal load ρAΩ² w (Euler–Bernoulli, no rotary inertia):
+//   EI w'''' + N w'' − ρA Ω² w = 0,   w = w' = 0 at x = 0, L.
+// With w = A cosh αx + B sinh αx + C cos βx + D sin βx and α², −β² the roots of
+// EI s² + N s − ρAΩ² = 0, the four end conditions have a non-zero solution where
+//   D(Ω) = 2αβ (1 − cosh αL cos βL) + (α² − β²) sinh αL sin βL = 0                      (H1)
+// (the clamped beam-column frequency equation, with the turning frame's −ρAΩ² w in place of the
+// inertia −ρAω² w). N = 0: cosh λ cos λ = 1, λ = 4.730041, Ω = λ² √(EI/ρA)/L²; Ω → 0: N → the
+// clamped Euler load 4π² EI/L². The lowest root is the rotor's critical speed.
+inline double clamped_beam_column_D(double omega, double EI, double rhoA, double L, double N) {
+  const double s = std::sqrt(N * N + 4.0 * EI * rhoA * omega * omega);
+  const double a = std::sqrt((s - N) / (2.0 * EI)), b = std::sqrt((s + N) / (2.0 * EI));
+  return 2.0 * a * b * (1.0 - std::cosh(a * L) * std::cos(b * L)) + (a * a - b * b) * std::sinh(a * L) * std::sin(b * L);
+}
+
+/// The lowest root Ω > 0 of (H1) (rad/s), for N below the Euler load (past it the lowest root is
+/// the next mode's); throws where none is found up to twice the unloaded value.
+inline double clamped_beam_column_critical_speed(double EI, double rhoA, double L, double N) {
+  const double top = 2.0 * 4.730041 * 4.730041 * std::sqrt(EI / rhoA) / (L * L);
+  const auto r = sign_changes([&](double w) { return clamped_beam_column_D(w, EI, rhoA, L, N); }, 1e-6 * top, top,
+                              1e-3 * top, 1);
+  if (r.empty()) throw std::runtime_error("clamped_beam_column_critical_speed: no root");
+  return r[0];
+}
+
 }  // namespace spinflate::testing::spin

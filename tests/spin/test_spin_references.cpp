@@ -59,3 +59,17 @@ TEST(SpinReferences, PressurizedRing) {
   EXPECT_NEAR(cf::ring_mode_omega2(E, nu, rho, t, R, 2, -3 * D / (R * R * R)), 0.0, 1e-9 * w0 * w0);
   EXPECT_NEAR(cf::ring_mode_omega2(E, nu, rho, t, R, 3, -8 * D / (R * R * R)), 0.0, 1e-9 * w0 * w0);
 }
+
+// (H1): N = 0 gives the clamped–clamped bending frequency, λ = 4.730041 (cosh λ cos λ = 1; Blevins,
+// Formulas for Natural Frequency and Mode Shape, Table 8-1); near the clamped Euler load 4π²EI/L²
+// the critical speed falls to zero, and at N = N_E/2 it follows the one-mode estimate
+// Ω² ≈ Ω0² (1 − N / N_E) to within the mode's change of shape (< 1 %).
+TEST(SpinReferences, ClampedBeamColumnCriticalSpeed) {
+  const double EI = 78.5398, rhoA = 0.502655, L = 5.0;
+  const double w0 = 4.730041 * 4.730041 * std::sqrt(EI / rhoA) / (L * L);
+  EXPECT_NEAR(cf::clamped_beam_column_critical_speed(EI, rhoA, L, 0.0), w0, 1e-6 * w0);
+  const double NE = 4.0 * M_PI * M_PI * EI / (L * L);
+  EXPECT_LT(cf::clamped_beam_column_critical_speed(EI, rhoA, L, 0.999 * NE), 0.05 * w0);
+  const double half = cf::clamped_beam_column_critical_speed(EI, rhoA, L, 0.5 * NE);
+  EXPECT_NEAR(half, w0 * std::sqrt(0.5), 0.01 * w0 * std::sqrt(0.5));
+}

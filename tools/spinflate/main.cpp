@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
 
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+  bool resumable = false;  // a lone transient goes on with --resume; onset studies and maps start over
   try {
     const auto spec = spinflate::scenario::load_scenario_file(scenario_path, overrides);
     if (print_scenario) {
@@ -80,8 +81,10 @@ int main(int argc, char** argv) {
     const bool writes_as_it_goes =
         std::any_of(spec.analyses.begin(), spec.analyses.end(), [](const spinflate::scenario::AnalysisSpec& a) {
           return std::holds_alternative<spinflate::scenario::TransientAnalysisSpec>(a) ||
-                 std::holds_alternative<spinflate::scenario::OnsetAnalysisSpec>(a);
+                 std::holds_alternative<spinflate::scenario::OnsetAnalysisSpec>(a) ||
+                 std::holds_alternative<spinflate::scenario::StabilityMapSpec>(a);
         });
+    resumable = std::holds_alternative<spinflate::scenario::TransientAnalysisSpec>(spec.analyses.front());
     if (writes_as_it_goes) {
       catch_stop_signals();
       opt.interrupt = &g_interrupt;
@@ -91,7 +94,9 @@ int main(int argc, char** argv) {
     std::cerr << "spinflate: error: " << e.what() << "\n";
     return 2;
   } catch (const spinflate::study::Interrupted& e) {
-    std::cerr << "spinflate: " << e.what() << "; the frames are saved, --resume goes on\n";
+    std::cerr << "spinflate: " << e.what()
+              << (resumable ? "; the frames are saved, --resume goes on\n"
+                            : "; the finished runs and the frames so far are saved (a new run starts the study over)\n");
     return 128 + e.signal;
   } catch (const spinflate::study::SolverStopped& e) {
     std::cerr << "spinflate: stopped: " << e.what() << " (results up to then are saved)\n";

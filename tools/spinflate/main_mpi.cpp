@@ -1,5 +1,5 @@
-// spinflate-mpi: `spinflate run` with the lines of a sweep dealt out to MPI ranks
-// (modal/sweep/sweep_mpi.hpp). Rank 0 prints and writes the result file, which is identical to
+// spinflate-mpi: `spinflate run` with the lines of a sweep (modal/sweep/sweep_mpi.hpp) and the
+// points of a stability map (study/stability_map_mpi.hpp) dealt out to MPI ranks. Rank 0 prints and writes the result file, which is identical to
 // the one `spinflate run` writes; the other ranks compute silently. Usage:
 //   mpirun -np 4 spinflate-mpi run SCENARIO.yaml [-o OUT.h5] [--set key=value]...
 // Modal analyses (one operating point) run on every rank; only rank 0 writes them.
@@ -13,6 +13,7 @@
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/sweep/sweep_mpi.hpp"
+#include "study/stability_map_mpi.hpp"
 #include "study/run_scenario.hpp"
 
 int main(int argc, char** argv) {
@@ -20,9 +21,9 @@ int main(int argc, char** argv) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  CLI::App app{"spinflate-mpi: spinflate run with sweep lines spread over MPI ranks"};
+  CLI::App app{"spinflate-mpi: spinflate run with sweep lines and stability-map points spread over MPI ranks"};
   app.require_subcommand(1);
-  auto* run = app.add_subcommand("run", "Run every analysis a scenario lists; sweep lines go to the ranks");
+  auto* run = app.add_subcommand("run", "Run every analysis a scenario lists; sweep lines and map points go to the ranks");
   std::string scenario_path, output_path;
   std::vector<std::string> overrides;
   run->add_option("SCENARIO", scenario_path, "Scenario YAML file (SI units)")->required();
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
     opt.writer = rank == 0;
     opt.sweep_runner = [](const spinflate::model::SystemModel& sys, const spinflate::modal::SweepOptions& o) {
       return spinflate::modal::run_sweep_mpi(sys, o, MPI_COMM_WORLD);
+    };
+    opt.map_runner = [](size_t n, int threads, const spinflate::study::MapPointFunction& point) {
+      return spinflate::study::run_points_mpi(n, threads, point, MPI_COMM_WORLD);
     };
     if (rank == 0) log << "spinflate-mpi: " << size << " ranks\n";
     spinflate::study::run_scenario(spec, opt, out, log);
