@@ -18,6 +18,11 @@ std::string innermost_message() {
   std::string message;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &message);
   H5Eclear2(H5E_DEFAULT);
+  // HDF5's write failures carry a newline and the byte counts; keep one line, up to the errno text.
+  for (char& c : message)
+    if (c == '\n') c = ' ';
+  const size_t buf = message.find(", buf = ");
+  if (buf != std::string::npos) message.erase(buf);
   return message;
 }
 
@@ -78,6 +83,8 @@ void check_status(herr_t status, const char* function, const std::string& where)
 }
 
 void silence_error_printing() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+void skip_library_cleanup_at_exit() { H5dont_atexit(); }
 
 // ---------------------------------------------------------------------------------------------
 Handle::Handle(hid_t id, Closer closer, const char* closer_name, std::string where)

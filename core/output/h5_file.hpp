@@ -27,6 +27,13 @@ hid_t check_id(hid_t id, const char* function, const std::string& where);
 /// Does nothing if `status` >= 0, else fail(function, where).
 void check_status(herr_t status, const char* function, const std::string& where);
 
+/// For programs, first thing in main(): HDF5 then installs no exit handler. Its handler closes
+/// the files still open at exit, and a file whose flush failed (disk full, file-size limit)
+/// makes HDF5 1.10 crash there (SIGSEGV after our clean error message). Every file this program
+/// opens is closed by its Handle, so nothing is lost by skipping it. Must precede any other
+/// HDF5 call (it has no effect afterwards).
+void skip_library_cleanup_at_exit();
+
 /// Stops HDF5 from printing its error stack to stderr (it would do so on every failure).
 void silence_error_printing();
 

@@ -567,7 +567,12 @@ TransientState read_last_frame(const std::string& path) {
         has_attribute(transient, "model_fingerprint") ? read_string_attribute(transient, "model_fingerprint") : "";
     return s;
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error("read_last_frame: cannot read a transient frame from '" + path + "': " + e.what());
+    const std::string what = e.what();
+    // A file cut short (the disk filled or a size limit hit while it was written) cannot be gone on from.
+    const std::string hint = what.find("truncated file") != std::string::npos
+                                 ? " (the file was cut short, e.g. by a full disk: run again without --resume)"
+                                 : "";
+    throw std::runtime_error("read_last_frame: cannot read a transient frame from '" + path + "': " + what + hint);
   }
 }
 

@@ -310,6 +310,28 @@ TEST(CliTransient, SignalledRunStopsCleanlyAndResumes) {
 
 // --resume on a file another model wrote (same coordinate count, another density) is refused
 // before the file is touched (issue #13: it warned, rewrote the file and crawled).
+// A file that cannot grow (a full disk; here the file-size limit, which fails the same writes
+// with EFBIG) ends the run with exit 1 and one line naming the file and the system's reason — it
+// used to print that, then die with SIGSEGV inside HDF5's exit handler. The file is cut short,
+// and --resume says so instead of failing obscurely.
+TEST(CliTransient, FullDiskExitsWithOneLineNotACrash) {
+  const fs::path dir = temp_dir("fsize");
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  const std::string cmd = "cd '" + dir.string() + "' && (trap '' XFSZ; ulimit -f 300; exec '" + kBinary + "' run '" +
+                          kInflation + "' -o cut.h5" + kCoarse + ") >'" + out + "' 2>'" + err + "'";
+  const int rc = std::system(cmd.c_str());
+  const std::string e = slurp(err);
+  EXPECT_EQ(WEXITSTATUS(rc), 1) << e;
+  EXPECT_NE(e.find("spinflate: error: H5Fflush failed for 'cut.h5:/'"), std::string::npos) << e;
+  EXPECT_NE(e.find("File too large"), std::string::npos) << e;
+  const std::string last = e.substr(e.rfind("spinflate: error:"));
+  EXPECT_EQ(std::count(last.begin(), last.end(), '\n'), 1) << last;  // one line
+  const auto resumed = run("run '" + kInflation + "' -o cut.h5" + kCoarse + " --resume", dir);
+  EXPECT_EQ(resumed.status, 1) << resumed.err;
+  EXPECT_NE(resumed.err.find("run again without --resume"), std::string::npos) << resumed.err;
+  fs::remove_all(dir);
+}
+
 TEST(CliTransient, ResumeRefusesAnotherModelsFile) {
   const fs::path dir = temp_dir("othermodel");
   const std::string base = "run '" + kInflation + "' -o m.h5" + kCoarse + " --set analyses.0.output_interval=0.1";
