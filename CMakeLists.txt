@@ -14,8 +14,15 @@ option(SPINFLATE_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ON
 option(SPINFLATE_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(SPINFLATE_OPENMP "Evaluate shell elements in parallel with OpenMP" ON)
 option(SPINFLATE_NATIVE "Optimize for the building machine (-march=native): AVX2/FMA for the element kernels" ON)
+option(SPINFLATE_PYTHON "Build the Python module (python/, pybind11) when pybind11 is found" ON)
+# The libraries go into the Python module (a shared object) and may be installed for others to
+# link: position-independent code throughout.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+# The libraries' include directory: the source tree here, include/spinflate once installed.
+set(SPINFLATE_INCLUDES "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>" "$<INSTALL_INTERFACE:include/spinflate>"
+    "$<INSTALL_INTERFACE:include>")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
@@ -60,6 +67,12 @@ add_subdirectory(integrators)
 add_subdirectory(modal)
 add_subdirectory(study)
 add_subdirectory(tools)
+set(SPINFLATE_HAVE_PYTHON OFF)
+if(SPINFLATE_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/SpinflateInstall.cmake)
 
 if(SPINFLATE_BUILD_TESTS)
   enable_testing()

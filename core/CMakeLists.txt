@@ -20,7 +20,7 @@ add_library(spinflate_core
   constraints/constraint_kernels.cpp
   constraints/constraint_set.cpp
 )
-target_include_directories(spinflate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(spinflate_core PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_core PUBLIC spinflate_body Eigen3::Eigen PRIVATE spinflate_warnings)
 if(SPINFLATE_OPENMP)
   target_link_libraries(spinflate_core PUBLIC OpenMP::OpenMP_CXX)

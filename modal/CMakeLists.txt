@@ -8,6 +8,6 @@ add_library(spinflate_modal
   tube_mode_labels.cpp
   structure_mode_labels.cpp
 )
-target_include_directories(spinflate_modal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(spinflate_modal PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_modal PUBLIC spinflate_core spinflate_constrained_eigen Eigen3::Eigen Spectra::Spectra
                       PRIVATE spinflate_warnings)

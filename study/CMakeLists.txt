@@ -12,7 +12,7 @@ add_library(spinflate_study
   run_stability_map.cpp
   run_scenario.cpp
 )
-target_include_directories(spinflate_study PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(spinflate_study PUBLIC ${SPINFLATE_INCLUDES})
 target_compile_definitions(spinflate_study PUBLIC SPINFLATE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spinflate_study PUBLIC spinflate_core spinflate_modal spinflate_sweep spinflate_multibody_dae spinflate_transient
                       spinflate_integrators spinflate_scenario spinflate_output PRIVATE spinflate_warnings)

@@ -174,7 +174,7 @@ def parse_args(argv):
                    help="tracked modes in the shape figure (default 6)")
     p.add_argument("--fmax", type=float, metavar="HZ",
                    help="upper end of the frequency axis (zoom on the lowest modes; curves above are clipped)")
-    p.add_argument("--dpi", type=int, default=150)
+    p.add_argument("--dpi", type=int, default=150, help="resolution of the PNG (default 150)")
     p.add_argument("--title", help="title of the Campbell figure")
     args = p.parse_args(argv)
     if args.fmax is not None and not (args.fmax > 0):
@@ -602,7 +602,9 @@ def draw_campbell(sweep, compare, args, out):
                 ax.plot(xx, yy, color="0.45", lw=0.8, ls=(0, (5, 1.5, 1, 1.5)), zorder=2)
                 inside = np.flatnonzero(yy <= yhi - 0.05 * (yhi - ylo))
                 if len(inside):
-                    i = inside[-1]
+                    # Part-way along the visible line, not at its end: the track numbers sit at
+                    # the right edge, where a line leaving the plot sideways would put its label.
+                    i = inside[int(0.6 * (len(inside) - 1))]
                     ax.text(xx[i], yy[i], f"{fmt_num(k)}×Ω ", fontsize=7.5, color="0.35",
                             ha="right", va="bottom", zorder=5, clip_on=True,
                             bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none",

@@ -87,7 +87,7 @@ def parse_args(argv):
                         "of the radius for shell modes); cross-sections always scale themselves")
     p.add_argument("--section", choices=("auto", "on", "off"), default="auto",
                    help="cross-section panels: on/auto = for every mode (default), off = none")
-    p.add_argument("--dpi", type=int, default=150)
+    p.add_argument("--dpi", type=int, default=150, help="resolution of the PNG (default 150)")
     args = p.parse_args(argv)
     if args.modes < 1:
         p.error("--modes must be at least 1")

@@ -3,5 +3,5 @@ add_library(spinflate_body
   ncf_body.cpp
   rigid_shapes.cpp
 )
-target_include_directories(spinflate_body PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(spinflate_body PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_body PUBLIC Eigen3::Eigen PRIVATE spinflate_warnings)

@@ -10,6 +10,6 @@ add_library(spinflate_output
   onset_writer.cpp
   stability_map_writer.cpp
 )
-target_include_directories(spinflate_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_include_directories(spinflate_output PUBLIC ${SPINFLATE_INCLUDES})
 # HDF5 is PUBLIC because h5_file.hpp exposes hid_t for callers that add their own datasets.
 target_link_libraries(spinflate_output PUBLIC Eigen3::Eigen HDF5::HDF5 PRIVATE spinflate_warnings)

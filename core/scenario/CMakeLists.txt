@@ -6,5 +6,5 @@ add_library(spinflate_scenario
   body_reader.cpp
   scenario_loader.cpp
 )
-target_include_directories(spinflate_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_include_directories(spinflate_scenario PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_scenario PUBLIC Eigen3::Eigen yaml-cpp PRIVATE spinflate_warnings)

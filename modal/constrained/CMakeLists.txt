@@ -4,7 +4,7 @@
 add_library(spinflate_constrained_eigen
   constrained_eigen.cpp
 )
-target_include_directories(spinflate_constrained_eigen PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(spinflate_constrained_eigen PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_constrained_eigen
   PUBLIC Eigen3::Eigen Spectra::Spectra
   PRIVATE spinflate_linalg spinflate_warnings)

@@ -1,7 +1,7 @@
 # spinflate_sweep: operating points (equilibrium + linearization + eigen) and Campbell sweeps with
 # mode tracking and critical points.
 add_library(spinflate_sweep operating_point.cpp sweep.cpp critical_points.cpp sweep_serialize.cpp)
-target_include_directories(spinflate_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(spinflate_sweep PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_sweep PUBLIC spinflate_modal spinflate_integrators spinflate_tracking
                       PRIVATE spinflate_warnings)
 if(SPINFLATE_OPENMP)
