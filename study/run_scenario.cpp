@@ -275,6 +275,11 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   output::MeshData mesh;
   const bool system = needs_system(spec);
   check_analyses(spec, system);
+  if (options.resume && !std::holds_alternative<scenario::TransientAnalysisSpec>(spec.analyses.front()))
+    throw scenario::ScenarioError(spec.source_path, "", std::string("--resume goes on from a transient's file; this "
+                                                                    "scenario runs ") +
+                                                            scenario::analysis_type(spec.analyses.front()),
+                                  std::nullopt, "--resume with a `type: transient` scenario only");
   const auto t_build = Clock::now();
   const model::SystemModel sys = build_system(spec);  // every scene: a lone tube is a system with no bodies
   const double build_seconds = seconds_since(t_build);

@@ -604,7 +604,16 @@ ScenarioSpec load_scenario_string(const std::string& yaml_text, const std::strin
                                   const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
+    if (!documents.empty()) root = documents.front();
+    // A second document used to be ignored silently: whatever it held never took effect.
+    for (size_t k = 1; k < documents.size(); ++k)
+      if (!documents[k].IsNull()) {
+        const YAML::Mark m = documents[k].Mark();
+        throw ScenarioError(display_name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1), "",
+                            "a second YAML document (after '---'): a scenario is one document", std::nullopt,
+                            "one document per file (put the other scenario in a file of its own)");
+      }
   } catch (const YAML::ParserException& e) {
     const std::string location = e.mark.is_null() ? display_name
                                                   : display_name + ":" + std::to_string(e.mark.line + 1) + ":" +
@@ -643,12 +652,21 @@ ScenarioSpec load_scenario_file(const std::string& path, const std::vector<std::
   if (!in) {
     throw ScenarioError(path, "", std::string("cannot open the scenario file: ") + std::strerror(errno));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most kMaxScenarioBytes (+1 to notice more): /dev/zero or a log file given by mistake
+  // used to be read until memory ran out.
+  std::string text;
+  std::vector<char> chunk(1 << 16);
+  while (in && text.size() <= kMaxScenarioBytes) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<size_t>(in.gcount()));
+  }
   if (in.bad()) {
     throw ScenarioError(path, "", std::string("cannot read the scenario file: ") + std::strerror(errno));
   }
-  return load_scenario_string(text.str(), path, overrides);
+  if (text.size() > kMaxScenarioBytes)
+    throw ScenarioError(path, "", "the scenario file is larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MiB",
+                        std::nullopt, "a scenario of a few kB (is this the right file?)");
+  return load_scenario_string(text, path, overrides);
 }
 
 }  // namespace spinflate::scenario

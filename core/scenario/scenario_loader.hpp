@@ -9,10 +9,14 @@
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_spec.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace spinflate::scenario {
+
+/// The largest scenario file read (bytes); a larger one is refused before it is parsed.
+constexpr std::size_t kMaxScenarioBytes = std::size_t{16} << 20;
 
 /// Loads the file at `path`, applying `overrides` ("key.path=value", in order) first.
 ScenarioSpec load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});

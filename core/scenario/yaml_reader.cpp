@@ -248,7 +248,7 @@ MapReader::MapReader(ReadContext& ctx, const YAML::Node& node, std::string path,
       ctx_->fail(path_, key.Mark(), "map keys must be plain names", ValueReader(ctx, key, path_).text());
     }
     const std::string name = key.Scalar();
-    if (find(name) != nullptr) {
+    if (!index_.emplace(name, entries_.size()).second) {
       ctx_->fail(child_path(name), key.Mark(), "duplicate key", std::nullopt, "each key at most once per map");
     }
     entries_.push_back(Entry{name, it->second, key.Mark()});
@@ -258,10 +258,8 @@ MapReader::MapReader(ReadContext& ctx, const YAML::Node& node, std::string path,
 std::string MapReader::child_path(const std::string& key) const { return join_path(path_, key); }
 
 const MapReader::Entry* MapReader::find(const std::string& key) const {
-  for (const Entry& e : entries_) {
-    if (e.key == key) return &e;
-  }
-  return nullptr;
+  const auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
 void MapReader::expect_keys(const std::vector<std::string>& allowed) {

@@ -146,7 +146,8 @@ class MapReader {
   ReadContext* ctx_;
   std::string path_;
   YAML::Mark key_mark_;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_;              ///< in the file's order (messages name the first offender)
+  std::map<std::string, std::size_t> index_;  ///< key → its entry: lookups and the duplicate check in log time
   std::set<std::string> consumed_;
 };
 

@@ -332,6 +332,18 @@ TEST(CliTransient, FullDiskExitsWithOneLineNotACrash) {
   fs::remove_all(dir);
 }
 
+// --resume belongs to a transient: on another analysis it is an input error (it used to be
+// ignored, the run starting from scratch).
+TEST(CliTransient, ResumeWithoutATransientIsAnInputError) {
+  const fs::path dir = temp_dir("resume_modal");
+  const auto r = run("run '" + kSource + "/scenarios/free_tube.yaml' -o m.h5 --resume" + kCoarse, dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--resume goes on from a transient's file; this scenario runs modal"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.h5"));
+  fs::remove_all(dir);
+}
+
 TEST(CliTransient, ResumeRefusesAnotherModelsFile) {
   const fs::path dir = temp_dir("othermodel");
   const std::string base = "run '" + kInflation + "' -o m.h5" + kCoarse + " --set analyses.0.output_interval=0.1";

@@ -626,4 +626,39 @@ TEST(ScenarioErrors, FrameCountIsBounded) {
   EXPECT_TRUE(Contains(ramp, "longer than the run")) << ramp;
 }
 
+// Input edge cases (issue #13): a second document is an error, not ignored; control characters
+// in echoed input are escaped and long values cut (yaml-cpp itself refuses keys over 1 kB); the duplicate-key check handles a map of
+// 100 000 keys (it was quadratic: 67 s; the message names the first unknown key); a file larger
+// than kMaxScenarioBytes — /dev/zero given by mistake — is refused before it is read whole.
+TEST(ScenarioErrors, SecondDocumentIsAnError) {
+  const std::string m = error_of(kBase + "---\nscenario: other\n");
+  EXPECT_TRUE(Contains(m, "a second YAML document (after '---'): a scenario is one document")) << m;
+  EXPECT_NO_THROW(load_scenario_string(kBase + "---\n", kName));  // an empty trailing document says nothing
+}
+
+TEST(ScenarioErrors, EchoedInputIsEscapedAndCut) {
+  const std::string ctl = error_of(with("scenario: unit_tube\n", "scenario: \"a\\x1b[2Jb\"\n"));
+  EXPECT_TRUE(Contains(ctl, "got 'a\\x1b[2Jb'")) << ctl;
+  EXPECT_EQ(ctl.find('\x1b'), std::string::npos);
+  const std::string long_value(100000, 'x');
+  const std::string cut = error_of(with("  radius: 0.05\n", "  radius: " + long_value + "\n"));
+  EXPECT_TRUE(Contains(cut, "xxx...'")) << cut.substr(0, 400);
+  EXPECT_LT(cut.size(), 1000u);
+}
+
+TEST(ScenarioErrors, ManyKeysAndHugeFiles) {
+  std::string many = "scenario: x\ntube:\n";
+  for (int k = 0; k < 100000; ++k) many += "  k" + std::to_string(k) + ": 1\n";
+  const std::string m = error_of(many);
+  EXPECT_TRUE(Contains(m, "test.yaml:3:3: tube.k0: unknown key")) << m.substr(0, 300);
+  const std::string dup = error_of(many + "  k99999: 2\n");
+  EXPECT_TRUE(Contains(dup, "tube.k99999: duplicate key")) << dup.substr(0, 300);
+  try {
+    load_scenario_file("/dev/zero");
+    ADD_FAILURE() << "/dev/zero was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_TRUE(Contains(e.what(), "/dev/zero: the scenario file is larger than 16 MiB")) << e.what();
+  }
+}
+
 }  // namespace spinflate::scenario
