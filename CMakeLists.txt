@@ -57,6 +57,13 @@ target_compile_options(spinflate_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 if(SPINFLATE_NATIVE)
   add_compile_options(-march=native)
 endif()
+option(SPINFLATE_FUZZ "Build only the scenario-loader fuzz target (clang, libFuzzer + ASan + UBSan; preset fuzz)" OFF)
+if(SPINFLATE_FUZZ)
+  # Coverage-instrument and sanitize everything built here; the fuzz target adds libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(SPINFLATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -74,6 +81,9 @@ endif()
 
 include(cmake/SpinflateInstall.cmake)
 
+if(SPINFLATE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(SPINFLATE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

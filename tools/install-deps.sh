@@ -17,6 +17,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin    # OpenMPI: the sweep task farm spinflate-mpi (optional at build time)
   python3-h5py python3-matplotlib python3-numpy
   pybind11-dev python3-dev python3-pytest   # the Python module (optional at build time) and its tests
+  clang-14 libclang-rt-14-dev   # the scenario-loader fuzz target (preset fuzz: libFuzzer + ASan + UBSan)
 )
 
 SUDO=""

@@ -5,6 +5,9 @@
 #include "core/scenario/range_readers.hpp"
 #include "core/scenario/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace spinflate::scenario {
@@ -598,22 +602,51 @@ ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
   return spec;
 }
 
+// Where a second document with content starts, if the text has one. Not YAML::LoadAll: on some
+// malformed streams its loop over documents never ends (found by tests/fuzz); two calls of the
+// parser, with a handler that only notes the first event that is not a bare null, always end.
+std::optional<YAML::Mark> second_document(const std::string& yaml_text) {
+  struct Probe : YAML::EventHandler {
+    std::optional<YAML::Mark> content;
+    void note(const YAML::Mark& m) {
+      if (!content) content = m;
+    }
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+    void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m); }
+    void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+      note(m);
+    }
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+      note(m);
+    }
+    void OnMapEnd() override {}
+  };
+  std::istringstream in(yaml_text);
+  YAML::Parser parser(in);
+  Probe first, second;
+  if (!parser.HandleNextDocument(first)) return std::nullopt;
+  if (!parser.HandleNextDocument(second)) return std::nullopt;
+  return second.content;
+}
+
 }  // namespace
 
 ScenarioSpec load_scenario_string(const std::string& yaml_text, const std::string& display_name,
                                   const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (!documents.empty()) root = documents.front();
     // A second document used to be ignored silently: whatever it held never took effect.
-    for (size_t k = 1; k < documents.size(); ++k)
-      if (!documents[k].IsNull()) {
-        const YAML::Mark m = documents[k].Mark();
-        throw ScenarioError(display_name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1), "",
-                            "a second YAML document (after '---'): a scenario is one document", std::nullopt,
-                            "one document per file (put the other scenario in a file of its own)");
-      }
+    const std::optional<YAML::Mark> second = second_document(yaml_text);
+    if (second)
+      throw ScenarioError(display_name + ":" + std::to_string(second->line + 1) + ":" +
+                              std::to_string(second->column + 1),
+                          "", "a second YAML document (after '---'): a scenario is one document", std::nullopt,
+                          "one document per file (put the other scenario in a file of its own)");
+    root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     const std::string location = e.mark.is_null() ? display_name
                                                   : display_name + ":" + std::to_string(e.mark.line + 1) + ":" +

@@ -1,0 +1,1 @@
+scenario: "a\x1b[2Jb\x07"
