@@ -31,3 +31,18 @@ def open_result(tool, path):
 def require_matplotlib(tool):
     if importlib.util.find_spec("matplotlib") is None:
         fail(tool, "needs the Python package matplotlib (Debian: apt install python3-matplotlib)")
+
+
+def open_group(tool, path, group, what):
+    """The result file at `path` and its group `group` for a figure: exits 2 with one line when
+    the file has no such group (it is not `what`) or matplotlib is missing."""
+    f = open_result(tool, path)
+    if group not in f:
+        fail(tool, f"{path} has no /{group} group (not {what})")
+    require_matplotlib(tool)
+    return f, f[group]
+
+
+def text(value):
+    """An HDF5 string attribute or dataset element as str (h5py gives bytes or str)."""
+    return value.decode() if isinstance(value, bytes) else str(value)

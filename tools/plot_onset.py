@@ -26,7 +26,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import fail, open_result, require_matplotlib  # noqa: E402  (tools/plot_common.py)
+from plot_common import fail, open_group, open_result, text  # noqa: E402  (tools/plot_common.py)
 
 TOOL = "plot_onset"
 
@@ -48,26 +48,20 @@ def main(argv):
     ap.add_argument("--window", type=float, nargs=2, default=(0.3, 0.9), metavar=("LOW", "HIGH"),
                     help="Southwell window, fractions of the modal critical value (default 0.3 0.9)")
     a = ap.parse_args(argv)
-    f = open_result(TOOL, a.h5)
-    if "onset" not in f:
-        fail(TOOL, f"{a.h5} has no /onset group (not an onset study's file)")
-    require_matplotlib(TOOL)
+    f, o = open_group(TOOL, a.h5, "onset", "an onset study's file")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    o = f["onset"]
-    unit = o.attrs["unit"]
-    unit = unit.decode() if isinstance(unit, bytes) else str(unit)
-    name = o.attrs["parameter"]
-    name = name.decode() if isinstance(name, bytes) else str(name)
+    unit = text(o.attrs["unit"])
+    name = text(o.attrs["parameter"])
     modal = float(o["modal_critical"][()])
     seed = float(o["modal_critical_seed"][()])
     dyn = float(o["dynamic_onset"][()])
     ref = float(o["reference"][()]) if "reference" in o else float("nan")
     scale = modal if np.isfinite(modal) else None
-    files = [s.decode() if isinstance(s, bytes) else str(s) for s in o["run_file"][()]]
+    files = [text(s) for s in o["run_file"][()]]
     durations = o["ramp_duration"][()]
     onsets = o["run_onset"][()]
     nan = np.full(len(files), np.nan)

@@ -22,13 +22,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_common import fail, open_result, require_matplotlib  # noqa: E402  (tools/plot_common.py)
+from plot_common import fail, open_group, text  # noqa: E402  (tools/plot_common.py)
 
 TOOL = "plot_stability_map"
-
-
-def text(v):
-    return v.decode() if isinstance(v, bytes) else str(v)
 
 
 def main(argv):
@@ -37,16 +33,12 @@ def main(argv):
     ap.add_argument("-o", "--output", help="the PNG (default: <input>_map.png)")
     ap.add_argument("--dpi", type=int, default=150, help="resolution of the PNG (default 150)")
     a = ap.parse_args(argv)
-    f = open_result(TOOL, a.h5)
-    if "stability_map" not in f:
-        fail(TOOL, f"{a.h5} has no /stability_map group (not a stability map's file)")
-    require_matplotlib(TOOL)
+    f, g = open_group(TOOL, a.h5, "stability_map", "a stability map's file")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    g = f["stability_map"]
     name, unit = text(g.attrs["parameter"]), text(g.attrs["unit"])
     held, held_unit = text(g.attrs["held"]), text(g.attrs["held_unit"])
     x = g["held_value"][()]
