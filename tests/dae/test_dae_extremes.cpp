@@ -206,7 +206,11 @@ std::string rtol_name(double rtol) {
 //     steps per output interval (what a user sets with max_steps) bounds the crawl; the
 //     other runs need at most ~3 600 steps per interval.
 //  2. atol_position = rtol × 1 m (the scale of the coordinates: rtol |q| dominates anyway) and
-//     the multipliers' atol raised to ≥ 1e-9, above that floor: all three reach t_end; the
+//     the multipliers' atol raised to ≥ 1e-8, above that floor: all three reach t_end. (The
+//     floor, measured: at rtol 1e-10, steps h ≈ 1.5e-5 s, an atol of 1e-9 sits on it — the
+//     AVX2 host this test was written on integrated 0.05 s, an AVX-512 AMD EPYC failed at t = 0.041 s
+//     with IDA_CONV_FAIL as h fell to 6e-11 — while 3e-9 and 1e-8 integrate there in ~3 500 steps: 1e-8 keeps a margin of
+//     at least 3 over the round-off, whatever the summation order of the build); the
 //     tighter tolerance is closer to the rtol 1e-10 run, and that run follows the linear modal
 //     motion q̄ + η0 sin(ωt) φ to 1e-2 of that motion (a ≤ 1 cm motion of a 3 m tube is
 //     nonlinear at the ~1e-3 level).
@@ -230,11 +234,11 @@ void tolerance_range(double t_end, int outputs) {
     FreeRunSpec spec;
     spec.rtol = rtol;
     spec.atol_position = rtol * 1.0;
-    spec.multiplier_floor = 1e-9;
+    spec.multiplier_floor = 1e-8;
     spec.t_end = t_end;
     spec.outputs = outputs;
     runs.push_back(free_run(spec));
-    print_run("tolerance", rtol_name(rtol) + ", atol_position rtol x 1 m, multiplier atol >= 1e-9", runs.back());
+    print_run("tolerance", rtol_name(rtol) + ", atol_position rtol x 1 m, multiplier atol >= 1e-8", runs.back());
     expect_clean(runs.back(), t_end, rtol_name(rtol));
     ASSERT_EQ(runs.back().status, Status::Reached) << rtol_name(rtol) << ": " << runs.back().message;
   }
