@@ -1,4 +1,7 @@
 #include "study/run_scenario.hpp"
+#include "study/memory_estimate.hpp"
+#include "study/provenance.hpp"
+#include "core/output/utc_time.hpp"
 
 #include <filesystem>
 
@@ -36,11 +39,15 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // What every result file records of the run that wrote it.
-output::RunInfo run_info(const scenario::ScenarioSpec& spec, const RunOptions& options) {
+output::RunInfo run_info(const scenario::ScenarioSpec& spec, const RunOptions& options, const std::string& started) {
   output::RunInfo info;
   info.scenario_yaml = spec.effective_yaml;
   info.version = SPINFLATE_VERSION;
   info.command = options.command;
+  info.git_revision = git_revision();
+  info.build = build_description();
+  info.dependencies = dependency_versions();
+  info.started_utc = started;
   return info;
 }
 
@@ -158,9 +165,9 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
 }
 
 void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options, const output::MeshData& mesh,
-                   RunSummary& s) {
+                   const std::string& started, RunSummary& s) {
   s.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
-  const output::RunInfo info = run_info(spec, options);
+  const output::RunInfo info = run_info(spec, options, started);
   const bool xdmf = spec.output.xdmf && s.has_modal;  // the XDMF describes mode shapes
   if (!xdmf) {
     output::write_results_h5(s.h5_path, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
@@ -270,6 +277,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
                         std::ostream& log) {
   check_output_path(spec, options.output_path.empty() ? spec.output.file : options.output_path);
   const auto t0 = Clock::now();
+  const std::string started = output::utc_now();
   const int k = spec.output.vis_subdivision;
   RunSummary summary;
   output::MeshData mesh;
@@ -281,6 +289,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
                                                             scenario::analysis_type(spec.analyses.front()),
                                   std::nullopt, "--resume with a `type: transient` scenario only");
   const auto t_build = Clock::now();
+  check_memory(spec);  // before anything is built: refused with the estimate, not killed later
   const model::SystemModel sys = build_system(spec);  // every scene: a lone tube is a system with no bodies
   const double build_seconds = seconds_since(t_build);
   check_counts_against_model(spec, sys, system);
@@ -295,7 +304,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
       if (spec.output.xdmf) summary.xmf_path = replace_extension(summary.h5_path, ".xmf");
       if (!options.writer) return summary;
-      const output::RunInfo info = run_info(spec, options);
+      const output::RunInfo info = run_info(spec, options, started);
       TransientHooks hooks;
       hooks.interrupt = options.interrupt;
       run_transient_analysis(spec, *transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
@@ -308,7 +317,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       mesh = mesh_data(sys, k);
       summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
       if (!options.writer) return summary;
-      const output::RunInfo info = run_info(spec, options);
+      const output::RunInfo info = run_info(spec, options, started);
       summary.onset = run_onset_analysis(spec, *onset, sys, info, mesh, summary.h5_path, spec.output.xdmf, out, log,
                                          options.interrupt);
       out << "wrote " << summary.h5_path << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n"
@@ -320,7 +329,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       // the writer prints the table and writes the map's file.
       mesh = mesh_data(sys, k);
       summary.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
-      const output::RunInfo info = run_info(spec, options);
+      const output::RunInfo info = run_info(spec, options, started);
       std::ostringstream quiet;
       summary.stability_map = run_stability_map(spec, *map, sys, info, mesh, summary.h5_path, spec.output.xdmf,
                                                 options.writer ? out : quiet, options.interrupt, options.map_runner,
@@ -352,7 +361,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
     mesh = mesh_data(model, k);
   }
   if (!options.writer) return summary;  // an MPI rank other than 0: rank 0 writes the file
-  write_outputs(spec, options, mesh, summary);
+  write_outputs(spec, options, mesh, started, summary);
   out << "wrote " << summary.h5_path;
   if (!summary.xmf_path.empty()) out << " and " << summary.xmf_path;
   out << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;

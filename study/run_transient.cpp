@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include "core/model/rotating_frame.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/output/transient_xdmf.hpp"
+#include "core/output/atomic_file.hpp"
 #include "integrators/dae/ida_integrator.hpp"
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/static_equilibrium.hpp"
@@ -158,6 +160,14 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   rotation.rate0 = t.spin.at(0.0);
   output::TransientState saved;
   const std::string fingerprint = model_fingerprint(sys);
+  // This run's claim on its file, taken before any work when the file exists: a second run on a
+  // file that another writes (or resumes) is refused at once, not after its statics, and a
+  // --resume never reads and reports a state it may not continue (writer_lock.hpp).
+  output::WriterLock claim;
+  if (std::filesystem::exists(h5_path)) {  // (a --resume of a missing file: read_last_frame says so)
+    output::check_replaceable(h5_path);
+    claim = output::WriterLock::acquire(h5_path, false);
+  }
   if (resume) {
     saved = output::read_last_frame(h5_path);
     if (saved.q.size() != sys.n_coordinates())
@@ -254,7 +264,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   driver.start(q0, v0, resume ? driver.drift_tolerance(q0) : 0.0);
 
   std::unique_ptr<output::TransientWriter> writer =
-      resume ? output::reopen_transient(h5_path, t0) : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10);
+      resume ? output::reopen_transient(h5_path, t0, 10, std::move(claim))
+             : std::make_unique<output::TransientWriter>(h5_path, info, mesh, n, 10, std::move(claim));
   writer->set_attribute("formulation", t.formulation == model::DaeFormulation::Index3 ? "index3" : "index2");
   writer->set_attribute("model_fingerprint", fingerprint);
   {

@@ -2,6 +2,8 @@
 add_library(spinflate_output
   h5_file.cpp
   atomic_file.cpp
+  writer_lock.cpp
+  utc_time.cpp
   h5_writer.cpp
   sweep_writer.cpp
   xdmf_writer.cpp

@@ -1,5 +1,6 @@
 #include "core/output/h5_file.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -40,11 +41,41 @@ hsize_t element_count(const std::vector<hsize_t>& dims) {
   return std::accumulate(dims.begin(), dims.end(), hsize_t{1}, [](hsize_t a, hsize_t b) { return a * b; });
 }
 
+}  // namespace
+
+std::vector<hsize_t> checksum_chunk(const std::vector<hsize_t>& dims, size_t value_bytes) {
+  // About 1 MiB per chunk: the checksum then localizes damage to a small part of a large
+  // array, and a reader of one row does not decode the whole array.
+  const hsize_t target = hsize_t{1} << 20;
+  std::vector<hsize_t> chunk(dims);
+  if (element_count(dims) == 0) return chunk;  // nothing to chunk (and no division by zero)
+  for (size_t i = 0; i < chunk.size(); ++i) {
+    hsize_t rest = std::max<size_t>(value_bytes, 1);
+    for (size_t j = i + 1; j < chunk.size(); ++j) rest *= chunk[j];
+    chunk[i] = std::clamp<hsize_t>(target / rest, 1, std::max<hsize_t>(dims[i], 1));
+    if (chunk[i] == dims[i]) break;  // the remaining dimensions are whole
+  }
+  return chunk;
+}
+
+Handle checksummed_layout(const std::vector<hsize_t>& dims, size_t value_bytes, const std::string& where) {
+  Handle dcpl(check_id(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate", where), H5Pclose, "H5Pclose", where);
+  // A scalar cannot be chunked, nor can an empty array: those two stay contiguous, unchecked.
+  if (dims.empty() || element_count(dims) == 0) return dcpl;
+  const std::vector<hsize_t> chunk = checksum_chunk(dims, value_bytes);
+  check_status(H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data()), "H5Pset_chunk", where);
+  check_status(H5Pset_fletcher32(dcpl.id()), "H5Pset_fletcher32", where);
+  return dcpl;
+}
+
+namespace {
+
 Handle write_numeric(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
                      hid_t file_type, hid_t memory_type, const void* data) {
   const std::string where = child_where(parent, name);
   const Handle space = simple_space(dims, where);
-  Handle dataset(check_id(H5Dcreate2(parent.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT, H5P_DEFAULT,
+  const Handle dcpl = checksummed_layout(dims, H5Tget_size(file_type), where);
+  Handle dataset(check_id(H5Dcreate2(parent.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT, dcpl.id(),
                                      H5P_DEFAULT),
                           "H5Dcreate2", where),
                  H5Dclose, "H5Dclose", where);

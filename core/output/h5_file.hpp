@@ -108,6 +108,16 @@ class Dataset : public Object {
   using Object::Object;
 };
 
+/// Numeric datasets carry HDF5's Fletcher32 checksum (docs/output_format.md, "Checksums"): a
+/// damaged file is reported by every reader (H5Dread fails with "data error detected by
+/// Fletcher32 checksum"; h5py raises OSError) instead of giving wrong numbers. The filter needs
+/// a chunked layout; these are the chunk dimensions for an array of shape `dims` (about 1 MiB
+/// per chunk, trailing dimensions whole where they fit).
+std::vector<hsize_t> checksum_chunk(const std::vector<hsize_t>& dims, size_t value_bytes);
+/// A dataset-creation property list: chunked (checksum_chunk) with Fletcher32, or the default
+/// contiguous layout for a scalar or an empty array (which cannot be chunked).
+Handle checksummed_layout(const std::vector<hsize_t>& dims, size_t value_bytes, const std::string& where);
+
 /// A dataset of 64-bit floats with shape `dims`, from `data` in row-major order
 /// (product(dims) values; `data` may be null when that product is 0). No dims: a scalar.
 Dataset write_doubles(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,

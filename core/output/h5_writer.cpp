@@ -1,4 +1,5 @@
 #include "core/output/h5_writer.hpp"
+#include "core/output/utc_time.hpp"
 
 #include "core/output/atomic_file.hpp"
 #include "core/output/h5_arrays.hpp"
@@ -129,10 +130,15 @@ void check_consistent(const MeshData& mesh, const ModalData& modal) {
   }
 }
 
-void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& mesh) {
+void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& mesh, bool finished) {
   h5::write_attribute(file, "scenario_yaml", run.scenario_yaml);
   h5::write_attribute(file, "version", run.version);
   h5::write_attribute(file, "command", run.command);
+  h5::write_attribute(file, "git_revision", run.git_revision);
+  h5::write_attribute(file, "build", run.build);
+  h5::write_attribute(file, "dependencies", run.dependencies);
+  h5::write_attribute(file, "started_utc", run.started_utc);
+  if (finished) h5::write_attribute(file, "finished_utc", utc_now());
   write_mesh(file, mesh);
 }
 
@@ -142,7 +148,7 @@ void write_results_h5(const std::string& path, const RunInfo& run, const MeshDat
   if (sweep) check_consistent(mesh, *sweep);
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
-    write_run_header(file, run, mesh);
+    write_run_header(file, run, mesh, true);
     if (modal) write_modal(file, mesh, *modal);
     if (sweep) write_sweep(file, *sweep);
     file.close();

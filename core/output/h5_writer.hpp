@@ -30,8 +30,9 @@ class File;
 void write_mesh(const h5::File& file, const MeshData& mesh);
 
 /// What every result file starts with: the root attributes of `run` (scenario_yaml, version,
-/// command) and /mesh.
-void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& mesh);
+/// command, git_revision, build, dependencies, started_utc), with `finished` also finished_utc =
+/// now (files written when the run is over; a transient journal gets it from finish()), and /mesh.
+void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& mesh, bool finished);
 
 /// Checks that the sizes of `mesh` and `modal` agree with each other (see write_modal_h5).
 /// Throws std::invalid_argument naming the first mismatch.

@@ -16,7 +16,7 @@ void write_onset_h5(const std::string& path, const RunInfo& run, const MeshData&
     throw std::invalid_argument("write_onset_h5: per-run names of a different length");
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
-    write_run_header(file, run, mesh);
+    write_run_header(file, run, mesh, true);
     h5::Group g = h5::Group::create(file, "onset");
     h5::write_attribute(g, "parameter", o.parameter);
     h5::write_attribute(g, "unit", o.unit);

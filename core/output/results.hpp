@@ -72,6 +72,10 @@ struct RunInfo {
   std::string scenario_yaml;  ///< full effective input text (after --set overrides)
   std::string version;        ///< spinflate version string
   std::string command;        ///< the command line that produced the file
+  std::string git_revision;   ///< source commit of the build (study/provenance.hpp)
+  std::string build;          ///< build type, compiler and flags
+  std::string dependencies;   ///< versions of the libraries it was built with
+  std::string started_utc;    ///< when the run began, ISO 8601 UTC
 };
 
 }  // namespace spinflate::output

@@ -19,7 +19,7 @@ void write_stability_map_h5(const std::string& path, const RunInfo& run, const M
     throw std::invalid_argument("write_stability_map_h5: per-point names of a different length");
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
-    write_run_header(file, run, mesh);
+    write_run_header(file, run, mesh, true);
     h5::Group g = h5::Group::create(file, "stability_map");
     h5::write_attribute(g, "parameter", m.parameter);
     h5::write_attribute(g, "unit", m.unit);

@@ -3,11 +3,14 @@
 #include "core/output/h5_file.hpp"
 #include "core/output/atomic_file.hpp"
 #include "core/output/h5_writer.hpp"
+#include "core/output/writer_lock.hpp"
+#include "core/output/utc_time.hpp"
 
 #include <hdf5.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -140,6 +143,9 @@ class Series {
                        H5Sclose, "H5Sclose", where);
     const Handle dcpl = plist(H5P_DATASET_CREATE, where);
     check_status(H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data()), "H5Pset_chunk", where);
+    // Numbers carry a checksum as in every result file (h5_file.hpp); for strings it would
+    // cover only the heap references, not the text.
+    if (kind != Kind::string) check_status(H5Pset_fletcher32(dcpl.id()), "H5Pset_fletcher32", where);
     const Handle dapl = access_plist(chunk, value_bytes, where);
     Handle dataset(check_id(H5Dcreate2(parent.id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, dcpl.id(),
                                        dapl.id()),
@@ -309,9 +315,8 @@ std::string number(double x) {
 
 // Creates the file with everything but frames; closed again before the writer opens it.
 void create_transient_file(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates) {
-  check_replaceable(path);
   h5::File file = h5::File::create(path);
-  write_run_header(file, run, mesh);
+  write_run_header(file, run, mesh, false);  // finished_utc: by finish()
   h5::Group transient = h5::Group::create(file, "transient");
   h5::write_attribute(transient, "status", std::string("running"));
   h5::write_attribute(transient, "n_coordinates", n_coordinates);
@@ -342,7 +347,8 @@ void create_transient_file(const std::string& path, const RunInfo& run, const Me
 // ---------------------------------------------------------------------------------------------
 struct TransientWriter::Impl {
   // Declaration order matters: members are destroyed in reverse, so the datasets close
-  // before their groups and the file.
+  // before their groups and the file, and the file before the claim on it is given up.
+  WriterLock lock;
   std::string path;
   Obj file;
   Obj transient;
@@ -358,8 +364,9 @@ struct TransientWriter::Impl {
   bool finished = false;
   std::vector<double> row;  // node_position buffer
 
-  Impl(std::string file_path, Obj file_object, Obj transient_group, Obj events_group)
-      : path(std::move(file_path)),
+  Impl(WriterLock claim, std::string file_path, Obj file_object, Obj transient_group, Obj events_group)
+      : lock(std::move(claim)),
+        path(std::move(file_path)),
         file(std::move(file_object)),
         transient(std::move(transient_group)),
         events(std::move(events_group)),
@@ -394,12 +401,14 @@ struct TransientWriter::Impl {
     return all;
   }
 
-  static std::unique_ptr<Impl> open(const std::string& path, int flush_every) {
+  // `claim`: this writer's lock on `path` (WriterLock::acquire), taken before the file was
+  // created or opened.
+  static std::unique_ptr<Impl> open(const std::string& path, int flush_every, WriterLock claim) {
     if (flush_every < 1) throw std::invalid_argument("TransientWriter: flush_every must be >= 1, got " + std::to_string(flush_every));
     Obj file = open_file(path, true);
     Obj transient = open_group(file, "transient");
     Obj events = open_group(transient, "events");
-    auto impl = std::make_unique<Impl>(path, std::move(file), std::move(transient), std::move(events));
+    auto impl = std::make_unique<Impl>(std::move(claim), path, std::move(file), std::move(transient), std::move(events));
     impl->flush_every = flush_every;
     return impl;
   }
@@ -429,7 +438,7 @@ struct TransientWriter::Impl {
 TransientWriter::TransientWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 TransientWriter::TransientWriter(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates,
-                                 int flush_every) {
+                                 int flush_every, WriterLock claim) {
   const long long node_coords = static_cast<long long>(mesh.coords_per_node) * mesh.nodes.rows();
   if (mesh.coords_per_node < 3)
     throw std::invalid_argument("TransientWriter: coords_per_node is " + std::to_string(mesh.coords_per_node) + ", need >= 3");
@@ -439,8 +448,16 @@ TransientWriter::TransientWriter(const std::string& path, const RunInfo& run, co
                                 std::to_string(node_coords) + " (coords_per_node · nodes)");
   if (flush_every < 1)
     throw std::invalid_argument("TransientWriter: flush_every must be >= 1, got " + std::to_string(flush_every));
-  create_transient_file(path, run, mesh, n_coordinates);
-  impl_ = Impl::open(path, flush_every);
+  check_replaceable(path);
+  if (!claim.held()) claim = WriterLock::acquire(path);  // before HDF5 truncates it: never another run's journal
+  const bool created = claim.created();
+  try {
+    create_transient_file(path, run, mesh, n_coordinates);
+    impl_ = Impl::open(path, flush_every, std::move(claim));
+  } catch (...) {
+    if (created) std::remove(path.c_str());  // an empty or half-made file this call made
+    throw;
+  }
 }
 
 TransientWriter::~TransientWriter() = default;
@@ -524,9 +541,11 @@ void TransientWriter::finish(const std::string& status) {
   Impl& w = *impl_;
   w.require_open("finish");
   replace_attribute(w.transient, "status", status);
+  replace_attribute(w.file, "finished_utc", utc_now());
   w.flush();
   w.finished = true;
   w.close();
+  w.lock.release();  // the run is over: the file may be resumed or rewritten at once
 }
 
 int TransientWriter::frames() const { return impl_->frames; }
@@ -576,10 +595,12 @@ TransientState read_last_frame(const std::string& path) {
   }
 }
 
-std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart, int flush_every) {
+std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart, int flush_every,
+                                                  WriterLock claim) {
   std::unique_ptr<TransientWriter::Impl> w;
   try {
-    w = TransientWriter::Impl::open(path, flush_every);
+    if (!claim.held()) claim = WriterLock::acquire(path, false);
+    w = TransientWriter::Impl::open(path, flush_every, std::move(claim));
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("reopen_transient: cannot open '" + path + "' for a restart: " + e.what());
   }

@@ -12,7 +12,7 @@
 //
 // | object                                    | shape     | type   | units | content |
 // | ---                                       | ---       | ---    | ---   | --- |
-// | `/` attributes `scenario_yaml`, `version`, `command` | – | string | – | as for every result file |
+// | `/` attributes `scenario_yaml`, `version`, `command`, `git_revision`, `build`, `dependencies`, `started_utc` | – | string | – | as for every result file; `finished_utc` set by finish() |
 // | `/mesh/...`                               |           |        |       | as for every result file (write_mesh) |
 // | `/transient` attribute `status`           | –         | string | –     | `running` (also after a crash), `complete`, `stopped: <reason>` or `interrupted: <signal> at t = …` |
 // | `/transient` attributes `n_coordinates`, `nodes`, `coords_per_node` | – | int | – | C, N, and 9 ([r, r_x, r_y]) |
@@ -51,7 +51,7 @@
 // Chunks: one chunk holds up to 256 rows and about 512 KiB (q of 15 000 coordinates: 4 rows
 // per chunk). The writer opens the file without HDF5 file locking, so a file that is still
 // being written can be read at any time (h5py with default settings); a reader sees the frames
-// up to the last flush. (Nothing stops two writers on one file: don't.)
+// up to the last flush. A second writer on one file (another run with the same -o, or a --resume of a running file) is refused before it touches the file: each writer holds an exclusive lock on it (writer_lock.hpp), which readers do not take.
 //
 // Python:
 //   import h5py
@@ -62,6 +62,7 @@
 #pragma once
 
 #include "core/output/results.hpp"
+#include "core/output/writer_lock.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -100,8 +101,10 @@ class TransientWriter {
   /// `n_coordinates`: size of q and v, at least mesh.coords_per_node · nodes. `flush_every` ≥ 1:
   /// H5Fflush after that many frames. Throws std::invalid_argument for bad sizes (before
   /// touching the disk) and std::runtime_error naming the HDF5 function and path on I/O failure.
+  /// `claim`: the caller's WriterLock on `path` when it took one earlier (a run refused before
+  /// its initial statics); else the constructor takes it, refusing a file another writer holds.
   TransientWriter(const std::string& path, const RunInfo& run, const MeshData& mesh, int n_coordinates,
-                  int flush_every = 10);
+                  int flush_every = 10, WriterLock claim = {});
   ~TransientWriter();
   TransientWriter(TransientWriter&&) noexcept;
   TransientWriter& operator=(TransientWriter&&) noexcept;
@@ -136,7 +139,7 @@ class TransientWriter {
  private:
   explicit TransientWriter(std::unique_ptr<Impl> impl);
   friend std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart,
-                                                           int flush_every);
+                                                           int flush_every, WriterLock claim);
   std::unique_ptr<Impl> impl_;
 };
 
@@ -162,8 +165,11 @@ TransientState read_last_frame(const std::string& path);
 /// time <= t_restart, adds an event "restart" (time = last kept frame's time, or t_restart if
 /// none is kept; value = frames kept), increments /transient@restarts, sets status "running"
 /// and flushes. Returns a writer that appends after the kept frames (the next frame must be
-/// later than the last kept one). Throws std::runtime_error naming the path on failure.
-std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart, int flush_every);
+/// later than the last kept one). Throws std::runtime_error naming the path on failure, and when
+/// another writer holds the file. `claim`: as for the constructor (a --resume takes it before it
+/// reads the last frame, so that it never reads, reports and then refuses).
+std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart, int flush_every,
+                                                  WriterLock claim = {});
 /// The same with flush_every = 10.
 std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, double t_restart);
 

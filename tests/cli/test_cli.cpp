@@ -360,3 +360,60 @@ TEST(RunScenario, CoarseSweepSummary) {
   EXPECT_EQ(w.node_displacement.cols(), 3 * 11 * 6);
   EXPECT_TRUE(fs::exists(dir / "s.h5"));
 }
+
+// A scenario whose memory estimate exceeds what the machine (here: SPINFLATE_MEMORY_BYTES) has is
+// refused at load time, one line with the estimate, exit 2, nothing written (issue #13: meshes
+// and solvers the machine cannot hold ran into std::bad_alloc or the OOM killer).
+TEST(Cli, ScenarioLargerThanTheMemoryIsRefusedWithTheEstimate) {
+  const fs::path dir = fs::temp_directory_path() / "spinflate_cli_memory";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ::setenv("SPINFLATE_MEMORY_BYTES", "1e6", 1);
+  const auto r = run("run '" + kSource + "/scenarios/free_tube.yaml' -o m.h5", dir);
+  ::unsetenv("SPINFLATE_MEMORY_BYTES");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("the scenario needs about "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SPINFLATE_MEMORY_BYTES allows 0.0 GB"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.h5"));
+  fs::remove_all(dir);
+}
+
+// Every result file says which build made it and when (issue #14, provenance): the source
+// revision (the checkout's HEAD when built from one), build type and flags, library versions,
+// start and end times in ISO 8601 UTC, start no later than end.
+TEST(Cli, ResultFilesRecordTheirProvenance) {
+  const fs::path dir = temp_dir("provenance");
+  const auto r = run("run '" + kSource + "/scenarios/free_tube.yaml' -o p.h5 --set tube.mesh.axial=10", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "p.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::string revision = read_string_attr(f, "/", "git_revision");
+  const std::string build = read_string_attr(f, "/", "build");
+  const std::string deps = read_string_attr(f, "/", "dependencies");
+  const std::string started = read_string_attr(f, "/", "started_utc");
+  const std::string finished = read_string_attr(f, "/", "finished_utc");
+  H5Fclose(f);
+  if (fs::exists(fs::path(kSource) / ".git")) {
+    const size_t hex = revision.find_first_not_of("0123456789abcdef");  // 40 hex digits, maybe a note after
+    EXPECT_TRUE(hex == std::string::npos ? revision.size() == 40 : hex == 40) << revision;
+    std::string head(64, '\0');
+    if (std::FILE* p = ::popen(("git -C '" + kSource + "' rev-parse HEAD 2>/dev/null").c_str(), "r")) {
+      head.resize(std::fread(head.data(), 1, head.size(), p));
+      ::pclose(p);
+    }
+    EXPECT_EQ(revision.substr(0, 40), head.substr(0, 40)) << "built from another commit than the checkout's HEAD?";
+  } else {
+    EXPECT_EQ(revision.rfind("unknown", 0), 0u) << revision;
+  }
+  EXPECT_NE(build.find("; "), std::string::npos) << build;
+  for (const char* lib : {"Eigen 3.", "SUNDIALS ", "KLU ", "HDF5 1.", "yaml-cpp ", "Spectra "})
+    EXPECT_NE(deps.find(lib), std::string::npos) << lib << " in " << deps;
+  auto iso = [](const std::string& t) {
+    return t.size() == 20 && t[4] == '-' && t[7] == '-' && t[10] == 'T' && t[13] == ':' && t[16] == ':' && t[19] == 'Z';
+  };
+  EXPECT_TRUE(iso(started)) << started;
+  EXPECT_TRUE(iso(finished)) << finished;
+  EXPECT_LE(started, finished);  // same format: text order is time order
+  fs::remove_all(dir);
+}

@@ -308,6 +308,32 @@ TEST(CliTransient, SignalledRunStopsCleanlyAndResumes) {
   }
 }
 
+// Two runs on one -o (issue #13: both exited 0 and the file held one run's frames under the
+// other's attributes): while the first writes, a second run, and a --resume, are refused with
+// one line before touching the file; the first run's journal is its own to the end.
+TEST(CliTransient, SecondRunOnARunningFileIsRefused) {
+  const fs::path dir = temp_dir("two_writers");
+  const std::string h5 = (dir / "s.h5").string();
+  int frames_seen = 0;
+  const pid_t pid = start_inflation_until_frames(dir, "s.h5", frames_seen);
+  ASSERT_GT(pid, 0);
+  for (const std::string extra : {"", " --resume"}) {
+    const auto second = run("run '" + kInflation + "' -o s.h5" + kCoarse + extra, dir);
+    EXPECT_EQ(second.status, 1) << extra << ": " << second.err;
+    EXPECT_NE(second.err.find("'s.h5' is being written by another run"), std::string::npos) << second.err;
+    EXPECT_EQ(std::count(second.err.begin(), second.err.end(), '\n'), 1) << second.err;
+  }
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 128 + SIGTERM);
+  const auto s = spinflate::output::read_last_frame(h5);
+  EXPECT_EQ(s.status.rfind("interrupted: SIGTERM at t = ", 0), 0u) << s.status;
+  EXPECT_GE(s.frames, frames_seen);
+  fs::remove_all(dir);
+}
+
 // --resume on a file another model wrote (same coordinate count, another density) is refused
 // before the file is touched (issue #13: it warned, rewrote the file and crawled).
 // A file that cannot grow (a full disk; here the file-size limit, which fails the same writes

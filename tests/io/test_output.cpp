@@ -83,7 +83,13 @@ ModalData synthetic_modes() {
   return d;
 }
 
-RunInfo synthetic_run() { return RunInfo{"scenario: unit\n# comment\n", "0.1.0-test", "spinflate run unit.yaml"}; }
+RunInfo synthetic_run() {
+  RunInfo run;
+  run.scenario_yaml = "scenario: unit\n# comment\n";
+  run.version = "0.1.0-test";
+  run.command = "spinflate run unit.yaml";
+  return run;
+}
 
 // ---- plain C API readers -----------------------------------------------------------------
 struct Array {
@@ -317,6 +323,72 @@ TEST(H5File, FailureNamesFunctionAndPath) {
   } catch (const std::runtime_error& e) {
     EXPECT_TRUE(Contains(e.what(), "H5Fcreate failed for '/nonexistent_spinflate_dir/x.h5'"));
   }
+}
+
+// ---- checksums ----------------------------------------------------------------------------
+// The chunk shapes follow the rule stated in h5_file.hpp: 2^20 bytes per chunk, the trailing
+// dimensions whole while they fit.
+TEST(H5File, ChecksumChunksAreAboutOneMebibyteWithWholeTrailingDimensions) {
+  using D = std::vector<hsize_t>;
+  EXPECT_EQ(h5::checksum_chunk({10, 3}, 8), (D{10, 3}));            // small: one chunk
+  EXPECT_EQ(h5::checksum_chunk({1000000}, 8), (D{131072}));         // 2^20 / 8
+  EXPECT_EQ(h5::checksum_chunk({300, 1000}, 8), (D{131, 1000}));    // floor(2^20 / 8000) rows
+  EXPECT_EQ(h5::checksum_chunk({2, 200000}, 8), (D{1, 131072}));    // a row over 1 MiB is split
+  EXPECT_EQ(h5::checksum_chunk({7, 0}, 4), (D{7, 0}));              // empty: (never chunked)
+}
+
+// A 4 KiB run of flipped bits inside a result file's data is reported when the data are read
+// (it gave wrong numbers silently before the datasets carried Fletcher32 checksums).
+TEST_F(OutputTest, DamagedDataIsReportedByTheChecksum) {
+  const std::string file = path("damaged.h5");
+  const std::vector<hsize_t> dims{300, 1000};
+  std::vector<double> values(300 * 1000);
+  for (size_t k = 0; k < values.size(); ++k) values[k] = 0.5 * static_cast<double>(k);
+  {
+    h5::File f = h5::File::create(file);
+    h5::write_doubles(f, "x", dims, values.data()).close();
+    f.close();
+  }
+  haddr_t address = HADDR_UNDEF;
+  hsize_t bytes = 0;
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(f, "x", H5P_DEFAULT);
+    const hid_t dcpl = H5Dget_create_plist(d);
+    unsigned flags = 0, config = 0;
+    size_t n = 0;
+    EXPECT_GE(H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &n, nullptr, 0, nullptr, &config), 0);
+    hsize_t offset[2];
+    unsigned mask = 0;
+    const hid_t space = H5Dget_space(d);
+    ASSERT_GE(H5Dget_chunk_info(d, space, 0, offset, &mask, &address, &bytes), 0);
+    H5Sclose(space);
+    std::vector<double> back(values.size());
+    EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, back.data()), 0);
+    EXPECT_EQ(back, values);
+    H5Pclose(dcpl);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  ASSERT_GT(bytes, 8192u);
+  {
+    std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+    const auto at = static_cast<std::streamoff>(address + bytes / 2);
+    std::vector<char> block(4096);
+    io.seekg(at);
+    io.read(block.data(), 4096);
+    for (char& c : block) c = static_cast<char>(~c);
+    io.seekp(at);
+    io.write(block.data(), 4096);
+    ASSERT_TRUE(io.good());
+  }
+  h5::silence_error_printing();
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, "x", H5P_DEFAULT);
+  std::vector<double> back(values.size());
+  EXPECT_LT(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, back.data()), 0);
+  H5Dclose(d);
+  H5Fclose(f);
 }
 
 // ---- XDMF ----------------------------------------------------------------------------------

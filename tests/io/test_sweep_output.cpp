@@ -123,7 +123,13 @@ ModalData synthetic_modes() {
   return d;
 }
 
-RunInfo synthetic_run() { return RunInfo{"scenario: sweep_unit\n", "0.1.0-test", "spinflate run sweep_unit.yaml"}; }
+RunInfo synthetic_run() {
+  RunInfo run;
+  run.scenario_yaml = "scenario: sweep_unit\n";
+  run.version = "0.1.0-test";
+  run.command = "spinflate run sweep_unit.yaml";
+  return run;
+}
 
 // ---- plain C API readers -----------------------------------------------------------------
 std::vector<hsize_t> dims_of(hid_t dataset) {

@@ -55,7 +55,13 @@ MeshData synthetic_mesh() {
   return m;
 }
 
-RunInfo synthetic_run() { return RunInfo{"scenario: spinup\n# comment\n", "0.1.0-test", "spinflate run spinup.yaml"}; }
+RunInfo synthetic_run() {
+  RunInfo run;
+  run.scenario_yaml = "scenario: spinup\n# comment\n";
+  run.version = "0.1.0-test";
+  run.command = "spinflate run spinup.yaml";
+  return run;
+}
 
 // Frame k: every field a distinct function of k, so a row mix-up shows.
 TransientFrame frame(int k, double time) {
@@ -460,6 +466,109 @@ TEST_F(TransientTest, H5pyReadsRunningFile) {
   std::ofstream(path("check.py")) << script;
   EXPECT_EQ(std::system(("/usr/bin/python3 " + path("check.py") + " " + path("live.h5")).c_str()), 0);
   w.finish("complete");
+}
+
+// ---- checksums ----------------------------------------------------------------------------
+// Flipped bits in a journal's frames are reported by the reader (--resume reads the last frame
+// through read_last_frame), not taken as a state to go on from.
+TEST_F(TransientTest, DamagedFramesAreReportedWhenRead) {
+  const std::string file = path("damaged.h5");
+  {
+    TransientWriter w(file, synthetic_run(), synthetic_mesh(), kCoordinates, 10);
+    for (int k = 0; k < 30; ++k) w.append(frame(k));
+    w.finish("complete");
+  }
+  haddr_t address = HADDR_UNDEF;
+  hsize_t bytes = 0;
+  {
+    const File f(file);
+    const hid_t d = H5Dopen2(f.id, "transient/q", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    hsize_t offset[2];
+    unsigned mask = 0;
+    EXPECT_GE(H5Dget_chunk_info(d, space, 0, offset, &mask, &address, &bytes), 0);
+    H5Sclose(space);
+    H5Dclose(d);
+  }
+  ASSERT_GE(bytes, 30u * kCoordinates * 8);
+  {
+    std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+    const auto at = static_cast<std::streamoff>(address + bytes - 64);  // inside the last frame's row
+    std::vector<char> block(16);
+    io.seekg(at);
+    io.read(block.data(), 16);
+    for (char& c : block) c = static_cast<char>(c ^ 0x10);
+    io.seekp(at);
+    io.write(block.data(), 16);
+    ASSERT_TRUE(io.good());
+  }
+  try {
+    read_last_frame(file);
+    FAIL() << "damage not detected";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), file)) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "checksum")) << e.what();
+  }
+}
+
+// ---- one writer per file ------------------------------------------------------------------
+// A second writer on a file that is being written (a second run with the same -o, a --resume
+// of a running file) is refused before it touches the file; the first run's frames stay its own.
+TEST_F(TransientTest, SecondWriterOnOneFileIsRefusedAndTheFirstRunIsIntact) {
+  const std::string file = path("shared.h5");
+  TransientWriter first(file, synthetic_run(), synthetic_mesh(), kCoordinates, 2);
+  for (int k = 0; k < 5; ++k) first.append(frame(k));
+  RunInfo other = synthetic_run();
+  other.scenario_yaml = "scenario: other\n";
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      if (attempt == 0) TransientWriter second(file, other, synthetic_mesh(), kCoordinates, 2);
+      if (attempt == 1) reopen_transient(file, 0.0);
+      FAIL() << "attempt " << attempt << ": a second writer was let in";
+    } catch (const std::runtime_error& e) {
+      EXPECT_TRUE(Contains(e.what(), "'" + file + "' is being written by another run")) << e.what();
+    }
+  }
+  for (int k = 5; k < 8; ++k) first.append(frame(k));
+  first.finish("complete");
+  const TransientState s = read_last_frame(file);
+  EXPECT_EQ(s.frames, 8);
+  EXPECT_EQ(s.status, "complete");
+  EXPECT_EQ(s.scenario_yaml, synthetic_run().scenario_yaml);
+  EXPECT_EQ(s.q[kCoordinates - 1], frame(7).q[kCoordinates - 1]);
+  // The claim ends with the writer: the file can be resumed and then rewritten.
+  reopen_transient(file, 1.0)->finish("complete");
+  EXPECT_NO_THROW(TransientWriter(file, other, synthetic_mesh(), kCoordinates, 2).finish("complete"));
+}
+
+// The same between two processes, and the claim dies with its process (no stale lock).
+TEST_F(TransientTest, WriterInAnotherProcessIsRespectedUntilItEnds) {
+  const std::string file = path("other_process.h5");
+  int ready[2], go[2];
+  ASSERT_EQ(pipe(ready), 0);
+  ASSERT_EQ(pipe(go), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    close(go[1]);  // else the parent closing its end would not end the read below
+    auto* w = new TransientWriter(file, synthetic_run(), synthetic_mesh(), kCoordinates, 1);  // never deleted
+    w->append(frame(0));
+    char c = 'r';
+    if (write(ready[1], &c, 1) != 1) _exit(3);
+    if (read(go[0], &c, 1) < 0) _exit(4);  // until the parent has tried
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  EXPECT_THROW(TransientWriter(file, synthetic_run(), synthetic_mesh(), kCoordinates, 1), std::runtime_error);
+  EXPECT_EQ(read_last_frame(file).frames, 1);  // readers are not blocked
+  close(go[1]);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_NO_THROW(reopen_transient(file, 1.0)->finish("complete"));
+  for (int fd : {ready[0], ready[1], go[0]}) close(fd);
 }
 
 // ---- read_last_frame and restart ----------------------------------------------------------
