@@ -151,6 +151,10 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
   d.eigenvalue.resize(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) d.eigenvalue.row(i) << r.r(i).real(), r.r(i).imag();
   d.shape = r.shapes.real().transpose();
+  // A gyroscopic mode is complex; its imaginary part goes out too (to animate the whole motion)
+  // unless the modes are real to round-off.
+  if (r.shapes.size() > 0 && r.shapes.imag().cwiseAbs().maxCoeff() > 1e-12 * r.shapes.real().cwiseAbs().maxCoeff())
+    d.shape_imag = r.shapes.imag().transpose();
   d.rigid_frequency_hz = r.zero_r.cwiseAbs() / (2.0 * std::acos(-1.0));
   d.rigid_shape = r.zero_shapes.real().transpose();
   d.vis_displacement.resize(n, 3 * vis_point_count(sys, k));

@@ -247,6 +247,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     int signal;
     double time;
   };
+  struct NoRoom {
+    double time, left, needed;  // s, bytes, bytes
+  };
   driver.on_step = [&](double time, double h, int order) {
     if (hooks.interrupt) {
       const int sig = hooks.interrupt->load();
@@ -397,12 +400,20 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   };
 
   output::TransientFrame last;
+  // A full disk (or file-size limit) would fail a flush and leave the journal unreadable: before
+  // each frame, the run ends while there is room for the chunks that frame may start, the file
+  // complete and resumable.
+  auto check_room = [&](double time) {
+    const double left = writer->room_left(), needed = writer->room_needed();
+    if (left < needed) throw NoRoom{time, left, needed};
+  };
   integrators::CallbackObserver observer;
   observer.on_started = [&](const integrators::IdaIntegrator& ida) {
     last = frame_at(t0, ida.y());
     times.push_back(t0);
     if (on_frame) on_frame(last);
     if (resume) return;  // the file has this frame already
+    check_room(t0);
     writer->append(last);
     if (t.modal_every > 0) modal_snapshot(t0, ida.y(), last.spin_rate);
   };
@@ -430,6 +441,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   };
   observer.on_output = [&](int k, const integrators::IdaIntegrator& ida) {
     const output::TransientFrame f = frame_at(ida.t(), ida.y());
+    check_room(f.time);
     writer->append(f);
     if (on_frame) on_frame(f);
     times.push_back(f.time);
@@ -467,6 +479,18 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     close_journal(why);
     if (tty) log << "\n";
     throw Interrupted(why, r.signal, last.time);
+  } catch (const NoRoom& r) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%.1f MiB left where the journal keeps %.1f MiB in hand", r.left / 1048576.0,
+                  r.needed / 1048576.0);
+    const std::string why = std::string("stopped: no room to grow (") + text + ") at t = " + std::to_string(r.time) + " s";
+    const bool kept = writer->frames() > 0;
+    close_journal(why);
+    if (tty) log << "\n";
+    throw std::runtime_error("the disk holding '" + h5_path + "' is nearly full or its file-size limit near (" + text +
+                             "): " + (kept ? "stopped at t = " + std::to_string(r.time) +
+                                                 " s with every frame kept; make room and go on with --resume"
+                                           : std::string("stopped before the first frame; make room and run again")));
   } catch (const integrators::IntegrationStopped& e) {
     close_journal(std::string("stopped: ") + e.what());
     if (tty) log << "\n";

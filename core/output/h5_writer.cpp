@@ -68,6 +68,7 @@ void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& mo
   }
   if (modal.label_fraction.size() > 0) write_vector(g, "label_fraction", modal.label_fraction, "1");
   write_matrix(g, "shape", modal.shape, "kg^-1/2 (mass-normalized)");
+  if (modal.shape_imag.size() > 0) write_matrix(g, "shape_imaginary", modal.shape_imag, "kg^-1/2 (mass-normalized)");
 
   // The position part r of every node's [r, r_x, r_y]: what a viewer of the coarse mesh moves.
   const Eigen::Index nodes = mesh.nodes.rows();
@@ -105,6 +106,11 @@ void check_consistent(const MeshData& mesh, const ModalData& modal) {
   if (modal.shape.rows() != modes) mismatch("shape has " + n(modal.shape.rows()) + " rows for " + n(modes) + " modes");
   if (modes > 0 && modal.shape.cols() < node_coords) {
     mismatch("shape has " + n(modal.shape.cols()) + " columns, fewer than the " + n(node_coords) + " node coordinates");
+  }
+  if (modal.shape_imag.size() > 0 && (modal.shape_imag.rows() != modal.shape.rows() ||
+                                      modal.shape_imag.cols() != modal.shape.cols())) {
+    mismatch("shape_imag is " + n(modal.shape_imag.rows()) + " x " + n(modal.shape_imag.cols()) + ", shape " +
+             n(modal.shape.rows()) + " x " + n(modal.shape.cols()));
   }
   if (modal.rigid_shape.rows() != modal.rigid_frequency_hz.size()) {
     mismatch("rigid_shape has " + n(modal.rigid_shape.rows()) + " rows for " + n(modal.rigid_frequency_hz.size()) +

@@ -32,7 +32,8 @@ struct ModalData {
   Eigen::MatrixX2d eigenvalue;       ///< [modes, 2] (re, im) of r = beta +- i omega (1/s)
   std::vector<std::string> label;    ///< [modes] e.g. "bending", "ovalization", may be empty strings
   Eigen::VectorXd label_fraction;    ///< [modes] share of the kinetic-energy estimate behind each label; may be empty
-  Eigen::MatrixXd shape;             ///< [modes, coordinates] mass-normalized mode shapes
+  Eigen::MatrixXd shape;             ///< [modes, coordinates] mass-normalized mode shapes (the real part of a complex mode, phased to carry most of its motion)
+  Eigen::MatrixXd shape_imag;        ///< [modes, coordinates] imaginary part of complex (gyroscopic) modes; empty for real modes: motion Re((shape + i shape_imag) e^{iωt})
   Eigen::MatrixXd vis_displacement;  ///< [modes, vis points * 3] displacement of vis_points (m per unit modal amplitude); may be empty
   Eigen::VectorXd rigid_frequency_hz;  ///< [rigid modes] numerically found |f| of the rigid-body modes (Hz)
   Eigen::MatrixXd rigid_shape;         ///< [rigid modes, coordinates]

@@ -7,10 +7,14 @@
 #include "core/output/utc_time.hpp"
 
 #include <hdf5.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -548,6 +552,32 @@ void TransientWriter::finish(const std::string& status) {
   w.lock.release();  // the run is over: the file may be resumed or rewritten at once
 }
 
+double TransientWriter::room_left() const {
+  const std::string& path = impl_->path;
+  double room = std::numeric_limits<double>::infinity();
+  std::string directory = std::filesystem::path(path).parent_path().string();
+  if (directory.empty()) directory = ".";
+  struct statvfs fs {};
+  if (::statvfs(directory.c_str(), &fs) == 0)
+    room = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  struct rlimit limit {};
+  struct stat file {};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && ::stat(path.c_str(), &file) == 0)
+    room = std::min(room, static_cast<double>(limit.rlim_cur) - static_cast<double>(file.st_size));
+  return std::max(room, 0.0);
+}
+
+double TransientWriter::room_needed() const {
+  // New chunks are allocated whole when a frame starts one (for each per-frame dataset at
+  // once, in the worst case), plus the metadata of a flush: twice that, and 1 MiB.
+  double chunks = 0.0;
+  for (Series* s : impl_->per_frame()) {
+    const double row_bytes = static_cast<double>(s->row_values()) * (s == &impl_->order ? 4.0 : 8.0);
+    chunks += static_cast<double>(chunk_rows(static_cast<hsize_t>(row_bytes))) * row_bytes;
+  }
+  return 2.0 * chunks + 1024.0 * 1024.0;
+}
+
 int TransientWriter::frames() const { return impl_->frames; }
 const std::string& TransientWriter::path() const { return impl_->path; }
 
@@ -590,6 +620,9 @@ TransientState read_last_frame(const std::string& path) {
     // A file cut short (the disk filled or a size limit hit while it was written) cannot be gone on from.
     const std::string hint = what.find("truncated file") != std::string::npos
                                  ? " (the file was cut short, e.g. by a full disk: run again without --resume)"
+                             : what == "no frames in /transient"
+                                 ? " (the run stopped before its first frame: nothing to go on from, run again without "
+                                   "--resume)"
                                  : "";
     throw std::runtime_error("read_last_frame: cannot read a transient frame from '" + path + "': " + what + hint);
   }

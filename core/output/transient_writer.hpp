@@ -130,6 +130,15 @@ class TransientWriter {
   /// close. The destructor closes too, leaving status "running" unless finish() was called.
   void finish(const std::string& status);
 
+  /// Bytes the file can still grow by: the free space of its file system (for this user) and the
+  /// process's file-size limit (RLIMIT_FSIZE) less the file's size, the smaller.
+  double room_left() const;
+  /// The room the journal keeps in hand: two chunks of every per-frame dataset (a frame that
+  /// starts new chunks allocates them whole) and 1 MiB of metadata (about 4 MiB for any mesh:
+  /// chunks hold at most 512 KiB). A run stops, every frame kept, before room_left() falls below
+  /// it: an HDF5 flush that fails for lack of space leaves the file unreadable.
+  double room_needed() const;
+
   int frames() const;
   /// The file's path.
   const std::string& path() const;

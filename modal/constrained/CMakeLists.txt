@@ -3,6 +3,7 @@
 # so it depends on linear algebra only.
 add_library(spinflate_constrained_eigen
   constrained_eigen.cpp
+  mode_normalization.cpp
 )
 target_include_directories(spinflate_constrained_eigen PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_constrained_eigen

@@ -1,4 +1,5 @@
 #include "modal/constrained/constrained_eigen.hpp"
+#include "modal/constrained/mode_normalization.hpp"
 
 #include "core/linalg/klu_lu.hpp"
 
@@ -96,15 +97,6 @@ struct Root {
   Eigen::VectorXcd v;  // coordinate part, n
 };
 
-void normalize(Eigen::VectorXcd& v, const SparseMatrix& M) {
-  const double mass = (v.adjoint() * (M * v)).value().real();
-  const double norm = mass > 0.0 ? std::sqrt(mass) : v.norm();
-  if (norm > 0.0) v /= norm;
-  Eigen::Index imax = 0;
-  v.cwiseAbs().maxCoeff(&imax);
-  if (std::abs(v(imax)) > 0.0) v *= std::conj(v(imax)) / std::abs(v(imax));
-}
-
 // A real root, up to what the eigensolver's round-off leaves. A *double* real root (the two
 // bending planes of an axisymmetric tube diverging together) is returned by the real QR/Schur
 // step as a complex pair β ± iδ with δ ~ √ε · |β| (a defective-looking 2×2 block splits by the
@@ -178,7 +170,7 @@ void finish(std::vector<Root> roots, const ConstrainedProblem& p, const Constrai
     shapes.resize(d.n, static_cast<Eigen::Index>(list.size()));
     for (size_t k = 0; k < list.size(); ++k) {
       Eigen::VectorXcd v = list[k]->v;
-      normalize(v, p.M);
+      normalize_mode(v, p.M);
       r(static_cast<Eigen::Index>(k)) = list[k]->r;
       shapes.col(static_cast<Eigen::Index>(k)) = v;
     }

@@ -68,7 +68,7 @@ struct ConstrainedEigenOptions {
 
 struct ConstrainedEigenResult {
   Eigen::VectorXcd r;            ///< [modes] roots β + iω (Im ≥ 0), sorted by |Im r| then |r|
-  Eigen::MatrixXcd shapes;       ///< [n, modes] coordinate part v, vᴴ M v = 1, largest entry real > 0
+  Eigen::MatrixXcd shapes;       ///< [n, modes] coordinate part v, vᴴ M v = 1, phase: the largest mass-weighted real part (normalize_mode)
   Eigen::VectorXcd zero_r;       ///< one root per distinct zero (rigid) mode, by |r|
   Eigen::MatrixXcd zero_shapes;  ///< [n, zero roots], normalized as shapes
   double alpha = 0.0;            ///< shift α used (Krylov)

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <thread>
 #include <vector>
 
@@ -337,24 +338,66 @@ TEST(CliTransient, SecondRunOnARunningFileIsRefused) {
 // --resume on a file another model wrote (same coordinate count, another density) is refused
 // before the file is touched (issue #13: it warned, rewrote the file and crawled).
 // A file that cannot grow (a full disk; here the file-size limit, which fails the same writes
-// with EFBIG) ends the run with exit 1 and one line naming the file and the system's reason — it
-// used to print that, then die with SIGSEGV inside HDF5's exit handler. The file is cut short,
-// and --resume says so instead of failing obscurely.
-TEST(CliTransient, FullDiskExitsWithOneLineNotACrash) {
-  const fs::path dir = temp_dir("fsize");
+// with EFBIG). Issue #13: the run printed the error, then died with SIGSEGV inside HDF5's exit
+// handler, and the journal was left unreadable. Now, under a limit:
+//  - too small for the file's header (8 KiB): exit 1, one line with the system's reason;
+//  - too small for the first frame's chunks (300 KiB): the run stops before it, the journal
+//    readable with status "stopped: no room to grow", and --resume says there is nothing to
+//    go on from;
+//  - room for a few hundred frames (8 MiB): the run stops while there is room, every frame kept,
+//    and --resume (the limit lifted) goes on from the last one.
+std::pair<int, std::string> run_under_file_limit(const fs::path& dir, int kib, const std::string& args) {
   const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-  const std::string cmd = "cd '" + dir.string() + "' && (trap '' XFSZ; ulimit -f 300; exec '" + kBinary + "' run '" +
-                          kInflation + "' -o cut.h5" + kCoarse + ") >'" + out + "' 2>'" + err + "'";
+  // std::system's /bin/sh is dash, whose ulimit -f counts 512-byte blocks (POSIX), not KiB as bash's.
+  const std::string cmd = "cd '" + dir.string() + "' && (trap '' XFSZ; ulimit -f " + std::to_string(2 * kib) + "; exec '" +
+                          kBinary + "' run '" + kInflation + "' -o cut.h5" + kCoarse + args + ") >'" + out + "' 2>'" +
+                          err + "'";
   const int rc = std::system(cmd.c_str());
-  const std::string e = slurp(err);
-  EXPECT_EQ(WEXITSTATUS(rc), 1) << e;
-  EXPECT_NE(e.find("spinflate: error: H5Fflush failed for 'cut.h5:/'"), std::string::npos) << e;
-  EXPECT_NE(e.find("File too large"), std::string::npos) << e;
-  const std::string last = e.substr(e.rfind("spinflate: error:"));
-  EXPECT_EQ(std::count(last.begin(), last.end(), '\n'), 1) << last;  // one line
-  const auto resumed = run("run '" + kInflation + "' -o cut.h5" + kCoarse + " --resume", dir);
-  EXPECT_EQ(resumed.status, 1) << resumed.err;
-  EXPECT_NE(resumed.err.find("run again without --resume"), std::string::npos) << resumed.err;
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc), slurp(err)};
+}
+
+TEST(CliTransient, FullDiskStopsCleanlyAndKeepsEveryFrame) {
+  const fs::path dir = temp_dir("fsize");
+  auto one_error_line = [](const std::string& e) {
+    const size_t at = e.rfind("spinflate: error:");
+    if (at == std::string::npos) return false;
+    const std::string last = e.substr(at);
+    return std::count(last.begin(), last.end(), '\n') == 1;
+  };
+  {
+    const auto [status, e] = run_under_file_limit(dir, 8, "");
+    EXPECT_EQ(status, 1) << e;
+    EXPECT_NE(e.find("File too large"), std::string::npos) << e;
+    EXPECT_TRUE(one_error_line(e)) << e;
+    fs::remove(dir / "cut.h5");
+  }
+  {
+    const auto [status, e] = run_under_file_limit(dir, 300, "");
+    EXPECT_EQ(status, 1) << e;
+    EXPECT_NE(e.find("is nearly full or its file-size limit near"), std::string::npos) << e;
+    EXPECT_NE(e.find("stopped before the first frame; make room and run again"), std::string::npos) << e;
+    EXPECT_TRUE(one_error_line(e)) << e;
+    const auto resumed = run("run '" + kInflation + "' -o cut.h5" + kCoarse + " --resume", dir);
+    EXPECT_EQ(resumed.status, 1) << resumed.err;
+    EXPECT_NE(resumed.err.find("nothing to go on from, run again without --resume"), std::string::npos) << resumed.err;
+    fs::remove(dir / "cut.h5");
+  }
+  const std::string dense = " --set analyses.0.output_interval=0.01 --set analyses.0.duration=6";
+  const auto [status, e] = run_under_file_limit(dir, 8192, dense);
+  EXPECT_EQ(status, 1) << e;
+  EXPECT_NE(e.find("with every frame kept; make room and go on with --resume"), std::string::npos) << e;
+  EXPECT_TRUE(one_error_line(e)) << e;
+  const auto s = spinflate::output::read_last_frame((dir / "cut.h5").string());
+  EXPECT_EQ(s.status.rfind("stopped: no room to grow (", 0), 0u) << s.status;
+  ASSERT_GT(s.frames, 10);
+  EXPECT_TRUE(fs::exists(dir / "cut.xmf"));
+  const auto resumed = run("run '" + kInflation + "' -o cut.h5" + kCoarse + " --set analyses.0.output_interval=0.01" +
+                               " --set analyses.0.duration=" + std::to_string(s.time + 0.05) + " --resume",
+                           dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const auto r = spinflate::output::read_last_frame((dir / "cut.h5").string());
+  EXPECT_EQ(r.status, "complete");
+  EXPECT_EQ(r.frames, s.frames + 5);
   fs::remove_all(dir);
 }
 

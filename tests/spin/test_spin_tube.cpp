@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -367,3 +368,45 @@ TEST(SpinTube, RingOvalizationStiffensWithPressure) {
 }
 
 }  // namespace
+
+// Issue #15: a spinning structure's modes are complex, and the stored shape is the real part.
+// Rotating cantilever at γ = 12 (30×8): every mode's stored real part carries at least half of
+// its mass norm and is M-orthogonal to the imaginary part (the optimum of normalize_mode; the old
+// phase rule, the largest coefficient made real, kept 0.3 % of one mode's motion here).
+TEST(SpinTube, GyroscopicModesKeepTheirMotionInTheStoredRealPart) {
+  cf::TubeCase tc;
+  tc.axial = 30;
+  tc.circumferential = 8;
+  const SystemModel sys = tc.build();
+  const md::OperatingPointOptions opt = point_options(8);
+  const md::OperatingPoint* warm = nullptr;
+  std::vector<md::OperatingPoint> steps;
+  steps.reserve(3);
+  for (double gamma : {4.0, 8.0, 12.0}) {  // continuation in spin for the centrifugal statics
+    steps.push_back(md::analyse_operating_point(sys, LoadState{gamma * tc.bending_scale(), 0.0}, opt, warm));
+    ASSERT_TRUE(steps.back().ok) << steps.back().message;
+    warm = &steps.back();
+  }
+  const auto& shapes = steps.back().eigen.shapes;
+  const auto& M = sys.mass_matrix();
+  double worst_old = 1.0;
+  for (Eigen::Index i = 0; i < shapes.cols(); ++i) {
+    const Eigen::VectorXd a = shapes.col(i).real(), b = shapes.col(i).imag();
+    const double A = a.dot(M * a), B = b.dot(M * b), C = a.dot(M * b);
+    EXPECT_NEAR(A + B, 1.0, 1e-10) << "mode " << i;
+    EXPECT_NEAR(C, 0.0, 1e-10) << "mode " << i;
+    EXPECT_GE(A, B) << "mode " << i;
+    // The former rule, for comparison: the largest coefficient made real.
+    Eigen::Index imax = 0;
+    shapes.col(i).cwiseAbs().maxCoeff(&imax);
+    const Eigen::VectorXd a_old = (shapes.col(i) * (std::conj(shapes(imax, i)) / std::abs(shapes(imax, i)))).real();
+    const double A_old = a_old.dot(M * a_old);
+    EXPECT_GE(A, A_old - 1e-12) << "mode " << i;
+    worst_old = std::min(worst_old, A_old);
+    std::printf("[gyroscopic modes] gamma 12, mode %ld: %.4f Hz, real part %.4f (largest-entry-real rule: %.4f) of "
+                "the mass norm\n",
+                static_cast<long>(i), steps.back().eigen.r(i).imag() / (2 * M_PI), A, A_old);
+  }
+  // Measured: mode 5 (17.16 Hz) kept 0.3 % of its motion under the former rule, 99.7 % now.
+  EXPECT_LT(worst_old, 0.5) << "no mode the former rule got wrong: the case no longer shows the defect";
+}
