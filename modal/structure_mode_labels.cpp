@@ -1,5 +1,6 @@
 #include "modal/structure_mode_labels.hpp"
 #include "core/util/skew.hpp"
+#include "modal/tube_mode_labels.hpp"
 
 #include <Eigen/Dense>
 #include <array>
@@ -13,8 +14,8 @@ const std::array<const char*, kCount> kNames{"in_plane_bending", "out_of_plane_b
                                              "shell"};
 }  // namespace
 
-StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eigen::VectorXd& phi,
-                                        const Eigen::Vector3d& spin_axis) {
+std::array<double, 5> structure_mode_energies(const model::SystemModel& sys, const Eigen::VectorXd& phi,
+                                             const Eigen::Vector3d& spin_axis) {
   const auto& mesh = sys.tube().mesh();
   // Tube frame: a along the tube, p in the spin plane ⊥ a, o = a × p (out of the plane).
   const Eigen::Vector3d a = mesh.axis;
@@ -75,6 +76,13 @@ StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eig
     e[kOutOfPlane] += w.dot(p) * w.dot(p) * p.dot(I * p);
   }
 
+  return e;
+}
+
+StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eigen::VectorXd& phi,
+                                        const Eigen::Vector3d& spin_axis) {
+  const auto& mesh = sys.tube().mesh();
+  const std::array<double, kCount> e = structure_mode_energies(sys, phi, spin_axis);
   double total = 0.0;
   int best = 0;
   for (int k = 0; k < kCount; ++k) {
@@ -83,8 +91,38 @@ StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eig
   }
   StructureModeLabel out;
   out.label = kNames[static_cast<size_t>(best)];
+  if (best == kShell) {
+    // Which ring harmonic n >= 2 deforms the sections (as the lone tube's shell_n<n> labels).
+    const Eigen::MatrixXd harmonic = ring_harmonic_energy(mesh, phi);
+    Eigen::Index n_best = 0;
+    if (harmonic.rows() > 2) {
+      harmonic.bottomRows(harmonic.rows() - 2).rowwise().sum().maxCoeff(&n_best);
+      out.label = "shell_n" + std::to_string(n_best + 2);
+    }
+  }
   out.fraction = total > 0.0 ? e[static_cast<size_t>(best)] / total : 0.0;
   return out;
+}
+
+void split_degenerate_pair(const model::SystemModel& sys, Eigen::VectorXd& a, Eigen::VectorXd& b,
+                           const Eigen::Vector3d& spin_axis) {
+  // The in-plane energy is a quadratic form E(v) = vᵀQv; on span{a, b} its 2×2 matrix follows
+  // from three evaluations (polarization), and the rotation by θ = ½ atan2(2 q12, q11 − q22)
+  // diagonalizes it: the first vector takes the largest in-plane share, the second the least.
+  // A Krylov solver's vectors of a double eigenvalue span the eigenspace but need not be
+  // M-orthogonal: Gram–Schmidt in M first.
+  const auto& M = sys.mass_matrix();
+  a /= std::sqrt(a.dot(M * a));
+  b -= a.dot(M * b) * a;
+  b /= std::sqrt(b.dot(M * b));
+  auto in_plane = [&](const Eigen::VectorXd& v) { return structure_mode_energies(sys, v, spin_axis)[kInPlane]; };
+  const double q11 = in_plane(a), q22 = in_plane(b);
+  const double q12 = 0.5 * (in_plane(a + b) - q11 - q22);
+  const double theta = 0.5 * std::atan2(2.0 * q12, q11 - q22);
+  const double c = std::cos(theta), s = std::sin(theta);
+  const Eigen::VectorXd a_new = c * a + s * b;
+  b = -s * a + c * b;
+  a = a_new;
 }
 
 }  // namespace spinflate::modal

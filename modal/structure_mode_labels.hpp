@@ -5,7 +5,8 @@
 //   torsion_breathing     twist of the tube about its axis (and its n = 0 breathing), with the
 //                         bodies turning about the tube axis
 //   axial                 motion along the tube axis
-//   shell                 deformation of the cross-sections (ovalization n ≥ 2, …)
+//   shell_n<n>            deformation of the cross-sections, n the ring harmonic that carries
+//                         most of it (shell_n2: ovalization), as for the lone tube
 // Tube: nodal displacements with lumped nodal masses (end rings half), each ring split into its
 // mean translation (bending / axial) and its deformation (n = 0 tangential: torsion, n = 0 radial:
 // breathing, the rest: shell). Bodies: ½m|v_G|² split along the tube frame, and ½ωᵀIω split by
@@ -13,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 
 #include "core/model/system_model.hpp"
@@ -27,5 +29,19 @@ struct StructureModeLabel {
 /// `shape`: real mode shape in the SystemModel layout; `spin_axis`: unit vector (the seed's Z).
 StructureModeLabel label_structure_mode(const model::SystemModel& system, const Eigen::VectorXd& shape,
                                         const Eigen::Vector3d& spin_axis = Eigen::Vector3d::UnitZ());
+
+/// The kinetic-energy estimate behind each label, in the order in_plane_bending,
+/// out_of_plane_bending, torsion_breathing, axial, shell: each a quadratic form in `shape`.
+std::array<double, 5> structure_mode_energies(const model::SystemModel& system, const Eigen::VectorXd& shape,
+                                             const Eigen::Vector3d& spin_axis = Eigen::Vector3d::UnitZ());
+
+/// Two modes of one frequency (a degenerate pair: the two bending planes of an axisymmetric
+/// tube) span an eigenspace in which the solver's basis is arbitrary, so that both could carry
+/// half of each plane and get the same label. Rotates the pair within its span so that `a`
+/// carries the most in-plane bending energy and `b` the least (the planes apart, issue #15).
+/// The pair is made M-orthonormal first (Gram–Schmidt); any combination within the eigenspace
+/// is still an eigenvector.
+void split_degenerate_pair(const model::SystemModel& system, Eigen::VectorXd& a, Eigen::VectorXd& b,
+                           const Eigen::Vector3d& spin_axis = Eigen::Vector3d::UnitZ());
 
 }  // namespace spinflate::modal

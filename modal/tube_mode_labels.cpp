@@ -7,7 +7,7 @@
 
 namespace spinflate::modal {
 
-TubeModeLabel label_tube_mode(const mesh::ShellMesh& m, const Eigen::VectorXd& shape) {
+Eigen::MatrixXd ring_harmonic_energy(const mesh::ShellMesh& m, const Eigen::VectorXd& shape) {
   const int nc = m.circumferential;
   const int nmax = nc / 2;
   // energy[n][c]: c = 0 axial, 1 radial, 2 tangential.
@@ -43,6 +43,12 @@ TubeModeLabel label_tube_mode(const mesh::ShellMesh& m, const Eigen::VectorXd& s
       }
     }
   }
+  return energy;
+}
+
+TubeModeLabel label_tube_mode(const mesh::ShellMesh& m, const Eigen::VectorXd& shape) {
+  const int nmax = m.circumferential / 2;
+  const Eigen::MatrixXd energy = ring_harmonic_energy(m, shape);
   std::map<std::string, double> by_label;
   by_label["axial"] = energy(0, 0);
   by_label["breathing"] = energy(0, 1);

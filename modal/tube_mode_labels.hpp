@@ -20,4 +20,10 @@ struct TubeModeLabel {
 /// shape: the mode's coordinates in the ShellModel layout (9 per node).
 TubeModeLabel label_tube_mode(const mesh::ShellMesh& mesh, const Eigen::VectorXd& shape);
 
+/// The ring-harmonic energy of a shape: [n = 0 … circumferential/2, component] with the
+/// components axial, radial, tangential (squared Fourier amplitudes around each ring, summed
+/// along the tube with each ring's axial share). `shape` in the ShellModel layout; a longer
+/// vector (a structure's, bodies after the tube) is read for its tube part.
+Eigen::MatrixXd ring_harmonic_energy(const mesh::ShellMesh& mesh, const Eigen::VectorXd& shape);
+
 }  // namespace spinflate::modal

@@ -12,6 +12,7 @@ add_library(spinflate_study
   run_stability_map.cpp
   memory_estimate.cpp
   provenance.cpp
+  solver_settings.cpp
   run_scenario.cpp
 )
 target_include_directories(spinflate_study PUBLIC ${SPINFLATE_INCLUDES})

@@ -1,6 +1,7 @@
 #include "study/run_scenario.hpp"
 #include "study/memory_estimate.hpp"
 #include "study/provenance.hpp"
+#include "study/solver_settings.hpp"
 #include "core/output/utc_time.hpp"
 
 #include <filesystem>
@@ -95,6 +96,7 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
 
   output::ModalData& d = s.modal;
   d.solver = r.solver;
+  d.solver_settings = describe(opt);
   d.frequency_hz = r.frequency_hz();
   const Eigen::Index n = d.frequency_hz.size();
   d.eigenvalue.resize(n, 2);
@@ -114,6 +116,30 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
     d.label.push_back(label.label);
     d.label_fraction(i) = label.fraction;
     d.vis_displacement.row(i) = vis_field(model, k, r.shapes.col(i)).transpose();
+  }
+}
+
+// Real modes of one frequency (the two bending planes of an axisymmetric structure at rest) come
+// from the eigensolver in an arbitrary basis of their eigenspace; rotated so that the planes are
+// apart, each gets its own label (modal::split_degenerate_pair). Complex (spinning) modes are
+// left alone: the gyroscopic coupling splits such pairs.
+void split_degenerate_pairs(const model::SystemModel& sys, const Eigen::VectorXd& f, const Eigen::MatrixXcd& shapes,
+                            Eigen::MatrixXd& real_shapes) {
+  auto is_real = [&](Eigen::Index i) {
+    return shapes.col(i).imag().cwiseAbs().maxCoeff() <= 1e-9 * shapes.col(i).real().cwiseAbs().maxCoeff();
+  };
+  for (Eigen::Index i = 0; i + 1 < f.size(); ++i) {
+    if (!(std::abs(f(i + 1) - f(i)) <= 1e-6 * std::abs(f(i))) || !is_real(i) || !is_real(i + 1)) continue;
+    Eigen::VectorXd a = real_shapes.col(i), b = real_shapes.col(i + 1);
+    modal::split_degenerate_pair(sys, a, b);
+    for (Eigen::VectorXd* v : {&a, &b}) {  // a deterministic sign: the largest entry positive
+      Eigen::Index k = 0;
+      v->cwiseAbs().maxCoeff(&k);
+      if ((*v)(k) < 0.0) *v = -*v;
+    }
+    real_shapes.col(i) = a;
+    real_shapes.col(i + 1) = b;
+    ++i;
   }
 }
 
@@ -146,11 +172,14 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
         << r.operator_applications << " solves\n" << std::defaultfloat;
   output::ModalData& d = s.modal;
   d.solver = r.solver;
+  d.solver_settings = describe(po);
   d.frequency_hz = r.frequency_hz();
   const Eigen::Index n = d.frequency_hz.size();
   d.eigenvalue.resize(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) d.eigenvalue.row(i) << r.r(i).real(), r.r(i).imag();
-  d.shape = r.shapes.real().transpose();
+  Eigen::MatrixXd real_shapes = r.shapes.real();
+  split_degenerate_pairs(sys, d.frequency_hz, r.shapes, real_shapes);
+  d.shape = real_shapes.transpose();
   // A gyroscopic mode is complex; its imaginary part goes out too (to animate the whole motion)
   // unless the modes are real to round-off.
   if (r.shapes.size() > 0 && r.shapes.imag().cwiseAbs().maxCoeff() > 1e-12 * r.shapes.real().cwiseAbs().maxCoeff())
@@ -160,7 +189,7 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
   d.vis_displacement.resize(n, 3 * vis_point_count(sys, k));
   d.label_fraction.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::VectorXd phi = r.shapes.col(i).real();
+    const Eigen::VectorXd phi = real_shapes.col(i);
     const auto label = modal::label_structure_mode(sys, phi);
     d.label.push_back(label.label);
     d.label_fraction(i) = label.fraction;

@@ -1,5 +1,8 @@
 #include "study/run_sweep.hpp"
 
+#include <algorithm>
+#include "study/solver_settings.hpp"
+
 #include <cstdio>
 #include <iomanip>
 
@@ -36,6 +39,9 @@ output::SweepData run_sweep_analysis(
   output::SweepData d;
   d.parameter = spin ? "spin_rad_s" : "pressure_pa";
   d.linearization = spec.linearization == scenario::LinearizationSpec::Seed ? "seed" : "correct";
+  modal::OperatingPointOptions point = opt.point;
+  point.eigen.modes = opt.track > 0 ? opt.track : opt.modes + std::max(4, opt.modes / 2);  // as run_sweep sets it
+  d.solver_settings = describe(point);
   d.lines = static_cast<int>(r.lines.size());
   d.modes = spec.modes;
   int points = 0;

@@ -20,10 +20,12 @@ inline std::vector<hsize_t> dims2(Eigen::Index rows, Eigen::Index cols) {
   return {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
 }
 
+/// `single`: stored as 32-bit floats (write_doubles_as_single).
 inline void write_matrix(const Object& group, const std::string& name, const Eigen::MatrixXd& m,
-                         const std::string& units, const std::vector<hsize_t>& dims = {}) {
+                         const std::string& units, const std::vector<hsize_t>& dims = {}, bool single = false) {
   const auto rm = row_major(m);
-  Dataset d = write_doubles(group, name, dims.empty() ? dims2(m.rows(), m.cols()) : dims, rm.data());
+  const std::vector<hsize_t> shape = dims.empty() ? dims2(m.rows(), m.cols()) : dims;
+  Dataset d = single ? write_doubles_as_single(group, name, shape, rm.data()) : write_doubles(group, name, shape, rm.data());
   write_attribute(d, "units", units);
   d.close();
 }

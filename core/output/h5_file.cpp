@@ -169,6 +169,11 @@ Dataset write_doubles(const Object& parent, const std::string& name, const std::
   return Dataset(write_numeric(parent, name, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data));
 }
 
+Dataset write_doubles_as_single(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
+                                const double* data) {
+  return Dataset(write_numeric(parent, name, dims, H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE, data));
+}
+
 Dataset write_ints(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims, const int* data) {
   return Dataset(write_numeric(parent, name, dims, H5T_STD_I32LE, H5T_NATIVE_INT, data));
 }

@@ -103,6 +103,7 @@ class Dataset : public Object {
  private:
   friend Dataset write_doubles(const Object&, const std::string&, const std::vector<hsize_t>&, const double*);
   friend Dataset write_ints(const Object&, const std::string&, const std::vector<hsize_t>&, const int*);
+  friend Dataset write_doubles_as_single(const Object&, const std::string&, const std::vector<hsize_t>&, const double*);
   friend Dataset write_strings(const Object&, const std::string&, const std::vector<std::string>&,
                                const std::vector<hsize_t>&);
   using Object::Object;
@@ -122,6 +123,10 @@ Handle checksummed_layout(const std::vector<hsize_t>& dims, size_t value_bytes, 
 /// (product(dims) values; `data` may be null when that product is 0). No dims: a scalar.
 Dataset write_doubles(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
                       const double* data);
+/// The same stored as 32-bit floats (HDF5 rounds each value on writing): for values that carry
+/// single precision only, so that the file's type says what the numbers are worth.
+Dataset write_doubles_as_single(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
+                                const double* data);
 /// The same for 32-bit integers.
 Dataset write_ints(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims, const int* data);
 /// A dataset of variable-length UTF-8 strings: one-dimensional, or of shape `dims` (row-major,

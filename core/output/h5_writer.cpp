@@ -56,6 +56,7 @@ void write_point_displacement(const h5::Object& group, const std::string& name, 
 void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& modal) {
   h5::Group g = h5::Group::create(file, "modal");
   h5::write_attribute(g, "solver", modal.solver);
+  if (!modal.solver_settings.empty()) h5::write_attribute(g, "solver_settings", modal.solver_settings);
   const Eigen::Index modes = modal.frequency_hz.size();
   write_vector(g, "frequency_hz", modal.frequency_hz, "Hz");
   write_matrix(g, "eigenvalue", modal.eigenvalue, "1/s");

@@ -38,12 +38,14 @@ struct ModalData {
   Eigen::VectorXd rigid_frequency_hz;  ///< [rigid modes] numerically found |f| of the rigid-body modes (Hz)
   Eigen::MatrixXd rigid_shape;         ///< [rigid modes, coordinates]
   std::string solver;                  ///< "krylov" or "dense"
+  std::string solver_settings;         ///< every tolerance and option of the solves (study/solver_settings.hpp)
 };
 
 /// A sweep (Campbell diagram), all lines concatenated point by point (docs/output_format.md).
 struct SweepData {
   std::string parameter;      ///< "spin_rad_s" or "pressure_pa": the swept one
   std::string linearization;  ///< "correct" or "seed"
+  std::string solver_settings;  ///< every tolerance and option of the point solves
   int lines = 0, modes = 0;
   Eigen::VectorXd spin_rad_s, pressure_pa;  ///< [points]
   Eigen::VectorXi line;                     ///< [points] line index

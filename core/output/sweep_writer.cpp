@@ -40,6 +40,7 @@ void write_sweep(const h5::File& file, const SweepData& s) {
   h5::Group g = h5::Group::create(file, "sweep");
   h5::write_attribute(g, "parameter", s.parameter);
   h5::write_attribute(g, "linearization", s.linearization);
+  if (!s.solver_settings.empty()) h5::write_attribute(g, "solver_settings", s.solver_settings);
   h5::write_attribute(g, "lines", s.lines);
   h5::write_attribute(g, "modes", s.modes);
   const Eigen::Index points = s.spin_rad_s.size();
@@ -61,7 +62,8 @@ void write_sweep(const h5::File& file, const SweepData& s) {
   if (s.node_displacement.size() > 0)
     h5::write_matrix(g, "node_displacement", s.node_displacement, "kg^-1/2 (mass-normalized)",
                      {static_cast<hsize_t>(points), static_cast<hsize_t>(s.modes),
-                      static_cast<hsize_t>(s.node_displacement.cols() / 3), 3});
+                      static_cast<hsize_t>(s.node_displacement.cols() / 3), 3},
+                     /*single=*/true);  // the sweep keeps them in single precision (SweepLine::node_displacement)
   h5::write_string_vector(g, "line_message", s.line_message);
 
   h5::Group ev = h5::Group::create(g, "events");

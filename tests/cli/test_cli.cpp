@@ -265,6 +265,12 @@ TEST(CliSweep, CoarseSpinSweepWritesSweepGroup) {
   EXPECT_EQ(H5Lexists(f, "/modal", H5P_DEFAULT), 0);
   EXPECT_EQ(read_string_attr(f, "/sweep", "parameter"), "spin_rad_s");
   EXPECT_EQ(read_string_attr(f, "/sweep", "linearization"), "correct");
+  // Every tolerance of the point solves is in the file (issue #14); 4 tracked modes compute
+  // 4 + max(4, 2) = 8 roots per point.
+  const std::string settings = read_string_attr(f, "/sweep", "solver_settings");
+  EXPECT_NE(settings.find("statics: Newton tolerance 1e-09"), std::string::npos) << settings;
+  EXPECT_NE(settings.find("eigen: krylov (shift-invert Arnoldi), roots 8, Arnoldi tolerance 1e-12"), std::string::npos)
+      << settings;
   const std::vector<double> spin = read_vector(f, "/sweep/spin_rad_s");
   ASSERT_GE(spin.size(), 3u);  // the requested points, plus any refinement
   EXPECT_EQ(spin.front(), 0.0);
@@ -393,7 +399,10 @@ TEST(Cli, ResultFilesRecordTheirProvenance) {
   const std::string deps = read_string_attr(f, "/", "dependencies");
   const std::string started = read_string_attr(f, "/", "started_utc");
   const std::string finished = read_string_attr(f, "/", "finished_utc");
+  const std::string settings = read_string_attr(f, "/modal", "solver_settings");
   H5Fclose(f);
+  EXPECT_NE(settings.find("krylov (shift-invert Lanczos): modes 10, Lanczos tolerance 1e-10"), std::string::npos)
+      << settings;
   if (fs::exists(fs::path(kSource) / ".git")) {
     const size_t hex = revision.find_first_not_of("0123456789abcdef");  // 40 hex digits, maybe a note after
     EXPECT_TRUE(hex == std::string::npos ? revision.size() == 40 : hex == 40) << revision;

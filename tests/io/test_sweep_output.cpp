@@ -152,14 +152,15 @@ struct Doubles {
   std::vector<double> values;
 };
 
-Doubles read_doubles(hid_t file, const std::string& name) {
+// `bytes`: the stored float size (8, or 4 for the single-precision node displacements).
+Doubles read_doubles(hid_t file, const std::string& name, size_t bytes = 8) {
   Doubles a;
   const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   EXPECT_GE(d, 0) << name;
   if (d < 0) return a;
   const hid_t type = H5Dget_type(d);
   EXPECT_EQ(H5Tget_class(type), H5T_FLOAT) << name;
-  EXPECT_EQ(H5Tget_size(type), 8u) << name;
+  EXPECT_EQ(H5Tget_size(type), bytes) << name;
   H5Tclose(type);
   a.dims = dims_of(d);
   a.values.resize(count_of(a.dims));
@@ -339,14 +340,14 @@ TEST_F(H5Sweep, LabelsAndPointLabels) {
 }
 
 TEST_F(H5Sweep, NodeDisplacementIsPointsModesNodes3) {
-  const Doubles v = read_doubles(file_, "/sweep/node_displacement");
+  const Doubles v = read_doubles(file_, "/sweep/node_displacement", 4);  // single precision, as kept
   ASSERT_EQ(v.dims, (std::vector<hsize_t>{kPoints, kModes, kNodes, 3}));
   for (int p = 0; p < kPoints; ++p)
     for (int j = 0; j < kModes; ++j)
       for (int n = 0; n < kNodes; ++n)
         for (int c = 0; c < 3; ++c)
           EXPECT_EQ(v.values[static_cast<size_t>(((p * kModes + j) * kNodes + n) * 3 + c)],
-                    sweep_.node_displacement(p * kModes + j, 3 * n + c))
+                    static_cast<double>(static_cast<float>(sweep_.node_displacement(p * kModes + j, 3 * n + c))))
               << p << " " << j << " " << n << " " << c;
 }
 

@@ -144,12 +144,21 @@ md::ConstrainedProblem problem_of(const spinflate::model::SystemModel& sys) {
 
 // Tube cantilevered from a fixed hub, the cube at its tip, against a Timoshenko cantilever with
 // a rigid tip body (mass 5 kg, J_G = m a²/6, centroid 0.2 m beyond the tip).
+// The cantilever with its tip body (hub fixed, 30×8), and its four lowest modes.
+struct TipBodyCantilever {
+  spinflate::model::SystemModel sys = spinflate::study::build_system(
+      spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("fixed", 30, 8), "t.yaml"));
+  md::ConstrainedEigenResult r = modes(sys);
+  static md::ConstrainedEigenResult modes(const spinflate::model::SystemModel& sys) {
+    md::ConstrainedEigenOptions opt;
+    opt.modes = 4;
+    return md::constrained_eigen(problem_of(sys), opt);
+  }
+};
+
 TEST(ConstrainedModes, CantileverWithTipBodyMatchesTimoshenko) {
-  const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("fixed", 30, 8), "t.yaml");
-  const auto sys = spinflate::study::build_system(spec);
-  md::ConstrainedEigenOptions opt;
-  opt.modes = 4;
-  const auto r = md::constrained_eigen(problem_of(sys), opt);
+  const TipBodyCantilever c;
+  const auto& r = c.r;
   EXPECT_EQ(r.zero_r.size(), 0);
   const double A = 2 * kPi * 0.05 * 1e-3, I = kPi * std::pow(0.05, 3) * 1e-3, E = 2e8, nu = 0.3, rho = 1600;
   const double k = 2 * (1 + nu) / (4 + 3 * nu), G = E / (2 * (1 + nu));
@@ -190,4 +199,53 @@ TEST(ConstrainedModes, SolversAgreeOnTheStructure) {
   }
   EXPECT_EQ(kr.zero_r.size(), 1);  // the free rotation about Z
   EXPECT_EQ(ns.zero_r.size(), 1);
+}
+
+// Shell modes of the structure are named by their ring harmonic as the lone tube's are (issue
+// #15: they were all "shell"): a radial cos(nθ) on every ring, the bodies still, is shell_n<n>.
+TEST(StructureLabels, SectionDeformationIsNamedByItsRingHarmonic) {
+  const auto spec = spinflate::scenario::load_scenario_string(spinflate::testing::structure_yaml("fixed", 10, 12), "t.yaml");
+  const auto sys = spinflate::study::build_system(spec);
+  const auto& mesh = sys.tube().mesh();
+  for (int n : {2, 3, 4}) {
+    Eigen::VectorXd phi = Eigen::VectorXd::Zero(sys.n_coordinates());
+    for (int i = 0; i <= mesh.axial; ++i)
+      for (int j = 0; j < mesh.circumferential; ++j) {
+        const int node = mesh.node(i, j);
+        Eigen::Vector3d er = mesh.node_coords[static_cast<size_t>(node)].head<3>() - mesh.origin;
+        er -= er.dot(mesh.axis) * mesh.axis;
+        er.normalize();
+        phi.segment<3>(9 * node) = std::cos(2.0 * M_PI * n * j / mesh.circumferential) * er;
+      }
+    const auto label = spinflate::modal::label_structure_mode(sys, phi);
+    EXPECT_EQ(label.label, "shell_n" + std::to_string(n));
+    EXPECT_GT(label.fraction, 0.99);
+  }
+}
+
+// The first bending pair of the cantilever with its tip body (fixed hub, at rest) is degenerate:
+// the solver's basis of that eigenspace is arbitrary. Rotated by split_degenerate_pair, one
+// member is in-plane and the other out-of-plane bending, each nearly pure, and the pair stays
+// M-orthonormal (issue #15: both could be labelled alike, with shares 0.52–0.65).
+TEST(StructureLabels, DegenerateBendingPairIsSplitIntoItsTwoPlanes) {
+  const TipBodyCantilever c;
+  const auto& sys = c.sys;
+  const auto& r = c.r;
+  const Eigen::VectorXd f = r.frequency_hz();
+  ASSERT_NEAR(f(1), f(0), 1e-6 * f(0));  // the pair
+  const auto& M = sys.mass_matrix();
+  // Whatever basis the solver gave, mix it further: the split must not depend on it.
+  for (double mix : {0.0, 0.4, 1.1}) {
+    Eigen::VectorXd a = std::cos(mix) * r.shapes.col(0).real() + std::sin(mix) * r.shapes.col(1).real();
+    Eigen::VectorXd b = -std::sin(mix) * r.shapes.col(0).real() + std::cos(mix) * r.shapes.col(1).real();
+    md::split_degenerate_pair(sys, a, b);
+    const auto la = md::label_structure_mode(sys, a), lb = md::label_structure_mode(sys, b);
+    EXPECT_EQ(la.label, "in_plane_bending") << mix;
+    EXPECT_EQ(lb.label, "out_of_plane_bending") << mix;
+    EXPECT_GT(la.fraction, 0.9) << mix;
+    EXPECT_GT(lb.fraction, 0.9) << mix;
+    EXPECT_NEAR(a.dot(M * a), 1.0, 1e-9);
+    EXPECT_NEAR(b.dot(M * b), 1.0, 1e-9);
+    EXPECT_NEAR(a.dot(M * b), 0.0, 1e-9);
+  }
 }
