@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "core/scenario/scenario_error.hpp"
+#include "modal/sweep/sweep.hpp"
 
 namespace spinflate::study {
 namespace {
@@ -102,7 +103,7 @@ MemoryEstimate estimate_analysis(const scenario::ScenarioSpec& spec, const Sizes
           // The lines run in parallel, each with its own factorization and basis; every point's
           // tracked roots keep their eigenvectors (for tracking) and node displacements
           // (/sweep/node_displacement).
-          const int roots = x.track > 0 ? x.track : x.modes + std::max(4, x.modes / 2);
+          const int roots = modal::tracked_roots(x.modes, x.track);
           const double threads = threads_for(x.threads, x.lines.size());
           e.factorization = threads * 2.0 * factor_bytes(s);
           e.eigen = threads * eigen(x.solver, roots);

@@ -235,7 +235,7 @@ void check_counts_against_model(const scenario::ScenarioSpec& spec, const model:
     if (const auto* md = std::get_if<scenario::ModalAnalysisSpec>(&spec.analyses[i])) check(i, "modes", md->modes);
     if (const auto* sw = std::get_if<scenario::SweepAnalysisSpec>(&spec.analyses[i])) {
       check(i, "modes", sw->modes);
-      check(i, "track", sw->track > 0 ? sw->track : sw->modes + std::max(4, sw->modes / 2));
+      check(i, "track", modal::tracked_roots(sw->modes, sw->track));
     }
   }
 }

@@ -40,7 +40,7 @@ output::SweepData run_sweep_analysis(
   d.parameter = spin ? "spin_rad_s" : "pressure_pa";
   d.linearization = spec.linearization == scenario::LinearizationSpec::Seed ? "seed" : "correct";
   modal::OperatingPointOptions point = opt.point;
-  point.eigen.modes = opt.track > 0 ? opt.track : opt.modes + std::max(4, opt.modes / 2);  // as run_sweep sets it
+  point.eigen.modes = modal::tracked_roots(opt.modes, opt.track);  // as run_sweep sets it
   d.solver_settings = describe(point);
   d.lines = static_cast<int>(r.lines.size());
   d.modes = spec.modes;

@@ -139,7 +139,7 @@ class Series {
       max_dims.push_back(d);
       row_values *= d;
     }
-    const hsize_t value_bytes = kind == Kind::f64 ? 8 : kind == Kind::i32 ? 4 : sizeof(char*);
+    const hsize_t value_bytes = bytes_per_value(kind);
     chunk.push_back(chunk_rows(row_values * value_bytes));
     chunk.insert(chunk.end(), row.begin(), row.end());
     const Handle space(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
@@ -182,6 +182,11 @@ class Series {
     for (hsize_t d : row_) n *= d;
     return n;
   }
+  /// Bytes of one chunk on disk, allocated whole when a frame starts it (as create chose it).
+  hsize_t chunk_bytes() const {
+    const hsize_t row_bytes = row_values() * bytes_per_value(kind_);
+    return chunk_rows(row_bytes) * row_bytes;
+  }
   const std::string& where() const { return object_.where(); }
 
   /// Appends one row from `data` (row_values() doubles / ints / const char*).
@@ -222,6 +227,8 @@ class Series {
   void close() { object_.close(); }
 
  private:
+  static hsize_t bytes_per_value(Kind kind) { return kind == Kind::f64 ? 8 : kind == Kind::i32 ? 4 : sizeof(char*); }
+
   Series(Obj object, Kind kind, std::vector<hsize_t> row) : object_(std::move(object)), kind_(kind), row_(std::move(row)) {}
 
   static Handle file_type(Kind kind, const std::string& where) {
@@ -364,6 +371,7 @@ struct TransientWriter::Impl {
   std::optional<Obj> modes_group;
   int n_coordinates = 0, nodes = 0, coords_per_node = 9;
   int flush_every = 10, frames = 0, since_flush = 0;
+  double room_needed = 0.0;  // bytes, TransientWriter::room_needed (constant: set once the series are open)
   double last_time = -std::numeric_limits<double>::infinity();
   bool finished = false;
   std::vector<double> row;  // node_position buffer
@@ -393,6 +401,11 @@ struct TransientWriter::Impl {
                                std::to_string(nodes));
     }
     row.resize(3 * static_cast<size_t>(nodes));
+    // New chunks are allocated whole when a frame starts one (for each per-frame dataset at
+    // once, in the worst case), plus the metadata of a flush: twice that, and 1 MiB.
+    double chunks = 0.0;
+    for (Series* s : per_frame()) chunks += static_cast<double>(s->chunk_bytes());
+    room_needed = 2.0 * chunks + 1024.0 * 1024.0;
     if (has_link(transient, "modes")) {
       modes_group.emplace(open_group(transient, "modes"));
       for (const char* name : kModeSeries) modes.push_back(Series::open(*modes_group, name, Kind::f64));
@@ -567,16 +580,7 @@ double TransientWriter::room_left() const {
   return std::max(room, 0.0);
 }
 
-double TransientWriter::room_needed() const {
-  // New chunks are allocated whole when a frame starts one (for each per-frame dataset at
-  // once, in the worst case), plus the metadata of a flush: twice that, and 1 MiB.
-  double chunks = 0.0;
-  for (Series* s : impl_->per_frame()) {
-    const double row_bytes = static_cast<double>(s->row_values()) * (s == &impl_->order ? 4.0 : 8.0);
-    chunks += static_cast<double>(chunk_rows(static_cast<hsize_t>(row_bytes))) * row_bytes;
-  }
-  return 2.0 * chunks + 1024.0 * 1024.0;
-}
+double TransientWriter::room_needed() const { return impl_->room_needed; }
 
 int TransientWriter::frames() const { return impl_->frames; }
 const std::string& TransientWriter::path() const { return impl_->path; }

@@ -55,7 +55,7 @@ class LineRunner {
              double fixed, int line_index, std::function<void(const std::string&)> progress)
       : sys_(sys), statics_(sys), opt_(opt), M_(M), G_(G), fixed_(fixed), index_(line_index),
         progress_(std::move(progress)) {
-    track_ = opt.track > 0 ? opt.track : opt.modes + std::max(4, opt.modes / 2);
+    track_ = tracked_roots(opt.modes, opt.track);
     point_opt_ = opt.point;
     point_opt_.eigen.modes = track_;
     // An equilibrium exists only for a supported structure, which keeps at most the free rotation

@@ -10,6 +10,7 @@
 // located by bisection on the parameter to critical_tolerance (relative).
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@
 namespace spinflate::modal {
 
 using model::SweepParameter;
+
+/// Roots computed per point for `modes` tracked modes: `track` when set (> 0), else modes +
+/// max(4, modes / 2) — the spare roots absorb modes entering and leaving the window.
+inline int tracked_roots(int modes, int track) { return track > 0 ? track : modes + std::max(4, modes / 2); }
 
 struct SweepOptions {
   SweepParameter parameter = SweepParameter::Spin;

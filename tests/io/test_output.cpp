@@ -1,5 +1,6 @@
 // HDF5 and XDMF writers: write small synthetic results, read them back with the plain HDF5
 // C API (independent of the writer's wrappers) and compare element by element.
+#include "support/run_info.hpp"
 #include "core/output/atomic_file.hpp"
 #include "core/output/h5_file.hpp"
 #include "core/output/h5_writer.hpp"
@@ -84,11 +85,7 @@ ModalData synthetic_modes() {
 }
 
 RunInfo synthetic_run() {
-  RunInfo run;
-  run.scenario_yaml = "scenario: unit\n# comment\n";
-  run.version = "0.1.0-test";
-  run.command = "spinflate run unit.yaml";
-  return run;
+  return spinflate::testing::test_run_info("scenario: unit\n# comment\n", "spinflate run unit.yaml");
 }
 
 // ---- plain C API readers -----------------------------------------------------------------

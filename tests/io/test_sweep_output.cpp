@@ -3,6 +3,7 @@
 // write_results_h5, read back with the plain HDF5 C API (independent of the writer's wrappers)
 // and compared element by element; check_consistent's refusals; /modal beside /sweep; a sweep
 // without events or critical points.
+#include "support/run_info.hpp"
 #include "core/output/h5_writer.hpp"
 #include "core/output/sweep_writer.hpp"
 
@@ -124,11 +125,7 @@ ModalData synthetic_modes() {
 }
 
 RunInfo synthetic_run() {
-  RunInfo run;
-  run.scenario_yaml = "scenario: sweep_unit\n";
-  run.version = "0.1.0-test";
-  run.command = "spinflate run sweep_unit.yaml";
-  return run;
+  return spinflate::testing::test_run_info("scenario: sweep_unit\n", "spinflate run sweep_unit.yaml");
 }
 
 // ---- plain C API readers -----------------------------------------------------------------

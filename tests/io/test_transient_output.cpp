@@ -1,6 +1,7 @@
 // Transient writer: frames appended to /transient, read back with the plain HDF5 C API
 // (independent of the writer's wrappers); flush-and-kill readability (a forked child that exits
 // without finish()); read_last_frame; restart by reopen_transient; the transient XDMF.
+#include "support/run_info.hpp"
 #include "support/partial_files.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/output/transient_xdmf.hpp"
@@ -56,11 +57,7 @@ MeshData synthetic_mesh() {
 }
 
 RunInfo synthetic_run() {
-  RunInfo run;
-  run.scenario_yaml = "scenario: spinup\n# comment\n";
-  run.version = "0.1.0-test";
-  run.command = "spinflate run spinup.yaml";
-  return run;
+  return spinflate::testing::test_run_info("scenario: spinup\n# comment\n", "spinflate run spinup.yaml");
 }
 
 // Frame k: every field a distinct function of k, so a row mix-up shows.
