@@ -21,7 +21,13 @@ const std::string& ConstraintSet::row_owner(int row) const {
 }
 
 Eigen::VectorXd ConstraintSet::residual(const Eigen::VectorXd& q) const {
-  Eigen::VectorXd phi(m_);
+  Eigen::VectorXd phi;
+  residual(q, phi);
+  return phi;
+}
+
+void ConstraintSet::residual(const Eigen::VectorXd& q, Eigen::VectorXd& phi) const {
+  phi.resize(m_);
   for_each([&](const auto& k, int row) {
     using K = std::decay_t<decltype(k)>;
     Eigen::Matrix<double, K::kEquations, 1> p;
@@ -29,12 +35,12 @@ Eigen::VectorXd ConstraintSet::residual(const Eigen::VectorXd& q) const {
     k.evaluate(gather(k, q), p, j);
     phi.segment<K::kEquations>(row) = p;
   });
-  return phi;
 }
 
 void ConstraintSet::jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const {
+  if (J.rows() == m_ && J.cols() == n_ && J.isCompressed() && fill_jacobian(q, J)) return;
   // Every entry a kernel can touch is stored, numerical zeros included, so the pattern of J does
-  // not depend on q. Rebuilt from triplets: the constraints touch few coordinates.
+  // not depend on q: built once from triplets, filled in place afterwards.
   std::vector<Eigen::Triplet<double>> trip;
   for_each([&](const auto& k, int row) {
     using K = std::decay_t<decltype(k)>;
@@ -44,8 +50,41 @@ void ConstraintSet::jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const {
     for (int r = 0; r < K::kEquations; ++r)
       for (int c = 0; c < K::kCoords; ++c) trip.emplace_back(row + r, k.coords[static_cast<size_t>(c)], j(r, c));
   });
-  if (J.rows() != m_ || J.cols() != n_) J.resize(m_, n_);
+  J.resize(m_, n_);
   J.setFromTriplets(trip.begin(), trip.end());
+  J.makeCompressed();
+}
+
+bool ConstraintSet::fill_jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const {
+  double* values = J.valuePtr();
+  const int* outer = J.outerIndexPtr();
+  const int* inner = J.innerIndexPtr();
+  std::fill(values, values + J.nonZeros(), 0.0);
+  bool fits = true;
+  for_each([&](const auto& k, int row) {
+    using K = std::decay_t<decltype(k)>;
+    if (!fits) return;
+    Eigen::Matrix<double, K::kEquations, 1> p;
+    Eigen::Matrix<double, K::kEquations, K::kCoords> j;
+    k.evaluate(gather(k, q), p, j);
+    for (int c = 0; c < K::kCoords && fits; ++c) {
+      const int col = k.coords[static_cast<size_t>(c)];
+      // A kernel's rows are contiguous: find its first row in the column, the others follow.
+      const int* it = std::lower_bound(inner + outer[col], inner + outer[col + 1], row);
+      if (inner + outer[col + 1] - it < K::kEquations) {
+        fits = false;
+        break;
+      }
+      for (int r = 0; r < K::kEquations; ++r) {
+        if (it[r] != row + r) {
+          fits = false;
+          break;
+        }
+        values[it - inner + r] += j(r, c);
+      }
+    }
+  });
+  return fits;
 }
 
 void ConstraintSet::hessian_weighted(const Eigen::VectorXd& lambda, std::vector<Eigen::Triplet<double>>& out) const {

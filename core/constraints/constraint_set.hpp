@@ -33,12 +33,18 @@ class ConstraintSet {
 
   /// Φ(q).
   Eigen::VectorXd residual(const Eigen::VectorXd& q) const;
-  /// Φ_q(q) into J (resized to m × n).
+  /// Φ(q) into phi (resized to m; no allocation when it has that size).
+  void residual(const Eigen::VectorXd& q, Eigen::VectorXd& phi) const;
+  /// Φ_q(q) into J. A J that is not yet m × n with this set's pattern is built from triplets;
+  /// one that is (any earlier result of this call) gets its values written in place, without
+  /// allocating: the pattern does not depend on q.
   void jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const;
   /// Triplets of Σ_k λ_k ∇²Φ_k (n × n), appended to `out`.
   void hessian_weighted(const Eigen::VectorXd& lambda, std::vector<Eigen::Triplet<double>>& out) const;
 
  private:
+  /// Writes Φ_q(q) into J's values; false (J then to be rebuilt) where J lacks an entry.
+  bool fill_jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const;
   template <class K>
   struct Entry {
     K kernel;

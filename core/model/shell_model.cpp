@@ -74,6 +74,12 @@ double elastic_energy(const ShellModel& model, const Eigen::VectorXd& q) {
 
 void assemble_elastic_force(const ShellModel& model, const Eigen::VectorXd& q, Eigen::VectorXd& force) {
   force.setZero(model.n_coordinates());
+  add_elastic_force(model, q, force);
+}
+
+void add_elastic_force(const ShellModel& model, const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> force) {
+  if (force.size() < model.n_coordinates() || q.size() < model.n_coordinates())
+    throw std::invalid_argument("add_elastic_force: q or force is shorter than the tube's coordinates");
   shell::ElementVector fe;
   for (int e = 0; e < model.n_elements(); ++e) {
     shell::shell_force(model.element_reference(e), model.gather(e, q), fe);

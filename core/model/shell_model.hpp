@@ -56,9 +56,13 @@ double elastic_energy(const ShellModel& model, const Eigen::VectorXd& q);
 
 /// Elastic force F(q) = ∂U/∂q (N) into force (resized).
 void assemble_elastic_force(const ShellModel& model, const Eigen::VectorXd& q, Eigen::VectorXd& force);
+/// The same added into the first n_coordinates() entries of `force`, without allocating; q and
+/// force may be a system's vectors, the tube's coordinates first (system_model.hpp).
+void add_elastic_force(const ShellModel& model, const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> force);
 
 /// Elastic force and tangent K_T = ∂F/∂q (values of K overwritten; K must have the model's
-/// pattern). Elements are evaluated in parallel by colour when built with OpenMP.
+/// pattern). Elements are evaluated in parallel by colour when built with OpenMP. q may be a
+/// system's coordinates, the tube's first.
 void assemble_elastic_force_stiffness(const ShellModel& model, const Eigen::VectorXd& q, Eigen::VectorXd& force,
                                       SparseMatrix& K);
 

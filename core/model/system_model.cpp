@@ -41,29 +41,32 @@ SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constra
 }
 
 Eigen::VectorXd SystemModel::elastic_force(const Eigen::VectorXd& q) const {
-  Eigen::VectorXd F = Eigen::VectorXd::Zero(n_), Ft;
-  assemble_elastic_force(tube_, q.head(tube_.n_coordinates()), Ft);
-  F.head(Ft.size()) = Ft;
+  Eigen::VectorXd F = Eigen::VectorXd::Zero(n_);
+  add_elastic_force(tube_, q, F);
   return F;
 }
 
 Eigen::VectorXd SystemModel::pressure_load(const Eigen::VectorXd& q, double pressure) const {
   Eigen::VectorXd Q = Eigen::VectorXd::Zero(n_);
-  if (pressure == 0.0) return Q;
+  add_pressure_load(q, pressure, 1.0, Q);
+  return Q;
+}
+
+void SystemModel::add_pressure_load(const Eigen::VectorXd& q, double pressure, double scale, Eigen::VectorXd& Q) const {
+  if (pressure == 0.0) return;
   shell::ElementVector qe;
   for (int e = 0; e < tube_.n_elements(); ++e) {
     shell::pressure_load(pressure_refs_[static_cast<size_t>(pressure_ref_of_[static_cast<size_t>(e)])],
                          tube_.gather(e, q), pressure, qe);
     const int* vec = tube_.pattern().element_vectors(e);
-    for (int j = 0; j < shell::kVectorsPerElement; ++j) Q.segment<3>(3 * vec[j]) += qe.segment<3>(3 * j);
+    for (int j = 0; j < shell::kVectorsPerElement; ++j) Q.segment<3>(3 * vec[j]) += scale * qe.segment<3>(3 * j);
   }
   body::NcfVector qc;
   for (const auto& c : caps_) {
     const int o = bodies_[static_cast<size_t>(c.body)].offset;
     shell::cap_pressure_load(c.cap, q.segment<body::kNcfCoords>(o), pressure, qc);
-    Q.segment<body::kNcfCoords>(o) += qc;
+    Q.segment<body::kNcfCoords>(o) += scale * qc;
   }
-  return Q;
 }
 
 double SystemModel::enclosed_volume(const Eigen::VectorXd& q) const {
@@ -101,10 +104,11 @@ SparseMatrix SystemModel::build_mass_matrix() const {
 }
 
 void SystemModel::residual_force(const Eigen::VectorXd& q, const LoadState& load, Eigen::VectorXd& r) const {
-  r = elastic_force(q);
-  if (load.pressure != 0.0) r -= pressure_load(q, load.pressure);
-  if (load.spin != 0.0) r -= (load.spin * load.spin) * (frame_.Pc * q);
-  if (load.spin_acceleration != 0.0) r += load.spin_acceleration * (frame_.G * q);
+  r.setZero(n_);  // no allocation once r has the size
+  add_elastic_force(tube_, q, r);
+  add_pressure_load(q, load.pressure, -1.0, r);
+  if (load.spin != 0.0) r.noalias() -= (load.spin * load.spin) * (frame_.Pc * q);
+  if (load.spin_acceleration != 0.0) r.noalias() += load.spin_acceleration * (frame_.G * q);
 }
 
 void SystemModel::add_tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, const LoadState& load,
@@ -112,7 +116,7 @@ void SystemModel::add_tangent(const Eigen::VectorXd& q, const Eigen::VectorXd& l
                               TangentWorkspace& w) const {
   if (w.tube.rows() != tube_.n_coordinates() || w.tube.nonZeros() == 0) w.tube = make_matrix(tube_);
   w.extra.clear();
-  assemble_elastic_force_stiffness(tube_, q.head(tube_.n_coordinates()), w.force, w.tube);
+  assemble_elastic_force_stiffness(tube_, q, w.force, w.tube);  // reads the tube's part of q
   if (load.pressure != 0.0) {
     // K_p = −∂Q/∂q of the wall (P2) has the element connectivity: added into the tube's block.
     shell::ElementVector qe;
@@ -159,5 +163,7 @@ SparseMatrix SystemModel::constraint_jacobian(const Eigen::VectorXd& q) const {
   constraints_.jacobian(q, J);
   return J;
 }
+
+void SystemModel::constraint_jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const { constraints_.jacobian(q, J); }
 
 }  // namespace spinflate::model

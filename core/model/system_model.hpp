@@ -95,6 +95,8 @@ class SystemModel {
   const SparseMatrix& reference_stiffness() const { return K0_; }
   /// Φ_q(q) (m × n).
   SparseMatrix constraint_jacobian(const Eigen::VectorXd& q) const;
+  /// The same into J, in place (no allocation) once J holds an earlier result.
+  void constraint_jacobian(const Eigen::VectorXd& q, SparseMatrix& J) const;
 
   // The one evaluation of the structure in its frame, read by the statics Newton KKT, the DAE
   // (both formulations, and its consistent initial values) and the modal linearization
@@ -129,6 +131,8 @@ class SystemModel {
   SparseMatrix K0_;
 
   SparseMatrix build_mass_matrix() const;
+  /// Q += scale · Q_p(q, P), without allocating.
+  void add_pressure_load(const Eigen::VectorXd& q, double pressure, double scale, Eigen::VectorXd& Q) const;
 };
 
 }  // namespace spinflate::model

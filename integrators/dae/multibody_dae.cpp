@@ -51,17 +51,27 @@ Eigen::VectorXd MultibodyDae::differential_mask() const {
 
 Eigen::VectorXd MultibodyDae::thrust_load(double t, const Eigen::VectorXd& q) const {
   Eigen::VectorXd Q = Eigen::VectorXd::Zero(n_);
+  add_thrust_load(t, q, Q);
+  return Q;
+}
+
+void MultibodyDae::add_thrust_load(double t, const Eigen::VectorXd& q, Eigen::VectorXd& Q) const {
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
     Q.segment<body::kNcfCoords>(o) += model::thruster_load(th, q.segment<body::kNcfCoords>(o), th.magnitude(t));
   }
-  return Q;
 }
 
 Eigen::VectorXd MultibodyDae::gravity_load(double t) const {
-  if (Mg_.size() == 0) return Eigen::VectorXd::Zero(n_);
+  Eigen::VectorXd Q = Eigen::VectorXd::Zero(n_);
+  add_gravity_load(t, Q);
+  return Q;
+}
+
+void MultibodyDae::add_gravity_load(double t, Eigen::VectorXd& Q) const {
+  if (Mg_.size() == 0) return;
   const double a = opt_.frame_angle ? opt_.frame_angle(t) : 0.0;
-  return Mg_ * model::field_in_rotated_frame(opt_.gravity, a);  // g in the frame's axes: turned by −θ about Z
+  Q.noalias() += Mg_ * model::field_in_rotated_frame(opt_.gravity, a);  // g in the frame's axes: turned by −θ about Z
 }
 
 double MultibodyDae::frame_power(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
@@ -75,49 +85,58 @@ double MultibodyDae::frame_power(double t, const Eigen::VectorXd& q, const Eigen
 void MultibodyDae::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const {
   sys_.residual_force(q, load_at(t), f);
   f = -f;
-  if (!opt_.thrusters.empty()) f += thrust_load(t, q);
-  if (Mg_.size() > 0) f += gravity_load(t);
+  add_thrust_load(t, q, f);
+  add_gravity_load(t, f);
   const double w = spin_at(t);
-  if (w != 0.0) f -= (2.0 * w) * (G_ * v);
-  if (D_.nonZeros() > 0) f -= D_ * v;
+  if (w != 0.0) f.noalias() -= (2.0 * w) * (G_ * v);
+  if (D_.nonZeros() > 0) f.noalias() -= D_ * v;
 }
 
+// Both evaluations below work in the members' buffers (q_, v_, f_, phi_, Jq_, Jv_, triplets_):
+// once they have their sizes, an evaluation does not allocate (tests/dae/test_no_allocation.cpp).
 void MultibodyDae::residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, Eigen::VectorXd& r) {
-  const auto q = y.head(n_), v = y.segment(n_, n_), lh = y.segment(2 * n_, m_);
-  const SparseMatrix J = sys_.constraint_jacobian(q);
-  Eigen::VectorXd f;
-  forces(t, q, v, f);
+  q_ = y.head(n_);
+  v_ = y.segment(n_, n_);
+  const auto lh = y.segment(2 * n_, m_);
+  sys_.constraint_jacobian(q_, Jq_);
+  forces(t, q_, v_, f_);
+  sys_.constraints().residual(q_, phi_);
   r.resize(size_);
-  r.head(n_) = yp.head(n_) - v;
-  r.segment(n_, n_) = M_ * yp.segment(n_, n_) - f + s_ * (J.transpose() * lh);
+  r.head(n_) = yp.head(n_) - v_;
+  r.segment(n_, n_).noalias() = M_ * yp.segment(n_, n_);
+  r.segment(n_, n_) -= f_;
+  r.segment(n_, n_).noalias() += s_ * (Jq_.transpose() * lh);
   if (opt_.formulation == MultibodyDaeOptions::Formulation::Index3) {
-    r.segment(2 * n_, m_) = s_ * sys_.constraints().residual(q);
+    r.segment(2 * n_, m_) = s_ * phi_;
   } else {
     const auto mu = y.segment(2 * n_ + m_, m_);
-    r.head(n_) += J.transpose() * mu;
-    r.segment(2 * n_, m_) = s_ * (J * v);
-    r.segment(2 * n_ + m_, m_) = s_ * sys_.constraints().residual(q);
+    r.head(n_).noalias() += Jq_.transpose() * mu;
+    r.segment(2 * n_, m_).noalias() = s_ * (Jq_ * v_);
+    r.segment(2 * n_ + m_, m_) = s_ * phi_;
   }
 }
 
 void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd&, SparseMatrix& Jout) {
   const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;
-  const Eigen::VectorXd q = y.head(n_), v = y.segment(n_, n_), lh = y.segment(2 * n_, m_);
-  const SparseMatrix J = sys_.constraint_jacobian(q);
+  q_ = y.head(n_);
+  v_ = y.segment(n_, n_);
+  lambda_ = s_ * y.segment(2 * n_, m_);
+  sys_.constraint_jacobian(q_, Jq_);
+  const SparseMatrix& J = Jq_;
   assembly::FixedPatternAssembler& a = assembler_;
   a.begin(Jout);
   // Row block 1: q̇ − v (+ Φ_qᵀμ).
   a.add_identity(0, 0, n_, cj);
   a.add_identity(0, n_, n_, -1.0);
   if (ggl) {
-    const Eigen::VectorXd mu = y.segment(2 * n_ + m_, m_);
+    mu_ = y.segment(2 * n_ + m_, m_);
     triplets_.clear();
-    sys_.constraints().hessian_weighted(mu, triplets_);  // H(μ) into block (0, 0)
+    sys_.constraints().hessian_weighted(mu_, triplets_);  // H(μ) into block (0, 0)
     a.add(triplets_, 0, 0);
     a.add(J, 0, 2 * n_ + m_, 1.0, true, slots_.Jt_mu);
   }
   // Row block 2: K_T + sH(λ̂) + Ω̇G − Ω²Pc − ∂Q_t/∂q | c_j M + D + 2ΩG | sΦ_qᵀ.
-  sys_.add_tangent(q, s_ * lh, load_at(t), true, a, n_, 0, tangent_);
+  sys_.add_tangent(q_, lambda_, load_at(t), true, a, n_, 0, tangent_);
   triplets_.clear();
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
@@ -134,14 +153,21 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
   a.add(J, n_, 2 * n_, s_, true, slots_.Jt_lambda);
   // Constraint rows.
   if (ggl) {
-    const SparseMatrix Jv = sys_.constraint_jacobian(v) - J0_;
-    a.add(Jv, 2 * n_, 0, s_, false, slots_.Jv);
+    velocity_constraint_derivative(v_, Jv_);
+    a.add(Jv_, 2 * n_, 0, s_, false, slots_.Jv);
     a.add(J, 2 * n_, n_, s_, false, slots_.J_v);
     a.add(J, 2 * n_ + m_, 0, s_, false, slots_.J_q);
   } else {
     a.add(J, 2 * n_, 0, s_, false, slots_.J_q);
   }
   a.end(Jout);
+}
+
+void MultibodyDae::velocity_constraint_derivative(const Eigen::VectorXd& v, SparseMatrix& Jv) const {
+  sys_.constraint_jacobian(v, Jv);
+  // Φ_q(v) and Φ_q(0) share the set's pattern (every entry a kernel touches is stored).
+  if (Jv.nonZeros() != J0_.nonZeros()) throw std::logic_error("MultibodyDae: Φ_q(v) and Φ_q(0) differ in pattern");
+  for (Eigen::Index k = 0; k < Jv.nonZeros(); ++k) Jv.valuePtr()[k] -= J0_.valuePtr()[k];
 }
 
 void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, const Eigen::VectorXd& v_in,
@@ -186,7 +212,8 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   kkt(q, s_);
   Eigen::VectorXd f;
   forces(t0, q, v, f);
-  const SparseMatrix Jv = sys_.constraint_jacobian(v) - J0_;
+  SparseMatrix Jv;
+  velocity_constraint_derivative(v, Jv);
   b.head(n_) = f;
   b.tail(m_) = -s_ * (Jv * v);
   lu.solve_in_place(b);

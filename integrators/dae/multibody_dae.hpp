@@ -118,6 +118,10 @@ class MultibodyDae : public DaeSystem {
 
  private:
   void forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& f) const;
+  void add_thrust_load(double t, const Eigen::VectorXd& q, Eigen::VectorXd& Q) const;
+  void add_gravity_load(double t, Eigen::VectorXd& Q) const;
+  /// ∂(Φ_q v)/∂q = Φ_q(v) − Φ_q(0) into Jv (in place once Jv holds an earlier result).
+  void velocity_constraint_derivative(const Eigen::VectorXd& v, SparseMatrix& Jv) const;
   model::LoadState load_at(double t) const { return {spin_at(t), pressure_at(t), spin_acceleration_at(t)}; }
   /// Value slots of the Newton matrix's blocks other than the tangent's (fixed_pattern.hpp).
   struct BlockSlots {
@@ -134,6 +138,9 @@ class MultibodyDae : public DaeSystem {
   SparseMatrix J0_;              // Φ_q(0): Φ_q(v) − Φ_q(0) = ∂(Φ_q v)/∂q for affine and quadratic Φ
   assembly::FixedPatternAssembler assembler_;     // the Newton matrix, pattern fixed at construction
   assembly::Triplets triplets_;                   // reused buffer (small blocks)
+  // Buffers of residual() and jacobian(): sized on the first call, reused after.
+  Eigen::VectorXd q_, v_, f_, phi_, lambda_, mu_;
+  SparseMatrix Jq_, Jv_;
   model::TangentWorkspace tangent_;
   BlockSlots slots_;
 };

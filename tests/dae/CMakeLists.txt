@@ -13,3 +13,7 @@ spinflate_test(test_dae_extremes SOURCES test_dae_extremes.cpp LIBS spinflate_mu
 spinflate_test(test_dae_extremes_validation SOURCES test_dae_extremes.cpp
                LIBS spinflate_multibody_dae spinflate_sweep spinflate_study LABELS "validation")
 target_compile_definitions(test_dae_extremes_validation PRIVATE SPINFLATE_DAE_EXTREMES_VALIDATION)
+# Interposes malloc to count allocations: not with a sanitizer, which interposes it itself.
+if(NOT SPINFLATE_SANITIZE AND NOT SPINFLATE_FUZZ)
+  spinflate_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS spinflate_multibody_dae spinflate_study)
+endif()
