@@ -75,6 +75,17 @@ void print_table(const output::ModalData& d, std::ostream& out) {
 
 // Lone tube: K φ = ω² M φ, no multipliers (docs/theory/model_facts.md §5.1: the cheapest formulation that answers).
 // M and K = K_T(q̄) are constants of the model, built with it.
+// /modal's solver, settings and frequencies, with room for the eigenvalues (n × 2: re, im).
+output::ModalData& begin_modal_data(RunSummary& s, const std::string& solver, std::string settings,
+                                    Eigen::VectorXd frequency_hz) {
+  output::ModalData& d = s.modal;
+  d.solver = solver;
+  d.solver_settings = std::move(settings);
+  d.frequency_hz = std::move(frequency_hz);
+  d.eigenvalue.resize(d.frequency_hz.size(), 2);
+  return d;
+}
+
 void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemModel& sys, double build_seconds, int k,
                     RunSummary& s, std::ostream& log) {
   const model::ShellModel& model = sys.tube();
@@ -94,12 +105,8 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
   log_solve(log, r.solver + " eigensolve", seconds_since(t1), r.solver == "krylov", std::sqrt(-r.shift),
             r.operator_applications);
 
-  output::ModalData& d = s.modal;
-  d.solver = r.solver;
-  d.solver_settings = describe(opt);
-  d.frequency_hz = r.frequency_hz();
+  output::ModalData& d = begin_modal_data(s, r.solver, describe(opt), r.frequency_hz());
   const Eigen::Index n = d.frequency_hz.size();
-  d.eigenvalue.resize(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) {
     // r = ±iω for the undamped problem; a negative ω² (unstable) is a real pair ±√|ω²|.
     const double w2 = r.omega2(i);
@@ -170,12 +177,8 @@ void run_system_modal(const scenario::ModalAnalysisSpec& ms, const model::System
   if (r.solver == "krylov")
     log << "spinflate: krylov shift alpha " << std::scientific << std::setprecision(3) << r.alpha << " 1/s, "
         << r.operator_applications << " solves\n" << std::defaultfloat;
-  output::ModalData& d = s.modal;
-  d.solver = r.solver;
-  d.solver_settings = describe(po);
-  d.frequency_hz = r.frequency_hz();
+  output::ModalData& d = begin_modal_data(s, r.solver, describe(po), r.frequency_hz());
   const Eigen::Index n = d.frequency_hz.size();
-  d.eigenvalue.resize(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) d.eigenvalue.row(i) << r.r(i).real(), r.r(i).imag();
   Eigen::MatrixXd real_shapes = r.shapes.real();
   split_degenerate_pairs(sys, d.frequency_hz, r.shapes, real_shapes);

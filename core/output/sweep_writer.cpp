@@ -9,6 +9,25 @@ namespace spinflate::output {
 namespace {
 void mismatch(const std::string& what) { throw std::invalid_argument("sweep results: " + what); }
 std::string n(Eigen::Index i) { return std::to_string(static_cast<long long>(i)); }
+
+// One field of a list of records (events, critical points) as a column to write.
+template <class Row, class T>
+std::vector<T> column(const std::vector<Row>& rows, T Row::*field) {
+  std::vector<T> c;
+  c.reserve(rows.size());
+  for (const Row& r : rows) c.push_back(r.*field);
+  return c;
+}
+template <class Row>
+Eigen::VectorXi int_column(const std::vector<Row>& rows, int Row::*field) {
+  const std::vector<int> c = column(rows, field);
+  return Eigen::Map<const Eigen::VectorXi>(c.data(), static_cast<Eigen::Index>(c.size()));
+}
+template <class Row>
+Eigen::VectorXd double_column(const std::vector<Row>& rows, double Row::*field) {
+  const std::vector<double> c = column(rows, field);
+  return Eigen::Map<const Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(c.size()));
+}
 }  // namespace
 
 void check_consistent(const MeshData& mesh, const SweepData& s) {
@@ -67,59 +86,29 @@ void write_sweep(const h5::File& file, const SweepData& s) {
   h5::write_string_vector(g, "line_message", s.line_message);
 
   h5::Group ev = h5::Group::create(g, "events");
-  {
-    std::vector<std::string> kind;
-    Eigen::VectorXi a(s.events.size()), b(s.events.size()), line(s.events.size());
-    Eigen::VectorXd p(s.events.size()), f(s.events.size()), gap(s.events.size());
-    for (size_t k = 0; k < s.events.size(); ++k) {
-      const auto& e = s.events[k];
-      kind.push_back(e.kind);
-      const auto i = static_cast<Eigen::Index>(k);
-      a(i) = e.mode_a;
-      b(i) = e.mode_b;
-      line(i) = e.line;
-      p(i) = e.parameter;
-      f(i) = e.frequency_hz;
-      gap(i) = e.gap_hz;
-    }
-    const std::string pu = s.parameter == "spin_rad_s" ? "rad/s" : "Pa";
-    h5::write_string_vector(ev, "kind", kind);
-    h5::write_index_vector(ev, "mode_a", a);
-    h5::write_index_vector(ev, "mode_b", b);
-    h5::write_index_vector(ev, "line", line);
-    h5::write_vector(ev, "parameter", p, pu);
-    h5::write_vector(ev, "frequency_hz", f, "Hz");
-    h5::write_vector(ev, "gap_hz", gap, "Hz");
-  }
+  const std::string pu = s.parameter == "spin_rad_s" ? "rad/s" : "Pa";
+  using Event = SweepData::Event;
+  h5::write_string_vector(ev, "kind", column(s.events, &Event::kind));
+  h5::write_index_vector(ev, "mode_a", int_column(s.events, &Event::mode_a));
+  h5::write_index_vector(ev, "mode_b", int_column(s.events, &Event::mode_b));
+  h5::write_index_vector(ev, "line", int_column(s.events, &Event::line));
+  h5::write_vector(ev, "parameter", double_column(s.events, &Event::parameter), pu);
+  h5::write_vector(ev, "frequency_hz", double_column(s.events, &Event::frequency_hz), "Hz");
+  h5::write_vector(ev, "gap_hz", double_column(s.events, &Event::gap_hz), "Hz");
   ev.close();
 
   h5::Group cr = h5::Group::create(g, "critical");
-  {
-    std::vector<std::string> kind, label;
-    const auto nc = static_cast<Eigen::Index>(s.critical.size());
-    Eigen::VectorXi mode(nc), line(nc);
-    Eigen::VectorXd p(nc), w(nc), pa(nc), br(nc);
-    for (Eigen::Index k = 0; k < nc; ++k) {
-      const auto& c = s.critical[static_cast<size_t>(k)];
-      kind.push_back(c.kind);
-      label.push_back(c.label);
-      mode(k) = c.mode;
-      line(k) = c.line;
-      p(k) = c.parameter;
-      w(k) = c.spin_rad_s;
-      pa(k) = c.pressure_pa;
-      br(k) = c.bracket;
-      h5::write_attribute(cr, "critical_" + std::to_string(k + 1), c.description);
-    }
-    h5::write_string_vector(cr, "kind", kind);
-    h5::write_string_vector(cr, "label", label);
-    h5::write_index_vector(cr, "mode", mode);
-    h5::write_index_vector(cr, "line", line);
-    h5::write_vector(cr, "parameter", p, s.parameter == "spin_rad_s" ? "rad/s" : "Pa");
-    h5::write_vector(cr, "spin_rad_s", w, "rad/s");
-    h5::write_vector(cr, "pressure_pa", pa, "Pa");
-    h5::write_vector(cr, "bracket", br, s.parameter == "spin_rad_s" ? "rad/s" : "Pa");
-  }
+  using Critical = SweepData::Critical;
+  for (size_t k = 0; k < s.critical.size(); ++k)
+    h5::write_attribute(cr, "critical_" + std::to_string(k + 1), s.critical[k].description);
+  h5::write_string_vector(cr, "kind", column(s.critical, &Critical::kind));
+  h5::write_string_vector(cr, "label", column(s.critical, &Critical::label));
+  h5::write_index_vector(cr, "mode", int_column(s.critical, &Critical::mode));
+  h5::write_index_vector(cr, "line", int_column(s.critical, &Critical::line));
+  h5::write_vector(cr, "parameter", double_column(s.critical, &Critical::parameter), pu);
+  h5::write_vector(cr, "spin_rad_s", double_column(s.critical, &Critical::spin_rad_s), "rad/s");
+  h5::write_vector(cr, "pressure_pa", double_column(s.critical, &Critical::pressure_pa), "Pa");
+  h5::write_vector(cr, "bracket", double_column(s.critical, &Critical::bracket), pu);
   cr.close();
   g.close();
 }
