@@ -43,6 +43,29 @@ std::string flag_name(int flag) {
 
 bool all_finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
+// "<text><t>" with t to 10 digits: the callbacks' messages name the time they failed at.
+std::string at_time(const std::string& text, double t) {
+  std::ostringstream os;
+  os.precision(10);
+  os << text << t;
+  return os.str();
+}
+
+// Runs the body of an IDAS callback (`what`: residual, jacobian, roots). An exception cannot
+// cross IDAS's C frames: it becomes `error` ("<what>() threw at t = …: …") and -1, which stops
+// the integration with that message.
+template <class Body>
+int guarded(std::string& error, const char* what, double t, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    error = at_time(std::string(what) + "() threw at t = ", t) + ": " + e.what();
+  } catch (...) {
+    error = at_time(std::string(what) + "() threw a non-standard exception at t = ", t);
+  }
+  return -1;
+}
+
 using Clock = std::chrono::steady_clock;
 
 /// Adds the wall time since construction to `total` (s) on destruction.
@@ -251,7 +274,7 @@ struct IdaIntegrator::Impl {
 int IdaIntegrator::Impl::residual_fn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user_data) {
   auto* d = static_cast<Impl*>(user_data);
   ScopedTimer timer(d->residual_seconds);
-  try {
+  return guarded(d->callback_error, "residual", t, [&] {
     d->wy = d->map(yy);
     d->wyp = d->map(yp);
     d->wr.setZero();
@@ -263,30 +286,19 @@ int IdaIntegrator::Impl::residual_fn(sunrealtype t, N_Vector yy, N_Vector yp, N_
       return -1;
     }
     if (!all_finite(d->wr)) {
-      std::ostringstream os;
-      os.precision(10);
-      os << "residual() returned a non-finite value at t = " << t;
-      d->callback_error = os.str();
+      d->callback_error = at_time("residual() returned a non-finite value at t = ", t);
       return 1;  // recoverable: IDAS retries with a smaller step
     }
     d->map(rr) = d->wr;
     return 0;
-  } catch (const std::exception& e) {
-    std::ostringstream os;
-    os.precision(10);
-    os << "residual() threw at t = " << t << ": " << e.what();
-    d->callback_error = os.str();
-  } catch (...) {
-    d->callback_error = "residual() threw a non-standard exception at t = " + std::to_string(t);
-  }
-  return -1;
+  });
 }
 
 int IdaIntegrator::Impl::jacobian_fn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector /*rr*/, SUNMatrix Jac,
                 void* user_data, N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
   auto* d = static_cast<Impl*>(user_data);
   ScopedTimer timer(d->jacobian_seconds);
-  try {
+  return guarded(d->callback_error, "jacobian", t, [&] {
     d->wy = d->map(yy);
     d->wyp = d->map(yp);
     d->system.jacobian(t, cj, d->wy, d->wyp, d->J);
@@ -310,41 +322,22 @@ int IdaIntegrator::Impl::jacobian_fn(sunrealtype t, sunrealtype cj, N_Vector yy,
       finite = finite && std::isfinite(values[k]);
     }
     if (!finite) {
-      std::ostringstream os;
-      os.precision(10);
-      os << "jacobian() returned a non-finite value at t = " << t;
-      d->callback_error = os.str();
+      d->callback_error = at_time("jacobian() returned a non-finite value at t = ", t);
       return 1;
     }
     return 0;
-  } catch (const std::exception& e) {
-    std::ostringstream os;
-    os.precision(10);
-    os << "jacobian() threw at t = " << t << ": " << e.what();
-    d->callback_error = os.str();
-  } catch (...) {
-    d->callback_error = "jacobian() threw a non-standard exception at t = " + std::to_string(t);
-  }
-  return -1;
+  });
 }
 
 int IdaIntegrator::Impl::root_fn(sunrealtype t, N_Vector yy, N_Vector yp, sunrealtype* gout, void* user_data) {
   auto* d = static_cast<Impl*>(user_data);
-  try {
+  return guarded(d->callback_error, "roots", t, [&] {
     d->wy = d->map(yy);
     d->wyp = d->map(yp);
     Eigen::Map<Eigen::VectorXd> g(gout, d->n_roots);
     d->system.roots(t, d->wy, d->wyp, g);
     return 0;
-  } catch (const std::exception& e) {
-    std::ostringstream os;
-    os.precision(10);
-    os << "roots() threw at t = " << t << ": " << e.what();
-    d->callback_error = os.str();
-  } catch (...) {
-    d->callback_error = "roots() threw a non-standard exception at t = " + std::to_string(t);
-  }
-  return -1;
+  });
 }
 
 void IdaIntegrator::Impl::error_handler(int error_code, const char* module, const char* function, char* msg, void* user_data) {
@@ -606,24 +599,20 @@ double jacobian_check(DaeSystem& system, double t, double cj, const Eigen::Vecto
   Eigen::VectorXd yw = y, ypw = yp, rp(n), rm(n), d(n), col(n);
   JacobianCheckWorst w;
   for (int j = 0; j < n; ++j) {
-    const double hy = 6e-6 * std::max(1.0, std::abs(y[j]));
-    const double hyp = 6e-6 * std::max(1.0, std::abs(yp[j]));
-    rp.setZero();
-    rm.setZero();
-    yw[j] = y[j] + hy;
-    system.residual(t, yw, yp, rp);
-    yw[j] = y[j] - hy;
-    system.residual(t, yw, yp, rm);
-    yw[j] = y[j];
-    d = (rp - rm) / (2.0 * hy);
-    rp.setZero();
-    rm.setZero();
-    ypw[j] = yp[j] + hyp;
-    system.residual(t, y, ypw, rp);
-    ypw[j] = yp[j] - hyp;
-    system.residual(t, y, ypw, rm);
-    ypw[j] = yp[j];
-    d += cj * (rp - rm) / (2.0 * hyp);
+    // ∂F/∂y_j + c_j ∂F/∂ẏ_j by central differences, perturbing y_j, then ẏ_j.
+    auto derivative = [&](Eigen::VectorXd& x, double h, bool of_yp) {
+      const double x0 = x[j];
+      rp.setZero();
+      rm.setZero();
+      x[j] = x0 + h;
+      system.residual(t, of_yp ? y : yw, of_yp ? ypw : yp, rp);
+      x[j] = x0 - h;
+      system.residual(t, of_yp ? y : yw, of_yp ? ypw : yp, rm);
+      x[j] = x0;
+      return Eigen::VectorXd((rp - rm) / (2.0 * h));
+    };
+    d = derivative(yw, 6e-6 * std::max(1.0, std::abs(y[j])), false);
+    d += cj * derivative(ypw, 6e-6 * std::max(1.0, std::abs(yp[j])), true);
 
     col.setZero();
     for (SparseMatrix::InnerIterator it(J, j); it; ++it) col[it.row()] = it.value();
