@@ -141,7 +141,28 @@ StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Da
   const Eigen::VectorXd t0 = rotation_about_z(q0);
   d_->free_rotation = (sys.constraint_jacobian(q0) * t0).norm() < 1e-9 * t0.norm() * std::sqrt(d_->kd);
   if (d_->free_rotation) {
+    // The gauge gᵀΔq = 0 removes the free rotation from each Newton step; any g with gᵀt0 ≠ 0 does.
+    // M t0 restricted to the body that carries most of the rotation's inertia t0ᵀM t0 (M is block
+    // diagonal between bodies, so gᵀt0 = t0_bᵀ M_b t0_b > 0) keeps the KKT matrix sparse: the whole
+    // M t0 is a dense row and column, which cost KLU 1.5 s per factorization at 60×16 against 0.2 s
+    // (docs/performance.md "The initial statics"). Without bodies, the whole row.
     d_->gauge_row = sys.mass_matrix() * t0;
+    int best = -1;
+    double best_inertia = 0.0;
+    for (size_t b = 0; b < sys.bodies().size(); ++b) {
+      const int o = sys.bodies()[b].offset;
+      const double inertia = t0.segment<body::kNcfCoords>(o).dot(d_->gauge_row.segment<body::kNcfCoords>(o));
+      if (inertia > best_inertia) {
+        best_inertia = inertia;
+        best = static_cast<int>(b);
+      }
+    }
+    if (best >= 0) {
+      const int o = sys.bodies()[static_cast<size_t>(best)].offset;
+      const Eigen::Matrix<double, body::kNcfCoords, 1> gb = d_->gauge_row.segment<body::kNcfCoords>(o);
+      d_->gauge_row.setZero();
+      d_->gauge_row.segment<body::kNcfCoords>(o) = gb;
+    }
     d_->gauge_row /= d_->gauge_row.norm() / std::sqrt(d_->kd);  // a row of the size of the others
   }
   // The KKT pattern, once: every load term and multiplier generic and non-zero.

@@ -218,6 +218,13 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   io.max_order = t.max_order;
   io.max_step = t.max_step;
   io.max_steps = t.max_steps;
+  {
+    using L = scenario::TransientAnalysisSpec::LinearSolver;
+    const bool index3 = t.formulation == model::DaeFormulation::Index3;
+    const bool reduced = t.linear_solver == L::Reduced || (t.linear_solver == L::Auto && index3);
+    io.linear_solver = reduced ? integrators::IdaOptions::LinearSolver::Reduced : integrators::IdaOptions::LinearSolver::Klu;
+    io.klu_btf = t.linear_solver != L::KluNoBtf;
+  }
   if (resume) io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
   // The loads' kinks (ramp starts and ends, steps): the driver restarts the integrator there.
   integrators::TransientSchedule schedule;
@@ -276,6 +283,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     tol.precision(15);  // round-trips what a scenario writes (at most 15 digits)
     tol << "rtol " << t.rtol << ", atol_position " << t.atol_position << " m, max_order " << t.max_order;
     writer->set_attribute("tolerances", tol.str());
+    writer->set_attribute("linear_solver",
+                          io.linear_solver == integrators::IdaOptions::LinearSolver::Reduced
+                              ? "reduced (v eliminated; KLU on the n + m unknowns, AMD)"
+                              : (io.klu_btf ? "klu (KLU on the whole Newton matrix: BTF, AMD)"
+                                            : "klu_no_btf (KLU on the whole Newton matrix: AMD)"));
   }
   writer->set_attribute("frame", frame_name(t.frame));
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"

@@ -13,7 +13,10 @@ struct KluLu::State {
   klu_numeric* numeric = nullptr;
 };
 
-KluLu::KluLu() : s_(new State) { klu_defaults(&s_->common); }
+KluLu::KluLu(bool btf) : s_(new State) {
+  klu_defaults(&s_->common);
+  s_->common.btf = btf ? 1 : 0;
+}
 
 KluLu::~KluLu() {
   release();

@@ -15,7 +15,9 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 class KluLu {
  public:
-  KluLu();
+  /// `btf`: KLU's block-triangular pre-ordering (KLU's default; the reduced Newton solver turns
+  /// it off, where it only adds fill).
+  explicit KluLu(bool btf = true);
   KluLu(const KluLu&) = delete;
   KluLu& operator=(const KluLu&) = delete;
   ~KluLu();

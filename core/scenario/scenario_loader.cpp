@@ -317,7 +317,7 @@ void check_frame_count(const ValueReader& interval, double duration, double outp
 std::vector<std::string> transient_keys(const std::vector<std::string>& onset_keys) {
   std::vector<std::string> keys{"type", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
                                 "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
-                                "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
+                                "linear_solver", "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
                                 "stop_spin", "gravity"};
   if (onset_keys.empty()) keys.push_back("duration");
   keys.insert(keys.end(), onset_keys.begin(), onset_keys.end());
@@ -388,6 +388,16 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
   t.max_order = read_int_in(map, "max_order", 1, 5, t.max_order);
   if (const auto h = map.optional("max_step")) t.max_step = read_non_negative(*h, "a step >= 0 (s; 0: no limit)");
   t.max_steps = read_int_at_least(map, "max_steps", 1, static_cast<int>(t.max_steps));
+  if (const auto ls = map.optional("linear_solver")) {
+    using L = TransientAnalysisSpec::LinearSolver;
+    t.linear_solver = ls->as_choice<L>(
+        {{"auto", L::Auto}, {"klu", L::Klu}, {"klu_no_btf", L::KluNoBtf}, {"reduced", L::Reduced}},
+        "unknown linear solver",
+        "auto (reduced at index 3, klu at index 2), klu, klu_no_btf, reduced (index 3 only)");
+    if (t.linear_solver == L::Reduced && t.formulation != model::DaeFormulation::Index3)
+      ls->fail("reduced needs formulation: index3",
+               "auto, klu or klu_no_btf with index2 (its first rows hold the Φ_qᵀμ of the velocity constraint)");
+  }
   if (const auto i = map.optional("initial")) {
     using I = TransientAnalysisSpec::Initial;
     t.initial = i->as_choice<I>({{"rest", I::Rest}, {"equilibrium", I::Equilibrium}}, "unknown initial state",

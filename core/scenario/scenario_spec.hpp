@@ -193,6 +193,11 @@ struct TransientAnalysisSpec {
   int max_order = 2;              ///< 1..5
   double max_step = 0.0;          ///< s; 0: none
   long max_steps = 500000;        ///< integrator steps allowed per output interval (bounds the work)
+  /// The Newton matrix's sparse LU (docs/performance.md "Linear solvers"): auto (reduced at index
+  /// 3, klu at index 2), klu (KLU on the whole matrix, its defaults), klu_no_btf (the same without
+  /// the block-triangular pre-ordering), reduced (index 3: v eliminated, KLU on n + m unknowns).
+  enum class LinearSolver { Auto, Klu, KluNoBtf, Reduced };
+  LinearSolver linear_solver = LinearSolver::Auto;
   enum class Initial { Rest, Equilibrium };
   Initial initial = Initial::Rest;  ///< rest: reference state at rest; equilibrium: statics at t = 0 loads
   double wrinkle_threshold = 0.01;  ///< ring n ≥ 2 Fourier amplitude / radius that counts as wrinkled

@@ -4,6 +4,8 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
+
+#include "integrators/dae/reduced_newton_solver.hpp"
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
@@ -411,7 +413,14 @@ IdaIntegrator::IdaIntegrator(DaeSystem& system, double t0, const Eigen::VectorXd
   d.A = check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, d.ctx), "SUNSparseMatrix");
   std::copy(d.pattern_outer.begin(), d.pattern_outer.end(), SUNSparseMatrix_IndexPointers(d.A));
   std::copy(d.pattern_inner.begin(), d.pattern_inner.end(), SUNSparseMatrix_IndexValues(d.A));
-  d.LS_klu = check_ptr(SUNLinSol_KLU(d.nv_y, d.A, d.ctx), "SUNLinSol_KLU");
+  if (options.linear_solver == IdaOptions::LinearSolver::Reduced) {
+    const int nv = system.velocity_rows();
+    if (nv <= 0) throw std::invalid_argument("IdaIntegrator: the reduced linear solver needs a system with velocity rows");
+    d.LS_klu = make_reduced_newton_solver(n, nv, d.ctx);
+  } else {
+    d.LS_klu = check_ptr(SUNLinSol_KLU(d.nv_y, d.A, d.ctx), "SUNLinSol_KLU");
+    SUNLinSol_KLUGetCommon(d.LS_klu)->btf = options.klu_btf ? 1 : 0;  // read by the first klu_analyze
+  }
   // IDAS sees a thin wrapper that times KLU's setup (factorization) and solves (IdaStats).
   d.LS = make_timed_linear_solver(d.LS_klu, d.ls_timing, d.ctx);
 

@@ -61,6 +61,10 @@ class DaeSystem {
   virtual void jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, SparseMatrix& J) = 0;
   /// 1 for a differential component, 0 for an algebraic one (IDASetId).
   virtual Eigen::VectorXd differential_mask() const = 0;
+  /// n where the first n rows of the Newton matrix are q̇ − v ([c_j I, −I, 0]) and the rows past
+  /// 2n touch only the first n columns: the form whose v IdaOptions::LinearSolver::Reduced
+  /// eliminates. 0 (the default): not of that form.
+  virtual int velocity_rows() const { return 0; }
   /// Root functions g(t, y, y') for events (IDARootInit); default none.
   virtual int n_roots() const { return 0; }
   virtual void roots(double /*t*/, const Eigen::VectorXd& /*y*/, const Eigen::VectorXd& /*yp*/,
@@ -76,6 +80,13 @@ struct IdaOptions {
   double initial_step = 0.0;      ///< 0: IDAS's choice (see the note on the initial step above)
   bool suppress_algebraic = true; ///< exclude algebraic components from the error test (IDASetSuppressAlg)
   long max_steps = 500000;        ///< internal steps per advance_to call
+  /// The Newton matrix's linear solver (docs/performance.md "Linear solvers"). Klu: SUNDIALS'
+  /// KLU on the whole matrix, with KLU's block-triangular pre-ordering (BTF) where klu_btf.
+  /// Reduced: v eliminated first and KLU on the remaining n + m unknowns
+  /// (reduced_newton_solver.hpp), for a system whose velocity_rows() > 0.
+  enum class LinearSolver { Klu, Reduced };
+  LinearSolver linear_solver = LinearSolver::Klu;
+  bool klu_btf = true;
 };
 
 struct IdaStats {

@@ -64,6 +64,10 @@ class MultibodyDae : public DaeSystem {
   void jacobian(double t, double cj, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, SparseMatrix& J) override;
   Eigen::VectorXd differential_mask() const override;
   int n_roots() const override { return static_cast<int>(opt_.events.size()); }
+  /// Index 3: the first n rows are q̇ − v and F3 = sΦ(q) touches q only (reduced_newton_solver.hpp).
+  int velocity_rows() const override {
+    return opt_.formulation == MultibodyDaeOptions::Formulation::Index3 ? n_ : 0;
+  }
   void roots(double t, const Eigen::VectorXd& y, const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd> g) override {
     for (size_t k = 0; k < opt_.events.size(); ++k) g(static_cast<Eigen::Index>(k)) = opt_.events[k](t, y.head(n_));
   }

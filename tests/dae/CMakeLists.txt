@@ -17,3 +17,4 @@ target_compile_definitions(test_dae_extremes_validation PRIVATE SPINFLATE_DAE_EX
 if(NOT SPINFLATE_SANITIZE AND NOT SPINFLATE_FUZZ)
   spinflate_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS spinflate_multibody_dae spinflate_study)
 endif()
+spinflate_test(test_reduced_newton_solver SOURCES test_reduced_newton_solver.cpp LIBS spinflate_multibody_dae spinflate_study)

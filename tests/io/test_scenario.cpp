@@ -661,4 +661,24 @@ TEST(ScenarioErrors, ManyKeysAndHugeFiles) {
   }
 }
 
+// The transient's linear solver (docs/scenario_reference.md): the four choices are read; the
+// reduced solver needs the index-3 form, whose first rows it eliminates.
+TEST(ScenarioErrors, LinearSolverChoices) {
+  auto transient = [](const std::string& extra) {
+    return with("  - type: modal\n", "  - type: transient\n    duration: 1.0\n    output_interval: 0.5\n" + extra);
+  };
+  using L = TransientAnalysisSpec::LinearSolver;
+  const std::pair<const char*, L> choices[] = {{"auto", L::Auto}, {"klu", L::Klu}, {"klu_no_btf", L::KluNoBtf}};
+  for (const auto& [text, value] : choices) {
+    const auto spec = load_scenario_string(transient(std::string("    linear_solver: ") + text + "\n"), kName);
+    EXPECT_EQ(std::get<TransientAnalysisSpec>(spec.analyses.at(0)).linear_solver, value) << text;
+  }
+  const auto reduced = load_scenario_string(transient("    formulation: index3\n    linear_solver: reduced\n"), kName);
+  EXPECT_EQ(std::get<TransientAnalysisSpec>(reduced.analyses.at(0)).linear_solver, L::Reduced);
+  const std::string ggl = error_of(transient("    formulation: index2\n    linear_solver: reduced\n"));
+  EXPECT_TRUE(Contains(ggl, "analyses[0].linear_solver: reduced needs formulation: index3")) << ggl;
+  const std::string bad = error_of(transient("    linear_solver: pardiso\n"));
+  EXPECT_TRUE(Contains(bad, "analyses[0].linear_solver: unknown linear solver; got 'pardiso'")) << bad;
+}
+
 }  // namespace spinflate::scenario
