@@ -1,5 +1,7 @@
 #include "study/vis_surface.hpp"
 
+#include <vector>
+
 #include "core/shell/shape_functions.hpp"
 
 namespace spinflate::study {
@@ -14,17 +16,33 @@ int vis_point_count(const model::SystemModel& sys, int k) {
 
 Eigen::VectorXd vis_field(const model::ShellModel& tube, int k, const Eigen::VectorXd& q) {
   const int per = (k + 1) * (k + 1);
+  // The position shape functions at the (k + 1)² points depend only on the element's size (a, b):
+  // evaluated once per distinct size (one for a uniform mesh), not per element and field.
+  struct Table {
+    double a, b;
+    std::vector<Eigen::Matrix<double, 12, 1>> at;
+  };
+  std::vector<Table> tables;
+  auto table_of = [&](double a, double b) -> const Table& {
+    for (const Table& t : tables)
+      if (t.a == a && t.b == b) return t;
+    Table t{a, b, {}};
+    for (int i = 0; i <= k; ++i)
+      for (int j = 0; j <= k; ++j)
+        t.at.push_back(shell::shape_functions(static_cast<double>(i) / k, static_cast<double>(j) / k, a, b).col(shell::kS));
+    tables.push_back(std::move(t));
+    return tables.back();
+  };
   Eigen::VectorXd out(3 * per * tube.n_elements());
   for (int e = 0; e < tube.n_elements(); ++e) {
     const shell::ElementVector ev = tube.gather(e, q);
     const auto& ref = tube.element_reference(e);
-    for (int i = 0; i <= k; ++i)
-      for (int j = 0; j <= k; ++j) {
-        const auto s = shell::shape_functions(static_cast<double>(i) / k, static_cast<double>(j) / k, ref.a, ref.b);
-        Eigen::Vector3d r = Eigen::Vector3d::Zero();
-        for (int v = 0; v < 12; ++v) r += s(v, shell::kS) * ev.segment<3>(3 * v);
-        out.segment<3>(3 * (e * per + i * (k + 1) + j)) = r;
-      }
+    const Table& t = table_of(ref.a, ref.b);
+    for (int p = 0; p < per; ++p) {
+      Eigen::Vector3d r = Eigen::Vector3d::Zero();
+      for (int v = 0; v < 12; ++v) r += t.at[static_cast<size_t>(p)](v) * ev.segment<3>(3 * v);
+      out.segment<3>(3 * (e * per + p)) = r;
+    }
   }
   return out;
 }
