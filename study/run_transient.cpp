@@ -191,6 +191,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     rotation.angle0 = saved.last.frame_angle;
     log << "spinflate: resuming " << h5_path << " at t = " << t0 << " s (" << saved.frames << " frames, status '"
         << saved.status << "')\n";
+    if (saved.unchecked_last_chunk)
+      log << "spinflate: the journal's last chunk did not match its checksum (the run was cut short while it "
+             "wrote it); its frames up to the last flush were read unchecked and are rewritten now\n";
   } else if (t.initial == scenario::TransientAnalysisSpec::Initial::Equilibrium) {
     integrators::StaticOptions so;
     so.spin = t.spin.at(0.0);

@@ -156,6 +156,7 @@ class Series {
                             "H5Dcreate2", where),
                    H5Dclose, "H5Dclose", where);
     Series s(Obj(std::move(dataset)), kind, std::move(row));
+    s.rows_per_chunk_ = chunk[0];
     h5::write_attribute(s.object_, "units", units);
     return s;
   }
@@ -172,6 +173,12 @@ class Series {
     if (dims.empty()) throw std::runtime_error("'" + where + "' is a scalar, expected [frames, ...]");
     Series s(Obj(std::move(dataset)), kind, std::vector<hsize_t>(dims.begin() + 1, dims.end()));
     s.rows_ = dims[0];
+    const Handle dcpl(check_id(H5Dget_create_plist(s.object_.id()), "H5Dget_create_plist", where), H5Pclose,
+                      "H5Pclose", where);
+    std::vector<hsize_t> chunk(static_cast<size_t>(rank), 1);
+    if (H5Pget_layout(dcpl.id()) == H5D_CHUNKED)
+      check_status(H5Pget_chunk(dcpl.id(), rank, chunk.data()), "H5Pget_chunk", where);
+    s.rows_per_chunk_ = std::max<hsize_t>(chunk[0], 1);
     return s;
   }
 
@@ -202,16 +209,20 @@ class Series {
     rows_ = rows;
   }
 
-  void read_row(hsize_t index, void* data) const { transfer_row(index, data, false); }
+  // A journal's last chunk is rewritten in place at every flush. A run killed during that write
+  // leaves it torn: its rows up to the last flush hold the bytes they had (rewritten unchanged),
+  // but its Fletcher32 checksum no longer matches. So rows in complete chunks are read with their
+  // checksums checked (damage there is an error), and the last chunk, where its checksum fails,
+  // is read unchecked and counted (unchecked_reads()).
+  void read_row(hsize_t index, void* data) const { read_rows(index, 1, data); }
   /// All rows (doubles), row-major.
   std::vector<double> read_all_doubles() const {
     std::vector<double> values(static_cast<size_t>(rows_ * row_values()));
-    if (!values.empty()) {
-      check_status(H5Dread(object_.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "H5Dread",
-                   where());
-    }
+    if (!values.empty()) read_rows(0, rows_, values.data());
     return values;
   }
+  /// Reads that had to skip the last chunk's checksum (a write cut short, see above).
+  int unchecked_reads() const { return unchecked_reads_; }
   std::vector<std::string> read_all_strings() const {
     std::vector<std::string> values;
     if (rows_ == 0) return values;
@@ -251,16 +262,33 @@ class Series {
     return dapl;
   }
 
-  void write_row(hsize_t index, const void* data) { transfer_row(index, const_cast<void*>(data), true); }
+  void write_row(hsize_t index, const void* data) { transfer(index, 1, const_cast<void*>(data), true, true); }
 
-  void transfer_row(hsize_t index, void* data, bool write) const {
+  void read_rows(hsize_t first, hsize_t count, void* data) const {
+    try {
+      transfer(first, count, data, false, true);
+    } catch (const std::runtime_error&) {
+      const hsize_t last = rows_ == 0 ? 0 : (rows_ - 1) / rows_per_chunk_ * rows_per_chunk_;
+      if (kind_ == Kind::string || first + count <= last) throw;
+      if (first < last) transfer(first, last - first, data, false, true);  // complete chunks: checked
+      const hsize_t from = std::max(first, last);
+      auto* bytes = static_cast<char*>(data) + (from - first) * row_values() * bytes_per_value(kind_);
+      transfer(from, first + count - from, bytes, false, false);
+      ++unchecked_reads_;
+    }
+  }
+
+  // Rows [first, first + count) from or to `data`. `check`: verify the chunks' checksums on read.
+  // Writes never verify: a write into the last chunk reads it first, and after a torn write its
+  // checksum is stale until this write renews it.
+  void transfer(hsize_t first, hsize_t count, void* data, bool write, bool check) const {
     const Handle file_space = space_of(object_);
-    std::vector<hsize_t> start(row_.size() + 1, 0), count{1};
-    start[0] = index;
-    count.insert(count.end(), row_.begin(), row_.end());
-    check_status(H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+    std::vector<hsize_t> start(row_.size() + 1, 0), counts{count};
+    start[0] = first;
+    counts.insert(counts.end(), row_.begin(), row_.end());
+    check_status(H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, counts.data(), nullptr),
                  "H5Sselect_hyperslab", where());
-    const Handle memory_space(check_id(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+    const Handle memory_space(check_id(H5Screate_simple(static_cast<int>(counts.size()), counts.data(), nullptr),
                                        "H5Screate_simple", where()),
                               H5Sclose, "H5Sclose", where());
     Handle string_type;
@@ -270,11 +298,13 @@ class Series {
       string_type = vlen_string_type(where());
       memory_type = string_type.id();
     }
+    const Handle dxpl = plist(H5P_DATASET_XFER, where());
+    if (write || !check) check_status(H5Pset_edc_check(dxpl.id(), H5Z_DISABLE_EDC), "H5Pset_edc_check", where());
     if (write) {
-      check_status(H5Dwrite(object_.id(), memory_type, memory_space.id(), file_space.id(), H5P_DEFAULT, data),
+      check_status(H5Dwrite(object_.id(), memory_type, memory_space.id(), file_space.id(), dxpl.id(), data),
                    "H5Dwrite", where());
     } else {
-      check_status(H5Dread(object_.id(), memory_type, memory_space.id(), file_space.id(), H5P_DEFAULT, data),
+      check_status(H5Dread(object_.id(), memory_type, memory_space.id(), file_space.id(), dxpl.id(), data),
                    "H5Dread", where());
     }
   }
@@ -283,6 +313,8 @@ class Series {
   Kind kind_;
   std::vector<hsize_t> row_;
   hsize_t rows_ = 0;
+  hsize_t rows_per_chunk_ = 1;
+  mutable int unchecked_reads_ = 0;
 };
 
 using Kind = Series::Kind;
@@ -613,7 +645,9 @@ TransientState read_last_frame(const std::string& path) {
       if (!has_link(transient, f.name)) continue;
       const Series series = Series::open(transient, f.name, Kind::f64);
       if (series.rows() >= frames) series.read_row(frames - 1, &(s.last.*f.member));
+      if (series.unchecked_reads() > 0) s.unchecked_last_chunk = true;
     }
+    if (time.unchecked_reads() + q.unchecked_reads() + v.unchecked_reads() > 0) s.unchecked_last_chunk = true;
     s.status = has_attribute(transient, "status") ? read_string_attribute(transient, "status") : "";
     s.scenario_yaml = has_attribute(file, "scenario_yaml") ? read_string_attribute(file, "scenario_yaml") : "";
     s.model_fingerprint =

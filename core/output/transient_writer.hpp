@@ -162,6 +162,11 @@ struct TransientState {
   std::string model_fingerprint;  ///< /transient@model_fingerprint ("" if absent: an older file)
   TransientFrame last;     ///< the last frame's scalars (time, q, v too)
   std::vector<double> times;  ///< every frame's time
+  /// The checksum of the last chunk of time, q or v did not match, and its frames were read
+  /// without it: the run was killed while it rewrote that chunk (its frames up to the last flush
+  /// are the bytes they were; transient_writer.cpp, Series::read_rows). A checksum failure in any
+  /// earlier chunk is an error.
+  bool unchecked_last_chunk = false;
 };
 
 /// Reads the last frame of the transient file `path` (opened read-only, without file locking,

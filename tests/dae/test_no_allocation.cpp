@@ -9,6 +9,7 @@
 #include "integrators/dae/multibody_dae.hpp"
 #include "study/build_model.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/loaded_dae.hpp"
 #include "support/structure_scenario.hpp"
 
 namespace in = spinflate::integrators;
@@ -23,20 +24,11 @@ md::SystemModel capped_structure() {
   return spinflate::study::build_system(spinflate::scenario::load_scenario_string(yaml, "t.yaml"));
 }
 
+// The loaded options with a spin that varies (Euler term) and gravity in the turning frame.
 in::MultibodyDaeOptions every_load(in::MultibodyDaeOptions::Formulation f, const md::SystemModel& sys) {
-  in::MultibodyDaeOptions o;
-  o.formulation = f;
+  in::MultibodyDaeOptions o = spinflate::testing::loaded_dae_options(f, sys);
   o.spin_rate = [](double t) { return 1.3 + 0.1 * t; };
   o.spin_acceleration = [](double) { return 0.1; };
-  o.pressure = [](double t) { return 1500.0 + 100.0 * t; };
-  in::Thruster th;
-  th.body = 1;
-  th.point_coefficients = spinflate::body::body_point_coefficients(sys.bodies()[1].frame, Eigen::Vector3d(3.5, 0.1, 0.05));
-  th.direction_coefficients = Eigen::Vector3d(0.1, 0.9, 0.2);
-  th.magnitude = [](double t) { return 2.0 + t; };
-  o.thrusters.push_back(th);
-  o.rayleigh_mass = 0.05;
-  o.rayleigh_stiffness = 1e-4;
   o.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
   o.frame_angle = [](double t) { return 0.2 * t; };
   return o;

@@ -15,6 +15,7 @@
 #include "integrators/dae/multibody_dae.hpp"
 #include "integrators/dae/reduced_newton_solver.hpp"
 #include "study/build_model.hpp"
+#include "support/loaded_dae.hpp"
 
 namespace in = spinflate::integrators;
 using Formulation = in::MultibodyDaeOptions::Formulation;
@@ -27,19 +28,7 @@ spinflate::model::SystemModel structure() {
 }
 
 in::MultibodyDaeOptions loaded(Formulation f, const spinflate::model::SystemModel& sys) {
-  in::MultibodyDaeOptions o;
-  o.formulation = f;
-  o.spin = 1.3;
-  o.pressure = [](double t) { return 1500.0 + 100.0 * t; };
-  in::Thruster th;
-  th.body = 1;
-  th.point_coefficients = spinflate::body::body_point_coefficients(sys.bodies()[1].frame, Eigen::Vector3d(3.5, 0.1, 0.05));
-  th.direction_coefficients = Eigen::Vector3d(0.1, 0.9, 0.2);
-  th.magnitude = [](double t) { return 2.0 + t; };
-  o.thrusters.push_back(th);
-  o.rayleigh_mass = 0.05;
-  o.rayleigh_stiffness = 1e-4;
-  return o;
+  return spinflate::testing::loaded_dae_options(f, sys);
 }
 
 // The DAE's Newton matrix at a generic state as a SUNDIALS CSC matrix (64-bit indices).

@@ -468,37 +468,44 @@ TEST_F(TransientTest, H5pyReadsRunningFile) {
 // ---- checksums ----------------------------------------------------------------------------
 // Flipped bits in a journal's frames are reported by the reader (--resume reads the last frame
 // through read_last_frame), not taken as a state to go on from.
+// Where a chunk sits in the file (address, bytes on disk).
+std::pair<haddr_t, hsize_t> chunk_place(const std::string& file, const char* dataset, hsize_t index) {
+  const File f(file);
+  const hid_t d = H5Dopen2(f.id, dataset, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  hsize_t offset[2];
+  unsigned mask = 0;
+  haddr_t address = HADDR_UNDEF;
+  hsize_t bytes = 0;
+  EXPECT_GE(H5Dget_chunk_info(d, space, index, offset, &mask, &address, &bytes), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  return {address, bytes};
+}
+
+void flip_bytes(const std::string& file, haddr_t at, int count) {
+  std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+  std::vector<char> block(static_cast<size_t>(count));
+  io.seekg(static_cast<std::streamoff>(at));
+  io.read(block.data(), count);
+  for (char& c : block) c = static_cast<char>(c ^ 0x10);
+  io.seekp(static_cast<std::streamoff>(at));
+  io.write(block.data(), count);
+  ASSERT_TRUE(io.good());
+}
+
+// Damage in a complete chunk is reported by the checksum: `time` holds 256 frames per chunk, so
+// with 300 frames its first chunk is complete, and read_last_frame reads every time.
 TEST_F(TransientTest, DamagedFramesAreReportedWhenRead) {
   const std::string file = path("damaged.h5");
   {
     TransientWriter w(file, synthetic_run(), synthetic_mesh(), kCoordinates, 10);
-    for (int k = 0; k < 30; ++k) w.append(frame(k));
+    for (int k = 0; k < 300; ++k) w.append(frame(k));
     w.finish("complete");
   }
-  haddr_t address = HADDR_UNDEF;
-  hsize_t bytes = 0;
-  {
-    const File f(file);
-    const hid_t d = H5Dopen2(f.id, "transient/q", H5P_DEFAULT);
-    const hid_t space = H5Dget_space(d);
-    hsize_t offset[2];
-    unsigned mask = 0;
-    EXPECT_GE(H5Dget_chunk_info(d, space, 0, offset, &mask, &address, &bytes), 0);
-    H5Sclose(space);
-    H5Dclose(d);
-  }
-  ASSERT_GE(bytes, 30u * kCoordinates * 8);
-  {
-    std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
-    const auto at = static_cast<std::streamoff>(address + bytes - 64);  // inside the last frame's row
-    std::vector<char> block(16);
-    io.seekg(at);
-    io.read(block.data(), 16);
-    for (char& c : block) c = static_cast<char>(c ^ 0x10);
-    io.seekp(at);
-    io.write(block.data(), 16);
-    ASSERT_TRUE(io.good());
-  }
+  const auto [address, bytes] = chunk_place(file, "transient/time", 0);
+  ASSERT_GE(bytes, 256u * 8);
+  flip_bytes(file, address + 64, 16);  // inside the first chunk's rows
   try {
     read_last_frame(file);
     FAIL() << "damage not detected";
@@ -506,6 +513,34 @@ TEST_F(TransientTest, DamagedFramesAreReportedWhenRead) {
     EXPECT_TRUE(Contains(e.what(), file)) << e.what();
     EXPECT_TRUE(Contains(e.what(), "checksum")) << e.what();
   }
+}
+
+// A run killed while it rewrote the journal's last chunk leaves that chunk's checksum stale over
+// rows that are intact (they were rewritten with the bytes they had; CliTransient.KilledRun… saw
+// it under load). Simulated by flipping the chunk's checksum (its last 4 bytes): the journal still
+// reads, says so, and a resume rewrites the chunk with a fresh checksum.
+TEST_F(TransientTest, TornLastChunkIsReadAndRenewedOnResume) {
+  const std::string file = path("torn.h5");
+  {
+    TransientWriter w(file, synthetic_run(), synthetic_mesh(), kCoordinates, 10);
+    for (int k = 0; k < 30; ++k) w.append(frame(k));
+    w.finish("interrupted: test");
+  }
+  const auto [address, bytes] = chunk_place(file, "transient/q", 0);
+  flip_bytes(file, address + bytes - 4, 4);
+  const auto s = read_last_frame(file);
+  EXPECT_TRUE(s.unchecked_last_chunk);
+  EXPECT_EQ(s.frames, 30);
+  EXPECT_TRUE(s.q.isApprox(frame(29).q, 0.0)) << "the torn chunk's rows are the bytes written";
+  {
+    auto w = reopen_transient(file, s.time, 10);
+    w->append(frame(30));
+    w->finish("complete");
+  }
+  const auto e = read_last_frame(file);
+  EXPECT_FALSE(e.unchecked_last_chunk) << "the resumed writer renewed the checksum";
+  EXPECT_EQ(e.frames, 31);
+  EXPECT_TRUE(e.q.isApprox(frame(30).q, 0.0));
 }
 
 // ---- one writer per file ------------------------------------------------------------------
