@@ -189,11 +189,8 @@ class Series {
     for (hsize_t d : row_) n *= d;
     return n;
   }
-  /// Bytes of one chunk on disk, allocated whole when a frame starts it (as create chose it).
-  hsize_t chunk_bytes() const {
-    const hsize_t row_bytes = row_values() * bytes_per_value(kind_);
-    return chunk_rows(row_bytes) * row_bytes;
-  }
+  /// Bytes of one chunk on disk, allocated whole when a frame starts it.
+  hsize_t chunk_bytes() const { return rows_per_chunk_ * row_values() * bytes_per_value(kind_); }
   const std::string& where() const { return object_.where(); }
 
   /// Appends one row from `data` (row_values() doubles / ints / const char*).
@@ -240,7 +237,10 @@ class Series {
  private:
   static hsize_t bytes_per_value(Kind kind) { return kind == Kind::f64 ? 8 : kind == Kind::i32 ? 4 : sizeof(char*); }
 
-  Series(Obj object, Kind kind, std::vector<hsize_t> row) : object_(std::move(object)), kind_(kind), row_(std::move(row)) {}
+  Series(Obj object, Kind kind, std::vector<hsize_t> row)
+      : object_(std::move(object)), kind_(kind), row_(std::move(row)), unchecked_(plist(H5P_DATASET_XFER, where())) {
+    check_status(H5Pset_edc_check(unchecked_.id(), H5Z_DISABLE_EDC), "H5Pset_edc_check", where());
+  }
 
   static Handle file_type(Kind kind, const std::string& where) {
     switch (kind) {
@@ -298,13 +298,12 @@ class Series {
       string_type = vlen_string_type(where());
       memory_type = string_type.id();
     }
-    const Handle dxpl = plist(H5P_DATASET_XFER, where());
-    if (write || !check) check_status(H5Pset_edc_check(dxpl.id(), H5Z_DISABLE_EDC), "H5Pset_edc_check", where());
+    const hid_t dxpl = write || !check ? unchecked_.id() : H5P_DEFAULT;
     if (write) {
-      check_status(H5Dwrite(object_.id(), memory_type, memory_space.id(), file_space.id(), dxpl.id(), data),
+      check_status(H5Dwrite(object_.id(), memory_type, memory_space.id(), file_space.id(), dxpl, data),
                    "H5Dwrite", where());
     } else {
-      check_status(H5Dread(object_.id(), memory_type, memory_space.id(), file_space.id(), dxpl.id(), data),
+      check_status(H5Dread(object_.id(), memory_type, memory_space.id(), file_space.id(), dxpl, data),
                    "H5Dread", where());
     }
   }
@@ -314,6 +313,7 @@ class Series {
   std::vector<hsize_t> row_;
   hsize_t rows_ = 0;
   hsize_t rows_per_chunk_ = 1;
+  Handle unchecked_;  // transfer property list without checksum verification (writes, torn last chunks)
   mutable int unchecked_reads_ = 0;
 };
 

@@ -193,7 +193,7 @@ struct TransientAnalysisSpec {
   int max_order = 2;              ///< 1..5
   double max_step = 0.0;          ///< s; 0: none
   long max_steps = 500000;        ///< integrator steps allowed per output interval (bounds the work)
-  /// The Newton matrix's sparse LU (docs/performance.md "Linear solvers"): auto (reduced at index
+  /// The Newton matrix's sparse LU (docs/performance.md "Fine meshes"): auto (reduced at index
   /// 3, klu at index 2), klu (KLU on the whole matrix, its defaults), klu_no_btf (the same without
   /// the block-triangular pre-ordering), reduced (index 3: v eliminated, KLU on n + m unknowns).
   enum class LinearSolver { Auto, Klu, KluNoBtf, Reduced };

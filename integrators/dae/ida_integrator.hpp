@@ -80,7 +80,7 @@ struct IdaOptions {
   double initial_step = 0.0;      ///< 0: IDAS's choice (see the note on the initial step above)
   bool suppress_algebraic = true; ///< exclude algebraic components from the error test (IDASetSuppressAlg)
   long max_steps = 500000;        ///< internal steps per advance_to call
-  /// The Newton matrix's linear solver (docs/performance.md "Linear solvers"). Klu: SUNDIALS'
+  /// The Newton matrix's linear solver (docs/performance.md "Fine meshes"). Klu: SUNDIALS'
   /// KLU on the whole matrix, with KLU's block-triangular pre-ordering (BTF) where klu_btf.
   /// Reduced: v eliminated first and KLU on the remaining n + m unknowns
   /// (reduced_newton_solver.hpp), for a system whose velocity_rows() > 0.

@@ -29,7 +29,7 @@ struct Reduced {
   SparseMatrix a22;
   std::vector<int> a22_source;  // entry of A behind each a22 value
   SparseMatrix reduced;
-  linalg::KluLu lu{false};      // BTF only adds fill here (docs/performance.md "Linear solvers")
+  linalg::KluLu lu{false};      // BTF only adds fill here (docs/performance.md "Fine meshes")
   double cj = 0.0;
   Eigen::VectorXd rhs;
   sunindextype last_flag = SUNLS_SUCCESS;

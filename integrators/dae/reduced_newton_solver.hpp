@@ -12,7 +12,7 @@
 //   [A31             0  ] [Δλ] = [r3         ]
 //
 // with KLU: half the unknowns of the full Newton matrix, and at wrinkle-resolving meshes about
-// half its factorization and solve time (docs/performance.md "Linear solvers"). The reduced
+// half its factorization and solve time (docs/performance.md "Fine meshes"). The reduced
 // pattern and the slot of every entry of A in it are built at the first setup; later setups
 // only add values. A matrix of another structure (an entry in the first block row other than
 // c_j I and −I, or in the last block row outside A31) is refused at the first setup.

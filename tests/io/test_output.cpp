@@ -1,5 +1,6 @@
 // HDF5 and XDMF writers: write small synthetic results, read them back with the plain HDF5
 // C API (independent of the writer's wrappers) and compare element by element.
+#include "support/h5_read.hpp"
 #include "support/run_info.hpp"
 #include "core/output/atomic_file.hpp"
 #include "core/output/h5_file.hpp"
@@ -88,45 +89,14 @@ RunInfo synthetic_run() {
   return spinflate::testing::test_run_info("scenario: unit\n# comment\n", "spinflate run unit.yaml");
 }
 
-// ---- plain C API readers -----------------------------------------------------------------
-struct Array {
-  std::vector<hsize_t> dims;
-  std::vector<double> values;
-};
-
-std::vector<hsize_t> dims_of(hid_t dataset) {
-  const hid_t space = H5Dget_space(dataset);
-  const int rank = H5Sget_simple_extent_ndims(space);
-  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  H5Sclose(space);
-  return dims;
-}
-
-Array read_doubles(hid_t file, const std::string& name) {
-  const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  EXPECT_GE(d, 0) << name;
-  Array a;
-  a.dims = dims_of(d);
-  hsize_t n = 1;
-  for (hsize_t x : a.dims) n *= x;
-  a.values.resize(n);
-  if (n > 0) {
-    EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.values.data()), 0);
-  }
-  H5Dclose(d);
-  return a;
-}
+// ---- plain C API readers (tests/support/h5_read.hpp) --------------------------------------
+using Array = spinflate::testing::Doubles;
+using spinflate::testing::read_doubles;
 
 std::vector<int> read_ints(hid_t file, const std::string& name, std::vector<hsize_t>* dims) {
-  const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  *dims = dims_of(d);
-  hsize_t n = 1;
-  for (hsize_t x : *dims) n *= x;
-  std::vector<int> v(n);
-  EXPECT_GE(H5Dread(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
-  H5Dclose(d);
-  return v;
+  const auto a = spinflate::testing::read_ints(file, name);
+  *dims = a.dims;
+  return a.values;
 }
 
 std::string read_string_attribute(hid_t file, const std::string& object, const std::string& name) {
@@ -147,18 +117,7 @@ std::string read_string_attribute(hid_t file, const std::string& object, const s
 }
 
 std::vector<std::string> read_strings(hid_t file, const std::string& name) {
-  const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  const std::vector<hsize_t> dims = dims_of(d);
-  std::vector<char*> raw(dims.at(0), nullptr);
-  const hid_t type = H5Dget_type(d);
-  H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data());
-  std::vector<std::string> out(raw.begin(), raw.end());
-  const hid_t space = H5Dget_space(d);
-  H5Dvlen_reclaim(type, space, H5P_DEFAULT, raw.data());
-  H5Sclose(space);
-  H5Tclose(type);
-  H5Dclose(d);
-  return out;
+  return spinflate::testing::read_strings(file, name).values;
 }
 
 // Element (r, c) of a row-major [rows, cols] array equals m(r, c).
