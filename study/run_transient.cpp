@@ -221,6 +221,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   io.max_order = t.max_order;
   io.max_step = t.max_step;
   io.max_steps = t.max_steps;
+  io.jacobian_refresh = t.jacobian_refresh;
+  io.max_newton_iterations = t.max_newton_iterations;
   {
     using L = scenario::TransientAnalysisSpec::LinearSolver;
     const bool index3 = t.formulation == model::DaeFormulation::Index3;
@@ -286,6 +288,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     tol.precision(15);  // round-trips what a scenario writes (at most 15 digits)
     tol << "rtol " << t.rtol << ", atol_position " << t.atol_position << " m, max_order " << t.max_order;
     writer->set_attribute("tolerances", tol.str());
+    std::ostringstream newton;
+    newton << "jacobian_refresh " << t.jacobian_refresh << ", max_newton_iterations " << t.max_newton_iterations;
+    writer->set_attribute("newton_policy", newton.str());
     writer->set_attribute("linear_solver",
                           io.linear_solver == integrators::IdaOptions::LinearSolver::Reduced
                               ? "reduced (v eliminated; KLU on the n + m unknowns, AMD)"
@@ -520,7 +525,8 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   sum.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
   writer->set_attribute("ida_statistics", "steps " + std::to_string(st.steps) + ", residuals " + std::to_string(st.residual_evals) +
                                               ", jacobians " + std::to_string(st.jacobian_evals) + ", nonlinear iterations " +
-                                              std::to_string(st.nonlinear_iterations) + ", error test failures " +
+                                              std::to_string(st.nonlinear_iterations) + ", nonlinear convergence failures " +
+                                              std::to_string(st.nonlinear_failures) + ", error test failures " +
                                               std::to_string(st.error_test_failures) + ", restarts at load kinks " +
                                               std::to_string(restarts) + ", frame re-bases (no restart) " +
                                               std::to_string(rebases));

@@ -14,6 +14,7 @@ PACKAGES=(
   libspectra-dev                # Spectra (Krylov eigensolvers on Eigen)
   libcli11-dev                  # CLI11 command line
   libbenchmark-dev              # Google Benchmark
+  libsuperlu-dev libmumps-dev   # SuperLU and MUMPS: only the solver comparison bench_sparse_direct
   libopenmpi-dev openmpi-bin    # OpenMPI: the sweep task farm spinflate-mpi (optional at build time)
   python3-h5py python3-matplotlib python3-numpy
   pybind11-dev python3-dev python3-pytest   # the Python module (optional at build time) and its tests

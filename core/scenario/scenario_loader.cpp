@@ -317,7 +317,7 @@ void check_frame_count(const ValueReader& interval, double duration, double outp
 std::vector<std::string> transient_keys(const std::vector<std::string>& onset_keys) {
   std::vector<std::string> keys{"type", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
                                 "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
-                                "linear_solver", "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
+                                "linear_solver", "jacobian_refresh", "max_newton_iterations", "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
                                 "stop_spin", "gravity"};
   if (onset_keys.empty()) keys.push_back("duration");
   keys.insert(keys.end(), onset_keys.begin(), onset_keys.end());
@@ -398,6 +398,12 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
       ls->fail("reduced needs formulation: index3",
                "auto, klu or klu_no_btf with index2 (its first rows hold the Φ_qᵀμ of the velocity constraint)");
   }
+  if (const auto r = map.optional("jacobian_refresh")) {
+    t.jacobian_refresh = r->as_double();
+    if (!(t.jacobian_refresh > 0.0 && t.jacobian_refresh < 1.0))
+      r->fail("out of range", "a fraction in (0, 1): the change of c_j = alpha/h that re-forms the Newton matrix");
+  }
+  t.max_newton_iterations = read_int_in(map, "max_newton_iterations", 1, 20, t.max_newton_iterations);
   if (const auto i = map.optional("initial")) {
     using I = TransientAnalysisSpec::Initial;
     t.initial = i->as_choice<I>({{"rest", I::Rest}, {"equilibrium", I::Equilibrium}}, "unknown initial state",

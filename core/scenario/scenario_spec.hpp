@@ -198,6 +198,10 @@ struct TransientAnalysisSpec {
   /// the block-triangular pre-ordering), reduced (index 3: v eliminated, KLU on n + m unknowns).
   enum class LinearSolver { Auto, Klu, KluNoBtf, Reduced };
   LinearSolver linear_solver = LinearSolver::Auto;
+  /// The modified-Newton policy (IdaOptions): refresh the Newton matrix when c_j = α/h has
+  /// changed by more than this fraction since its last factorization; Newton iterations per step.
+  double jacobian_refresh = 0.25;
+  int max_newton_iterations = 4;
   enum class Initial { Rest, Equilibrium };
   Initial initial = Initial::Rest;  ///< rest: reference state at rest; equilibrium: statics at t = 0 loads
   double wrinkle_threshold = 0.01;  ///< ring n ≥ 2 Fourier amplitude / radius that counts as wrinkled

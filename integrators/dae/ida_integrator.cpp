@@ -438,6 +438,8 @@ IdaIntegrator::IdaIntegrator(DaeSystem& system, double t0, const Eigen::VectorXd
   if (options.min_step > 0.0) check_flag(IDASetMinStep(d.mem, options.min_step), "IDASetMinStep");
   if (options.initial_step > 0.0) check_flag(IDASetInitStep(d.mem, options.initial_step), "IDASetInitStep");
   check_flag(IDASetMaxNumSteps(d.mem, options.max_steps), "IDASetMaxNumSteps");
+  check_flag(IDASetDeltaCjLSetup(d.mem, options.jacobian_refresh), "IDASetDeltaCjLSetup");
+  check_flag(IDASetMaxNonlinIters(d.mem, options.max_newton_iterations), "IDASetMaxNonlinIters");
   if (d.n_roots > 0) {
     check_flag(IDARootInit(d.mem, d.n_roots, Impl::root_fn), "IDARootInit");
     d.pending_info.resize(d.n_roots);

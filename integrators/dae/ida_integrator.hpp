@@ -87,6 +87,14 @@ struct IdaOptions {
   enum class LinearSolver { Klu, Reduced };
   LinearSolver linear_solver = LinearSolver::Klu;
   bool klu_btf = true;
+  /// The modified-Newton policy (docs/performance.md "The Newton policy"). IDAS re-forms and
+  /// refactors the Newton matrix when c_j = α/h has changed by more than this fraction since the
+  /// last factorization (IDASetDeltaCjLSetup; SUNDIALS' default 0.25), besides after a failed
+  /// Newton iteration.
+  double jacobian_refresh = 0.25;
+  /// Newton iterations per step before the step counts as a convergence failure
+  /// (IDASetMaxNonlinIters; SUNDIALS' default 4).
+  int max_newton_iterations = 4;
 };
 
 struct IdaStats {

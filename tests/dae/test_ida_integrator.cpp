@@ -349,6 +349,27 @@ TEST(IdaIntegrator, TimeSplitIsAccountedForAndBoundedByTheRun) {
   EXPECT_LE(s.residual_seconds + s.jacobian_seconds + s.factorization_seconds + s.solve_seconds, wall);
 }
 
+TEST(IdaIntegrator, JacobianRefreshPolicyIsApplied) {
+  // IdaOptions::jacobian_refresh reaches IDAS (IDASetDeltaCjLSetup): refreshing the Newton matrix
+  // at every 5 % change of c_j must form it more often than at every 90 % change, and the answer
+  // must not depend on the policy beyond the tolerance (modified Newton converges to the same
+  // corrector either way; rtol 1e-6 over 10 periods gives errors of order 1e-5, see above).
+  Oscillator osc(2.0 * kPi);
+  long jacobians[2] = {0, 0};
+  const double refresh[2] = {0.05, 0.9};
+  for (int k = 0; k < 2; ++k) {
+    IdaOptions o;
+    o.atol = VectorXd::Constant(2, 1e-8);
+    o.jacobian_refresh = refresh[k];
+    IdaIntegrator ida(osc, 0.0, (VectorXd(2) << 1.0, 0.0).finished(),
+                      (VectorXd(2) << 0.0, -osc.omega() * osc.omega()).finished(), o);
+    ASSERT_EQ(ida.advance_to(10.0).status, Status::Reached);
+    EXPECT_NEAR(ida.y()[0], std::cos(osc.omega() * 10.0), 1e-3) << "refresh " << refresh[k];
+    jacobians[k] = ida.stats().jacobian_evals;
+  }
+  EXPECT_GT(jacobians[0], jacobians[1]);
+}
+
 TEST(IdaIntegrator, RejectsBadInput) {
   Oscillator osc(1.0);
   const VectorXd y0 = VectorXd::Zero(2);

@@ -681,4 +681,24 @@ TEST(ScenarioErrors, LinearSolverChoices) {
   EXPECT_TRUE(Contains(bad, "analyses[0].linear_solver: unknown linear solver; got 'pardiso'")) << bad;
 }
 
+// The Newton policy (docs/scenario_reference.md): defaults are SUNDIALS' own, values are read,
+// out-of-range ones are refused with what is allowed.
+TEST(ScenarioErrors, NewtonPolicy) {
+  auto transient = [](const std::string& extra) {
+    return with("  - type: modal\n", "  - type: transient\n    duration: 1.0\n    output_interval: 0.5\n" + extra);
+  };
+  const auto plain = std::get<TransientAnalysisSpec>(load_scenario_string(transient(""), kName).analyses.at(0));
+  EXPECT_EQ(plain.jacobian_refresh, 0.25);
+  EXPECT_EQ(plain.max_newton_iterations, 4);
+  const auto set = std::get<TransientAnalysisSpec>(
+      load_scenario_string(transient("    jacobian_refresh: 0.5\n    max_newton_iterations: 6\n"), kName).analyses.at(0));
+  EXPECT_EQ(set.jacobian_refresh, 0.5);
+  EXPECT_EQ(set.max_newton_iterations, 6);
+  const std::string refresh = error_of(transient("    jacobian_refresh: 1.5\n"));
+  EXPECT_TRUE(Contains(refresh, "analyses[0].jacobian_refresh: out of range")) << refresh;
+  EXPECT_TRUE(Contains(refresh, "a fraction in (0, 1)")) << refresh;
+  const std::string iterations = error_of(transient("    max_newton_iterations: 0\n"));
+  EXPECT_TRUE(Contains(iterations, "analyses[0].max_newton_iterations")) << iterations;
+}
+
 }  // namespace spinflate::scenario
