@@ -8,6 +8,7 @@ add_library(spinflate_study
   transient_cross_check.cpp
   run_transient.cpp
   onset_estimates.cpp
+  oscillation_growth.cpp
   run_onset.cpp
   run_stability_map.cpp
   memory_estimate.cpp

@@ -343,8 +343,8 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
       const output::RunInfo info = run_info(spec, options, started);
       TransientHooks hooks;
       hooks.interrupt = options.interrupt;
-      run_transient_analysis(spec, *transient, sys, info, mesh, summary.h5_path, summary.xmf_path, out, log,
-                             options.resume, hooks);
+      summary.transient = run_transient_analysis(spec, *transient, sys, info, mesh, summary.h5_path,
+                                                 summary.xmf_path, out, log, options.resume, hooks);
       out << "wrote " << summary.h5_path << (summary.xmf_path.empty() ? "" : " and " + summary.xmf_path) << " ("
           << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
       return summary;

@@ -14,6 +14,7 @@
 #include "core/scenario/scenario_spec.hpp"
 #include "modal/sweep/sweep.hpp"
 #include "study/run_stability_map.hpp"
+#include "study/run_transient.hpp"
 
 namespace spinflate::study {
 
@@ -39,6 +40,7 @@ struct RunSummary {
   bool has_modal = false;
   output::ModalData modal;
   std::optional<output::SweepData> sweep;
+  std::optional<TransientSummary> transient;  ///< `type: transient`
   std::optional<output::OnsetData> onset;  ///< `type: onset`
   std::optional<output::StabilityMapData> stability_map;  ///< `type: stability_map`
 };

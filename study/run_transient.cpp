@@ -1,5 +1,7 @@
 #include "study/run_transient.hpp"
 
+#include "study/oscillation_growth.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,9 +15,11 @@
 #include <memory>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "core/model/membrane_stress.hpp"
+#include "study/oscillation_growth.hpp"
 #include "core/model/rotating_frame.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/output/transient_xdmf.hpp"
@@ -138,6 +142,49 @@ std::string clock_text(double seconds) {
 const char* frame_name(Frame f) {
   return f == Frame::Inertial ? "inertial" : f == Frame::Rotating ? "rotating" : "co_rotating";
 }
+
+// The growth fit of a run (`growth_fit`): the tip's sideways displacement projected on its
+// principal direction over the fitted frames (the plane the oscillation chose), then
+// fit_oscillation_growth. A fit that cannot be made is reported, not thrown: the run's frames stand.
+std::string growth_fit_text(const std::vector<std::pair<double, Eigen::Vector3d>>& track, double from, double until,
+                            bool resumed, std::optional<OscillationGrowth>& result) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (const auto& [time, d] : track)
+    if (time >= from) {
+      mean += d;
+      ++count;
+    }
+  std::ostringstream s;
+  s.precision(6);
+  if (count < 3) {
+    s << "growth fit: only " << count << " frame(s) at or after t = " << from << " s" << (resumed ? " in this resumed part" : "");
+    return s.str();
+  }
+  mean /= count;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& [time, d] : track)
+    if (time >= from) cov += (d - mean) * (d - mean).transpose();
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(2);
+  std::vector<double> tt, ww;
+  for (const auto& [time, d] : track) {
+    tt.push_back(time);
+    ww.push_back(d.dot(e));
+  }
+  try {
+    const OscillationGrowth g = fit_oscillation_growth(tt, ww, from, until);
+    result = g;
+    s << "growth fit: the tip's sideways oscillation " << (g.rate >= 0.0 ? "grows" : "decays") << " at sigma = " << g.rate
+      << " 1/s, omega = " << g.angular_frequency << " rad/s (" << g.half_cycles << " half-cycles over t = " << g.from
+      << " ... " << g.to << " s, amplitude " << g.first_amplitude << " ... " << g.last_amplitude << " m, r^2 = "
+      << g.r_squared << ", along (" << e.x() << ", " << e.y() << ", " << e.z() << "))"
+      << (resumed ? "; frames of this resumed part only" : "");
+  } catch (const std::invalid_argument& ex) {
+    s << "growth fit: none (" << (std::string(ex.what()).substr(std::string("fit_oscillation_growth: ").size())) << ")";
+  }
+  return s.str();
+}
+
 
 }  // namespace
 
@@ -427,10 +474,13 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const double left = writer->room_left(), needed = writer->room_needed();
     if (left < needed) throw NoRoom{time, left, needed};
   };
+  // The tip's sideways motion at every frame of this process, for the growth fit (`growth_fit`).
+  std::vector<std::pair<double, Eigen::Vector3d>> tip_track;
   integrators::CallbackObserver observer;
   observer.on_started = [&](const integrators::IdaIntegrator& ida) {
     last = frame_at(t0, ida.y());
     times.push_back(t0);
+    if (t.growth_fit) tip_track.emplace_back(t0, model::tip_lateral_displacement(sys, last.q));
     if (on_frame) on_frame(last);
     if (resume) return;  // the file has this frame already
     check_room(t0);
@@ -465,6 +515,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     writer->append(f);
     if (on_frame) on_frame(f);
     times.push_back(f.time);
+    if (t.growth_fit) tip_track.emplace_back(f.time, model::tip_lateral_displacement(sys, f.q));
     sum.max_spin = std::max(sum.max_spin, std::abs(f.spin_rate));
     last = f;
     if (t.modal_every > 0 && k % t.modal_every == 0) modal_snapshot(f.time, ida.y(), f.spin_rate);
@@ -554,6 +605,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   else
     out << "  membrane stress below the local buckling stress throughout (last: min principal " << last.min_membrane_stress
         << " Pa, ratio " << last.buckling_ratio << ")\n";
+  if (t.growth_fit) {
+    const std::string text = growth_fit_text(tip_track, t.growth_from, t.growth_until, resume, sum.growth);
+    out << "  " << text << "\n";
+    writer->set_attribute("growth_fit", text);
+  }
 
   if (t.cross_check_points > 0) {
     const bool over_spin = !t.thrusters.empty() || t.spin.from != t.spin.to;

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 
 #include <ostream>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "core/output/results.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/scenario/scenario_spec.hpp"
+#include "study/oscillation_growth.hpp"
 #include "core/model/observables.hpp"
 
 namespace spinflate::study {
@@ -34,6 +36,7 @@ struct TransientSummary {
   long steps = 0;
   double seconds = 0.0;  ///< wall time of the integration
   std::string timing;    ///< its split: residual, Jacobian, factorization, solve
+  std::optional<OscillationGrowth> growth;  ///< `growth_fit`, where the fit could be made
 };
 
 /// Sees every frame as it is written (the onset study collects its series through it).

@@ -57,6 +57,15 @@ double axis_deflection(const model::SystemModel& sys, const Eigen::VectorXd& q) 
   return worst;
 }
 
+Eigen::Vector3d tip_lateral_displacement(const model::SystemModel& sys, const Eigen::VectorXd& q) {
+  const auto& mesh = sys.tube().mesh();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int j = 0; j < mesh.circumferential; ++j) c += q.segment<3>(9 * mesh.node(mesh.axial, j));
+  Eigen::Vector3d d = c / mesh.circumferential - mesh.origin;
+  d -= d.dot(mesh.axis) * mesh.axis;
+  return d;
+}
+
 double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q, double threshold) {
   const auto& mesh = sys.tube().mesh();
   const int na = mesh.axial, nc = mesh.circumferential;

@@ -29,6 +29,10 @@ std::vector<Eigen::Vector3d> ring_centroids(const mesh::ShellMesh& mesh, const E
 /// starts at its amplitude; a column buckling or a shaft whirling grows it.
 double axis_deflection(const model::SystemModel& system, const Eigen::VectorXd& q);
 
+/// The tip ring's centroid (the ring at the tube's far end) less its projection on the reference
+/// axis line: how far, and which way, the tube's free end has moved sideways (m, in the frame of q).
+Eigen::Vector3d tip_lateral_displacement(const model::SystemModel& system, const Eigen::VectorXd& q);
+
 /// E q: every 3-vector of q turned by +90° about Z with its z part dropped (E = skew(e_z)). A
 /// frame turning at Ω sees the inertial velocity v + Ω E q (docs/theory/rotating_frame_and_linearization.md §1.1).
 Eigen::VectorXd spin_direction(const Eigen::VectorXd& q);

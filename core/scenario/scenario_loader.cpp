@@ -318,7 +318,7 @@ std::vector<std::string> transient_keys(const std::vector<std::string>& onset_ke
   std::vector<std::string> keys{"type", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
                                 "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
                                 "linear_solver", "jacobian_refresh", "max_newton_iterations", "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
-                                "stop_spin", "gravity"};
+                                "stop_spin", "gravity", "growth_fit"};
   if (onset_keys.empty()) keys.push_back("duration");
   keys.insert(keys.end(), onset_keys.begin(), onset_keys.end());
   return keys;
@@ -416,6 +416,19 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
   if (const auto g = map.optional("gravity")) {
     t.gravity = g->as_vector3();
     if (!t.gravity.allFinite()) g->fail("not finite", "3 numbers (m/s^2, inertial axes)");
+  }
+  if (const auto g = map.optional("growth_fit")) {
+    MapReader m = g->as_map();
+    m.expect_keys({"from", "until"});
+    t.growth_fit = true;
+    if (const auto f = m.optional("from")) {
+      t.growth_from = read_non_negative(*f, "a time >= 0 (s) after which the half-cycles are fitted");
+      if (!onset && t.growth_from >= t.duration)
+        f->fail("at or after the run's end", "a time before `duration` (" + number_text(t.duration) + " s)");
+    }
+    if (const auto u = m.optional("until"))
+      t.growth_until = read_non_negative(*u, "an amplitude >= 0 (m; 0: no limit) past which the fit stops");
+    m.finish();
   }
   if (const auto ss = map.optional("stop_spin")) t.stop_spin = read_non_negative(*ss, "a spin rate >= 0 (rad/s; 0: never)");
   if (const auto k = map.optional("buckling_knockdown")) {

@@ -208,6 +208,11 @@ struct TransientAnalysisSpec {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s², inertial axes (none by default: in orbit)
   double stop_spin = 0.0;           ///< rad/s: the run ends at the first output past it (0: never)
   double buckling_knockdown = 1.0;  ///< factor on the classical local buckling stress of the wall
+  /// The growth rate of the tip's sideways oscillation, fitted after the run
+  /// (study/oscillation_growth.hpp): over the half-cycles from `growth_from` (s) on, up to the
+  /// first larger than `growth_until` (m; 0: no limit). Off unless `growth_fit` is given.
+  bool growth_fit = false;
+  double growth_from = 0.0, growth_until = 0.0;
   /// Modal analysis about the computed states (every `modal_every` outputs; 0: none), in the frame
   /// spinning at the instantaneous hub rate.
   int modal_every = 0;

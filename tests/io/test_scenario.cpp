@@ -701,4 +701,24 @@ TEST(ScenarioErrors, NewtonPolicy) {
   EXPECT_TRUE(Contains(iterations, "analyses[0].max_newton_iterations")) << iterations;
 }
 
+// The growth fit (docs/scenario_reference.md): off by default; from and until read; a start at or
+// after the run's end, a negative amplitude and an unknown key are refused.
+TEST(ScenarioErrors, GrowthFit) {
+  auto transient = [](const std::string& extra) {
+    return with("  - type: modal\n", "  - type: transient\n    duration: 2.0\n    output_interval: 0.5\n" + extra);
+  };
+  EXPECT_FALSE(std::get<TransientAnalysisSpec>(load_scenario_string(transient(""), kName).analyses.at(0)).growth_fit);
+  const auto g = std::get<TransientAnalysisSpec>(
+      load_scenario_string(transient("    growth_fit: {from: 1.0, until: 0.05}\n"), kName).analyses.at(0));
+  EXPECT_TRUE(g.growth_fit);
+  EXPECT_EQ(g.growth_from, 1.0);
+  EXPECT_EQ(g.growth_until, 0.05);
+  const std::string late = error_of(transient("    growth_fit: {from: 2.0}\n"));
+  EXPECT_TRUE(Contains(late, "analyses[0].growth_fit.from: at or after the run's end")) << late;
+  const std::string negative = error_of(transient("    growth_fit: {until: -1}\n"));
+  EXPECT_TRUE(Contains(negative, "analyses[0].growth_fit.until")) << negative;
+  const std::string unknown = error_of(transient("    growth_fit: {form: 1.0}\n"));
+  EXPECT_TRUE(Contains(unknown, "form")) << unknown;
+}
+
 }  // namespace spinflate::scenario

@@ -1,7 +1,10 @@
 # Onset studies (study/run_onset.hpp): estimators on closed-form responses (unit) and the positive
 # cases of docs/validation.md "Onset studies" (validation, about a minute each).
 spinflate_test(test_onset_estimates SOURCES test_onset_estimates.cpp LIBS spinflate_study)
+spinflate_test(test_oscillation_growth SOURCES test_oscillation_growth.cpp LIBS spinflate_study)
 spinflate_test(test_onset_cases SOURCES test_onset_cases.cpp LIBS spinflate_study LABELS "validation")
 spinflate_test(test_map_points SOURCES test_map_points.cpp LIBS spinflate_study)
 # The stability map of scenarios/onset/spinning_tube_map.yaml (~105 s on 2 cores).
 spinflate_test(test_stability_map_case SOURCES test_stability_map_case.cpp LIBS spinflate_study LABELS "validation")
+# Beck's flutter of the open cantilevered tube in time (scenarios/onset/beck_flutter.yaml, ~30 s).
+spinflate_test(test_beck_flutter SOURCES test_beck_flutter.cpp LIBS spinflate_study LABELS "validation")
