@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -14,9 +15,12 @@
 #include <omp.h>
 #endif
 
+#include "core/scenario/scenario_loader.hpp"
+#include "study/build_model.hpp"
 #include "study/output_paths.hpp"
 #include "study/run_onset.hpp"
 #include "study/run_transient.hpp"
+#include "study/vis_surface.hpp"
 
 namespace spinflate::study {
 
@@ -30,6 +34,18 @@ std::string value_text(double x, const char* unit) {
   std::ostringstream s;
   s << std::setprecision(5) << x << " " << unit;
   return s.str();
+}
+
+// The SI unit of a structure key, from its last name (what docs/scenario_reference.md gives
+// it); "SI" where the name does not say.
+std::string key_unit(const std::string& key) {
+  const std::string last = key.substr(key.rfind('.') + 1);
+  if (last == "thickness" || last == "length" || last == "radius" || last == "amplitude") return "m";
+  if (last == "youngs_modulus") return "Pa";
+  if (last == "density") return "kg/m^3";
+  if (last == "mass") return "kg";
+  if (last == "poisson_ratio") return "1";
+  return "SI";
 }
 
 MapPoint not_reached() {
@@ -72,7 +88,10 @@ scenario::OnsetAnalysisSpec map_point_spec(const scenario::StabilityMapSpec& map
   const double held = map.held.at(j);
   scenario::ProfileSpec constant;
   constant.from = constant.to = held;
-  if (o.parameter == Parameter::Spin) {
+  if (!map.held_key.empty()) {
+    // A structure key: the point's model carries the value (map_point_scenario); spin and
+    // pressure stay as the transient's keys say.
+  } else if (o.parameter == Parameter::Spin) {
     o.transient.pressure = constant;
   } else {
     o.transient.spin = constant;
@@ -81,6 +100,14 @@ scenario::OnsetAnalysisSpec map_point_spec(const scenario::StabilityMapSpec& map
   o.transient.initial = scenario::TransientAnalysisSpec::Initial::Equilibrium;
   if (!map.references.empty()) o.reference = map.references.at(j);
   return o;
+}
+
+scenario::ScenarioSpec map_point_scenario(const scenario::ScenarioSpec& spec, const scenario::StabilityMapSpec& map,
+                                          size_t j) {
+  std::ostringstream set;
+  set.precision(17);
+  set << map.held_key << "=" << map.held.at(j);
+  return scenario::load_scenario_string(spec.effective_yaml, spec.source_path, {set.str()});
 }
 
 std::string map_point_path(const std::string& h5_path, size_t j) {
@@ -96,8 +123,16 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
   output::StabilityMapData d;
   d.parameter = spin ? "spin" : "pressure";
   d.unit = spin ? "rad/s" : "Pa";
-  d.held = spin ? "pressure" : "spin";
-  d.held_unit = spin ? "Pa" : "rad/s";
+  d.held = !map.held_key.empty() ? map.held_key : spin ? "pressure" : "spin";
+  d.held_unit = !map.held_key.empty() ? key_unit(map.held_key) : spin ? "Pa" : "rad/s";
+  // A structure key: each point is its own model, rebuilt from the scenario with the key set.
+  // The first and last are built here, before any point runs, so that a key the scenario does
+  // not have (or a value it refuses) stops the map at once with the loader's message.
+  std::vector<std::optional<scenario::ScenarioSpec>> point_specs(map.held.size());
+  if (!map.held_key.empty()) {
+    point_specs.front() = map_point_scenario(spec, map, 0);
+    point_specs.back() = map_point_scenario(spec, map, map.held.size() - 1);
+  }
   d.criterion = map.onset.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell ? "southwell" : "deflection";
   d.held_value = map.held;
   d.reference = map.references;
@@ -120,8 +155,16 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
     }
     std::ofstream log(replace_extension(p.file, ".log"));
     try {
-      const output::OnsetData o =
-          run_onset_analysis(spec, map_point_spec(map, j), sys, info, mesh, p.file, xdmf, log, log, interrupt);
+      output::OnsetData o;
+      if (map.held_key.empty()) {
+        o = run_onset_analysis(spec, map_point_spec(map, j), sys, info, mesh, p.file, xdmf, log, log, interrupt);
+      } else {
+        const scenario::ScenarioSpec ps = point_specs[j] ? *point_specs[j] : map_point_scenario(spec, map, j);
+        const model::SystemModel psys = build_system(ps);
+        const output::MeshData pmesh = mesh_data(psys, ps.output.vis_subdivision);
+        log << "stability map point " << j + 1 << ": " << map.held_key << " = " << map.held[j] << " (model rebuilt)\n";
+        o = run_onset_analysis(ps, map_point_spec(map, j), psys, info, pmesh, p.file, xdmf, log, log, interrupt);
+      }
       p.dynamic_onset = o.dynamic_onset;
       p.modal_critical = o.modal_critical;
       p.modal_critical_seed = o.modal_critical_seed;

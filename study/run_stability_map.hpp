@@ -41,6 +41,12 @@ std::vector<MapPoint> run_points_on_threads(size_t n, int threads, const MapPoin
 /// (spin held: a rotating frame at that rate), from the equilibrium there, and references[j].
 scenario::OnsetAnalysisSpec map_point_spec(const scenario::StabilityMapSpec& map, size_t j);
 
+/// The scenario of point `j` of a map over a structure key (`held_key`): `spec` reloaded from its
+/// effective text with the key set to held[j], as a --set override. Throws ScenarioError for a key
+/// or value the scenario refuses.
+scenario::ScenarioSpec map_point_scenario(const scenario::ScenarioSpec& spec, const scenario::StabilityMapSpec& map,
+                                          size_t j);
+
 /// The file of point `j` beside the map's file: "<stem>.point<j+1>.h5" (its runs beside it,
 /// "<stem>.point<j+1>.ramp<k>.h5", and its log, "<stem>.point<j+1>.log").
 std::string map_point_path(const std::string& h5_path, size_t j);

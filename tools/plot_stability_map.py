@@ -49,8 +49,13 @@ def main(argv):
     status = [text(s) for s in g["point_status"][()]]
     if not (np.isfinite(dyn).any() or np.isfinite(modal).any()):
         fail(TOOL, f"{a.h5}: no point has an onset or a modal critical point (statuses: {', '.join(status)})")
-    # Pressures read better in kPa.
-    xs, xunit = (x / 1e3, "kPa") if held_unit == "Pa" else (x, held_unit)
+    # Pressures read better in kPa, wall thicknesses in mm.
+    if held_unit == "Pa":
+        xs, xunit = x / 1e3, "kPa"
+    elif held_unit == "m" and np.nanmax(np.abs(x)) < 0.1:
+        xs, xunit = x * 1e3, "mm"
+    else:
+        xs, xunit = x, held_unit
     ys, yunit, yscale = (1e-3, "kPa", 1e3) if unit == "Pa" else (1.0, unit, 1.0)
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw={"width_ratios": [3, 2]})
@@ -60,7 +65,7 @@ def main(argv):
         ax1.fill_between(xs[ok], modal[ok] / yscale, top, color="tab:red", alpha=0.08, lw=0)
         ax1.plot(xs[ok], modal[ok] / yscale, "k-", marker=".", lw=1.4, label="modal critical (correct linearization)")
         ax1.text(xs[ok][0], top * 0.97, "  past the critical point", va="top", fontsize=9, color="tab:red")
-        ax1.text(0.5 * (xs[ok][0] + xs[ok][-1]), 0.03 * top, "below: stable", ha="center", va="bottom", fontsize=9,
+        ax1.text(xs[ok][-1], 0.03 * top, "below: stable  ", ha="right", va="bottom", fontsize=9,
                  color="tab:green")
         ax1.set_ylim(0, top)
     if np.isfinite(seed).any():

@@ -5,7 +5,7 @@
 // | path                                   | shape | type   | unit            | meaning |
 // |----------------------------------------|-------|--------|-----------------|---------|
 // | `/stability_map@parameter`, `@unit`    | –     | string | –               | the ramped parameter: `pressure` (Pa) or `spin` (rad/s) |
-// | `/stability_map@held`, `@held_unit`    | –     | string | –               | the parameter held at each point, the other one |
+// | `/stability_map@held`, `@held_unit`    | –     | string | –               | the parameter held at each point: the other one, or the structure key of `held_key` (its unit from its name: `m`, `Pa`, `kg`, …, or `SI`) |
 // | `/stability_map@criterion`             | –     | string | –               | `southwell` or `deflection` |
 // | `/stability_map/held_value`            | [N]   | f64    | held unit       | the held parameter at each point |
 // | `/stability_map/dynamic_onset`         | [N]   | f64    | parameter's unit| the point's quasi-static onset (NaN: none, or the point failed) |

@@ -516,7 +516,11 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
   const char* ramped = spin ? "spin" : "pressure";
   const char* held = spin ? "pressure" : "spin";
   std::vector<const char*> not_here{ramped, "cross_check", "stop_spin", "duration"};
-  if (in_map) not_here.insert(not_here.end(), {held, "reference"});
+  if (in_map) {
+    not_here.push_back("reference");
+    // A map over a structure key (`held_key`) leaves the other parameter to the transient's keys.
+    if (!map.optional("held_key")) not_here.push_back(held);
+  }
   for (const char* key : not_here)
     if (const auto v = map.optional(key)) {
       const std::string why = key == ramped ? "the ramp of the onset parameter is `from`/`to`/`ramp_durations`"
@@ -539,10 +543,24 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
 
 StabilityMapSpec read_stability_map(MapReader& map) {
   StabilityMapSpec s;
-  s.onset = read_onset(map, {"held", "references", "threads"}, [&](const OnsetAnalysisSpec& o) {
+  s.onset = read_onset(map, {"held", "held_key", "references", "threads"}, [&](const OnsetAnalysisSpec& o) {
     const bool spin = o.parameter == OnsetAnalysisSpec::Parameter::Spin;
     const ValueReader held = map.required("held");
-    s.held = read_value_list(held, spin ? kPressure : kSpin);  // the parameter that is not ramped
+    if (const auto k = map.optional("held_key")) {
+      s.held_key = k->as_string();
+      const std::string allowed = "a key path of the structure, as for --set: tube.thickness, tube.material.youngs_modulus, "
+                                  "bodies.1.mass, … (not analyses.*, not output.*)";
+      const bool well_formed = !s.held_key.empty() && s.held_key.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyz0123456789_.") == std::string::npos && s.held_key.front() != '.' &&
+          s.held_key.back() != '.' && s.held_key.find("..") == std::string::npos;
+      if (!well_formed) k->fail("not a key path", allowed);
+      const std::string head = s.held_key.substr(0, s.held_key.find('.'));
+      if (head == "analyses" || head == "output" || head == "scenario" || head == "description")
+        k->fail("'" + head + "' is not part of the structure", allowed);
+      s.held = read_value_list(held, Range{"finite numbers >= 0 in the key's SI unit"});
+    } else {
+      s.held = read_value_list(held, spin ? kPressure : kSpin);  // the parameter that is not ramped
+    }
     if (s.held.size() > StabilityMapSpec::kMaxMapPoints)
       held.fail("too many points (" + std::to_string(s.held.size()) + ")",
                 "1 ... " + std::to_string(StabilityMapSpec::kMaxMapPoints) + " values (each is an onset study)");
@@ -561,7 +579,7 @@ StabilityMapSpec read_stability_map(MapReader& map) {
     if (s.onset.transient.initial != TransientAnalysisSpec::Initial::Equilibrium)
       i->fail("a stability map starts each point from its equilibrium", "equilibrium (or leave initial out)");
   s.onset.transient.initial = TransientAnalysisSpec::Initial::Equilibrium;
-  if (s.onset.parameter == OnsetAnalysisSpec::Parameter::Pressure) {
+  if (s.onset.parameter == OnsetAnalysisSpec::Parameter::Pressure && s.held_key.empty()) {
     if (s.onset.transient.frame == TransientAnalysisSpec::Frame::CoRotating)
       map.required("frame").fail("a stability map over spin holds a frame turning at each `held` rate",
                                  "rotating (or leave frame out)");

@@ -257,6 +257,11 @@ struct OnsetAnalysisSpec {
 struct StabilityMapSpec {
   OnsetAnalysisSpec onset;             ///< the ramp, criterion and runs of every point
   std::vector<double> held;            ///< the held parameter's values (Pa or rad/s), 1 … kMaxMapPoints
+  /// Empty: `held` is the other parameter (pressure when spin is ramped, spin when pressure is).
+  /// Else a key path of the structure ("tube.thickness", "bodies.1.mass", …) set to each `held`
+  /// value (its SI unit) as a --set override would, the model rebuilt per point; the transient's
+  /// own `spin` and `pressure` then stay as written.
+  std::string held_key;
   std::vector<double> references;      ///< closed-form critical values per point (empty: none)
   int threads = 0;                     ///< 0: one per core (at most one per point)
   static constexpr size_t kMaxMapPoints = 100;

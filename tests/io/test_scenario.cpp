@@ -608,6 +608,19 @@ TEST(ScenarioErrors, StabilityMapKeys) {
   EXPECT_TRUE(Contains(big, "analyses[0].held: too many points (101)")) << big;
 }
 
+// A map over a structure key (`held_key`): plain numbers, the ramped parameter's keys left as
+// written; a malformed key or one outside the structure is refused.
+TEST(ScenarioLoad, StabilityMapOverAStructureKey) {
+  const auto spec = load_scenario_string(kMap + "    held_key: tube.thickness\n", kName, {"analyses.0.held=[8e-4, 1e-3]"});
+  const auto& m = std::get<StabilityMapSpec>(spec.analyses[0]);
+  EXPECT_EQ(m.held_key, "tube.thickness");
+  EXPECT_EQ(m.held, (std::vector<double>{8e-4, 1e-3}));
+  const std::string output = error_of(kMap + "    held_key: output.file\n");
+  EXPECT_TRUE(Contains(output, "analyses[0].held_key: 'output' is not part of the structure")) << output;
+  const std::string bad = error_of(kMap + "    held_key: \"tube thickness\"\n");
+  EXPECT_TRUE(Contains(bad, "analyses[0].held_key: not a key path")) << bad;
+}
+
 // Bounds before work (issue #13): the frame count duration / output_interval is bounded and an
 // interval longer than the run is an error, for a transient and for every ramp of an onset study.
 TEST(ScenarioErrors, FrameCountIsBounded) {

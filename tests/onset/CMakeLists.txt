@@ -4,7 +4,8 @@ spinflate_test(test_onset_estimates SOURCES test_onset_estimates.cpp LIBS spinfl
 spinflate_test(test_oscillation_growth SOURCES test_oscillation_growth.cpp LIBS spinflate_study)
 spinflate_test(test_onset_cases SOURCES test_onset_cases.cpp LIBS spinflate_study LABELS "validation")
 spinflate_test(test_map_points SOURCES test_map_points.cpp LIBS spinflate_study)
-# The stability map of scenarios/onset/spinning_tube_map.yaml (~105 s on 2 cores).
+# The stability maps of scenarios/onset/spinning_tube_map.yaml (~105 s on 2 cores) and
+# thickness_map.yaml (cut down, ~15 s).
 spinflate_test(test_stability_map_case SOURCES test_stability_map_case.cpp LIBS spinflate_study LABELS "validation")
 # Beck's flutter of the open cantilevered tube in time (scenarios/onset/beck_flutter.yaml, ~30 s).
 spinflate_test(test_beck_flutter SOURCES test_beck_flutter.cpp LIBS spinflate_study LABELS "validation")

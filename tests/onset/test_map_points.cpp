@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "core/scenario/scenario_loader.hpp"
 #include "study/run_stability_map.hpp"
 
 namespace {
@@ -61,6 +62,35 @@ TEST(MapPoints, PointSpecHoldsTheOtherParameter) {
   EXPECT_EQ(s.transient.spin.at(5.0), 2.0e4);
   EXPECT_EQ(s.transient.frame, spinflate::scenario::TransientAnalysisSpec::Frame::Rotating);
   EXPECT_EQ(spinflate::study::map_point_path("out/map.h5", 0), "out/map.point1.h5");
+}
+
+// A map over a structure key: each point's scenario is the map's with the key set, the
+// transient's own pressure kept; a key the scenario has no place for is the loader's error.
+TEST(MapPoints, PointScenarioSetsTheStructureKey) {
+  const std::string yaml =
+      "scenario: map_key\n"
+      "bodies:\n"
+      "  - {name: root, shape: box, mass: 10.0, edges: [0.2, 0.2, 0.2], centroid: [-0.1, 0.0, 0.0], support: fixed}\n"
+      "tube:\n  length: 3.0\n  radius: 0.05\n  thickness: 1.0e-3\n"
+      "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
+      "  mesh: {axial: 4, circumferential: 4}\n  ends: {root: root}\n"
+      "analyses:\n"
+      "  - type: stability_map\n    parameter: spin\n    to: 5.0\n    held_key: tube.thickness\n"
+      "    held: [8.0e-4, 1.2e-3]\n    ramp_durations: [10]\n    output_interval: 0.5\n    pressure: 500\n";
+  const auto spec = spinflate::scenario::load_scenario_string(yaml, "map_key.yaml");
+  const auto& map = std::get<spinflate::scenario::StabilityMapSpec>(spec.analyses.at(0));
+  const auto p1 = spinflate::study::map_point_scenario(spec, map, 1);
+  EXPECT_EQ(p1.tube.thickness, 1.2e-3);
+  EXPECT_EQ(p1.tube.length, 3.0);
+  EXPECT_EQ(spinflate::study::map_point_spec(map, 1).transient.pressure.at(1.0), 500.0);
+  auto wrong = map;
+  wrong.held_key = "tube.thicknes";
+  try {
+    spinflate::study::map_point_scenario(spec, wrong, 0);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("thicknes"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

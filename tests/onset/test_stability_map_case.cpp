@@ -81,4 +81,40 @@ TEST(OnsetStabilityMap, CriticalSpeedOverPressure) {
   }
 }
 
+// A map over a structure key (scenarios/onset/thickness_map.yaml, `held_key: tube.thickness`),
+// made cheap: 20×6, two thicknesses, one 60 s ramp each (~15 s on 2 cores). Each point's model is
+// rebuilt with its thickness. The closed form P_div = 4π² E R t / ((1 − 2ν) L²) is linear in t,
+// and so must be the model's divergence: the modal and the dynamic onsets scale as the thickness
+// (1.5625) to the hoop strain's share, which at P_div is the same at every t (P_div R/(E t)
+// does not depend on t): 0.1 % measured, 1 % allowed. Dynamic vs modal as in the divergence
+// case (+0.5 % measured, one ramp here so no extrapolation over the rate: 1.5 % allowed).
+TEST(OnsetStabilityMap, DivergenceOverWallThicknessIsLinear) {
+  const fs::path dir = fs::temp_directory_path() / ("spinflate_tmap_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto spec = spinflate::scenario::load_scenario_file(
+      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/thickness_map.yaml",
+      {"output.xdmf=false", "tube.mesh.axial=20", "analyses.0.held=[0.8e-3, 1.25e-3]",
+       "analyses.0.references=[31583, 49348]", "analyses.0.ramp_durations=[60]", "analyses.0.modal_points=6"});
+  spinflate::study::RunOptions ro;
+  ro.output_path = (dir / "tmap.h5").string();
+  std::ostringstream out, log;
+  const auto summary = spinflate::study::run_scenario(spec, ro, out, log);
+  std::printf("%s", out.str().c_str());
+  fs::remove_all(dir);
+  ASSERT_TRUE(summary.stability_map.has_value());
+  const auto& m = *summary.stability_map;
+  EXPECT_EQ(m.held, "tube.thickness");
+  EXPECT_EQ(m.held_unit, "m");
+  ASSERT_EQ(m.held_value.size(), 2u);
+  for (const auto& status : m.point_status) EXPECT_EQ(status, "complete");
+  const double ratio = 1.25 / 0.8;
+  EXPECT_NEAR(m.modal_critical[1] / m.modal_critical[0], ratio, 0.01 * ratio);
+  EXPECT_NEAR(m.dynamic_onset[1] / m.dynamic_onset[0], ratio, 0.01 * ratio);
+  for (size_t j = 0; j < 2; ++j) {
+    EXPECT_NEAR(m.dynamic_onset[j], m.modal_critical[j], 0.015 * m.modal_critical[j]) << j;
+    // Modal vs closed form: −3.3 % at 1 mm (the small-strain closed form, docs/validation.md §7).
+    EXPECT_NEAR(m.modal_critical[j], m.reference[j], 0.04 * m.reference[j]) << j;
+  }
+}
+
 }  // namespace
