@@ -9,11 +9,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/linalg/node_amd_ordering.hpp"
+
 namespace spinflate::modal {
 
 namespace {
 
-// y = (K − σM)⁻¹ x with one sparse LDLᵀ factorization (AMD ordering); Spectra's ShiftInvert mode.
+// y = (K − σM)⁻¹ x with one sparse LDLᵀ factorization; Spectra's ShiftInvert mode. `Ordering`:
+// Eigen's AMD on the scalar graph, or on the node graph (core/linalg/node_amd_ordering.hpp).
+template <typename Ordering>
 class ShiftInvertLdlt {
  public:
   using Scalar = double;
@@ -38,7 +42,7 @@ class ShiftInvertLdlt {
  private:
   const SparseMatrix& K_;
   const SparseMatrix& M_;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Ordering> ldlt_;
   mutable int applications_ = 0;
 };
 
@@ -82,6 +86,26 @@ Eigen::VectorXd to_hz(const Eigen::VectorXd& w2) {
   return w2.unaryExpr([two_pi](double v) { return std::copysign(std::sqrt(std::abs(v)), v) / two_pi; });
 }
 
+// Shift-invert Lanczos on (K − σM)⁻¹M with `Op` as the inverse; B products with `Mb`.
+template <typename Op>
+void krylov_solve(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& Mb, const FreeVibrationOptions& opt,
+                  int wanted, FreeVibrationResult& r) {
+  const int n = static_cast<int>(K.rows());
+  Op op(K, M);
+  Spectra::SparseSymMatProd<double> bop(Mb);
+  const int ncv = std::min(n, std::max(2 * wanted + 1, 20));
+  Spectra::SymGEigsShiftSolver<Op, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert> solver(
+      op, bop, wanted, ncv, r.shift);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, opt.max_iterations, opt.tolerance);
+  if (solver.info() != Spectra::CompInfo::Successful)
+    throw std::runtime_error("free_vibration: shift-invert Lanczos did not converge (" +
+                             std::to_string(solver.num_iterations()) + " restarts)");
+  r.iterations = static_cast<int>(solver.num_iterations());
+  r.operator_applications = op.applications();
+  split(solver.eigenvalues(), solver.eigenvectors(), opt, r);
+}
+
 }  // namespace
 
 Eigen::VectorXd FreeVibrationResult::frequency_hz() const { return to_hz(omega2); }
@@ -107,19 +131,15 @@ FreeVibrationResult free_vibration(const SparseMatrix& K, const SparseMatrix& M,
 
   r.solver = "krylov";
   r.shift = opt.shift ? *opt.shift : -1e-6 * r.scale;
-  ShiftInvertLdlt op(K, M);
-  Spectra::SparseSymMatProd<double> bop(M);
-  const int ncv = std::min(n, std::max(2 * wanted + 1, 20));
-  Spectra::SymGEigsShiftSolver<ShiftInvertLdlt, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
-      solver(op, bop, wanted, ncv, r.shift);
-  solver.init();
-  solver.compute(Spectra::SortRule::LargestMagn, opt.max_iterations, opt.tolerance);
-  if (solver.info() != Spectra::CompInfo::Successful)
-    throw std::runtime_error("free_vibration: shift-invert Lanczos did not converge (" +
-                             std::to_string(solver.num_iterations()) + " restarts)");
-  r.iterations = static_cast<int>(solver.num_iterations());
-  r.operator_applications = op.applications();
-  split(solver.eigenvalues(), solver.eigenvectors(), opt, r);
+  // The B products of the Lanczos iteration (about six per solve) run over M's stored entries: an
+  // assembled ANCF mass couples only equal Cartesian components, so a mass assembled into the
+  // stiffness's pattern holds two explicit zeros for every entry. They are dropped once here.
+  SparseMatrix Mb = M;
+  Mb.prune(0.0);
+  if (opt.coordinates_per_node == 9)
+    krylov_solve<ShiftInvertLdlt<linalg::NodeAmdOrdering<int, 9>>>(K, M, Mb, opt, wanted, r);
+  else
+    krylov_solve<ShiftInvertLdlt<Eigen::AMDOrdering<int>>>(K, M, Mb, opt, wanted, r);
   return r;
 }
 

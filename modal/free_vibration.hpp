@@ -25,6 +25,10 @@ struct FreeVibrationOptions {
   double rigid_tolerance = 1e-9;  ///< |λ| < tol × (mean diag K / mean diag M) counts as rigid
   int max_iterations = 1000;
   double tolerance = 1e-10;       ///< Lanczos convergence tolerance (relative)
+  /// 9: the coordinates come 9 per node (a lone shell tube), and the factorization's ordering is
+  /// computed on the node graph (core/linalg/node_amd_ordering.hpp; same fill, a fraction of the
+  /// time); 1: scalar AMD, for any matrix.
+  int coordinates_per_node = 1;
 };
 
 struct FreeVibrationResult {

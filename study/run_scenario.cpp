@@ -97,6 +97,7 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
 
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;
+  opt.coordinates_per_node = 9;  // a lone tube: r, r_x, r_y per node (node-graph ordering)
   if (ms.shift) opt.shift = -(*ms.shift) * (*ms.shift);  // K + α²M = K − σM with σ = −α²
   opt.solver = ms.solver == scenario::ModalAnalysisSpec::Solver::Dense ? modal::FreeVibrationOptions::Solver::Dense
                                                                         : modal::FreeVibrationOptions::Solver::Krylov;

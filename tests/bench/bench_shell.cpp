@@ -78,13 +78,18 @@ static void BM_EigenSolve10(benchmark::State& state) {
   spinflate::model::assemble_elastic_force_stiffness(model, model.reference_coordinates(), F, K);
   spinflate::modal::FreeVibrationOptions opt;
   opt.modes = 10;
+  opt.coordinates_per_node = static_cast<int>(state.range(2));  // 1: scalar AMD; 9: node-graph AMD
   for (auto _ : state) {
     auto r = spinflate::modal::free_vibration(K, M, opt);
     benchmark::DoNotOptimize(r.omega2.data());
   }
   state.counters["coords"] = model.n_coordinates();
 }
-BENCHMARK(BM_EigenSolve10)->Args({60, 6})->Args({120, 8})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EigenSolve10)
+    ->ArgsProduct({{60}, {6, 24}, {1, 9}})
+    ->Args({120, 8, 9})
+    ->ArgNames({"axial", "circ", "block"})
+    ->Unit(benchmark::kMillisecond);
 
 // Start to finish: mesh, reference data, assembly, eigen solve (no file output).
 static void BM_FreeTubeModalEndToEnd(benchmark::State& state) {

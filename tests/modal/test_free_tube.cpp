@@ -23,7 +23,8 @@ struct Solved {
 };
 
 Solved solve(int axial, int circ, int order, int modes, md::FreeVibrationOptions::Solver solver = md::FreeVibrationOptions::Solver::Krylov,
-             ms::TangentScaling scaling = ms::TangentScaling::Tangent4, ms::AxialGrading grading = {}) {
+             ms::TangentScaling scaling = ms::TangentScaling::Tangent4, ms::AxialGrading grading = {},
+             int coordinates_per_node = 1) {
   ms::TubeGeometry g;
   g.length = kL;
   g.radius = kR;
@@ -39,6 +40,7 @@ Solved solve(int axial, int circ, int order, int modes, md::FreeVibrationOptions
   md::FreeVibrationOptions opt;
   opt.modes = modes;
   opt.solver = solver;
+  opt.coordinates_per_node = coordinates_per_node;
   Solved s{md::free_vibration(K, M, opt), model.mesh()};
   // Residual and M-orthonormality of what came back.
   for (int i = 0; i < s.result.shapes.cols(); ++i) {
@@ -65,6 +67,18 @@ TEST(FreeTube, KrylovAndDenseAgree) {
   ASSERT_EQ(k.result.omega2.size(), d.result.omega2.size());
   for (int i = 0; i < k.result.omega2.size(); ++i)
     EXPECT_NEAR(k.result.omega2(i), d.result.omega2(i), 1e-8 * d.result.omega2(i)) << "mode " << i + 1;
+}
+
+// The factorization ordered on the node graph (core/linalg/node_amd_ordering.hpp) solves the same
+// pencil: any symmetric permutation gives the same eigenpairs, to the Lanczos tolerance (1e-10)
+// and the round-off of a different elimination order.
+TEST(FreeTube, NodeGraphOrderingGivesTheSameModes) {
+  const auto scalar = solve(20, 8, 3, 10);
+  const auto node = solve(20, 8, 3, 10, md::FreeVibrationOptions::Solver::Krylov, ms::TangentScaling::Tangent4, {}, 9);
+  ASSERT_EQ(scalar.result.omega2.size(), node.result.omega2.size());
+  for (int i = 0; i < node.result.omega2.size(); ++i)
+    EXPECT_NEAR(node.result.omega2(i), scalar.result.omega2(i), 1e-9 * scalar.result.omega2(i)) << "mode " << i + 1;
+  EXPECT_EQ(node.result.rigid_omega2.size(), 6);
 }
 
 // Bending pairs against a free-free Timoshenko beam of the thin-walled tube: A = 2πRc, I = πR³c,
