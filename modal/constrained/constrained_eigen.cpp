@@ -24,7 +24,11 @@ using Complex = std::complex<double>;
 
 struct Prepared {
   int n = 0, m = 0;
-  SparseMatrix C;  // n × n, zero if the problem's C is empty
+  SparseMatrix C;  // n × n, zero if the problem's C is empty; its explicit zeros dropped
+  // M without its explicit zeros, for the products of the shift-invert operator: an assembled
+  // ANCF mass couples only equal Cartesian components, and a mass assembled into the stiffness's
+  // pattern stores two zeros for every entry (modal/free_vibration.cpp).
+  SparseMatrix M_products;
   double omega_ref = 0.0, s = 0.0;
   bool has_damping = false;
 };
@@ -43,7 +47,10 @@ Prepared prepare(const ConstrainedProblem& p, const ConstrainedEigenOptions& opt
     throw std::invalid_argument("constrained_eigen: C must be empty or n x n (n = " + std::to_string(n) + ")");
   } else {
     d.C = p.C;
+    d.C.prune(0.0);
   }
+  d.M_products = p.M;
+  d.M_products.prune(0.0);
   d.has_damping = d.C.nonZeros() > 0 && d.C.cwiseAbs().sum() > 0.0;
   d.m = p.Phi_q.rows() == 0 ? 0 : static_cast<int>(p.Phi_q.rows());
   if (d.m > 0 && p.Phi_q.cols() != n)
@@ -233,7 +240,7 @@ class CompanionShiftInvert {
     const int n = d_.n, m = d_.m;
     Eigen::Map<const Eigen::VectorXd> xv(x_in, n), xr(x_in + n, n);
     Eigen::Map<Eigen::VectorXd> y(y_out, size_);
-    rhs_.head(n) = -(p_.M * (xr + alpha_ * xv) + d_.C * xv);
+    rhs_.head(n) = -(d_.M_products * (xr + alpha_ * xv) + d_.C * xv);
     rhs_.tail(m).setZero();
     lu_.solve_in_place(rhs_);
     y.head(n) = rhs_.head(n);
