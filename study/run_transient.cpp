@@ -1,7 +1,5 @@
 #include "study/run_transient.hpp"
 
-#include "study/oscillation_growth.hpp"
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,7 +17,6 @@
 #include <Eigen/LU>
 
 #include "core/model/membrane_stress.hpp"
-#include "study/oscillation_growth.hpp"
 #include "core/model/rotating_frame.hpp"
 #include "core/output/transient_writer.hpp"
 #include "core/output/transient_xdmf.hpp"
@@ -30,6 +27,7 @@
 #include "integrators/transient_driver.hpp"
 #include "modal/sweep/operating_point.hpp"
 #include "integrators/dae/co_rotating_frame.hpp"
+#include "study/oscillation_growth.hpp"
 #include "study/output_paths.hpp"
 #include "study/transient_cross_check.hpp"
 #include "core/model/observables.hpp"
@@ -184,7 +182,6 @@ std::string growth_fit_text(const std::vector<std::pair<double, Eigen::Vector3d>
   }
   return s.str();
 }
-
 
 }  // namespace
 
