@@ -7,6 +7,7 @@ add_library(spinflate_study
   run_sweep.cpp
   transient_cross_check.cpp
   run_transient.cpp
+  line_fit.cpp
   onset_estimates.cpp
   oscillation_growth.cpp
   run_onset.cpp

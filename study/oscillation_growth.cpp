@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "study/line_fit.hpp"
+
 namespace spinflate::study {
 
 namespace {
@@ -61,20 +63,9 @@ OscillationGrowth fit_oscillation_growth(const std::vector<double>& t, const std
                                 (until_amplitude > 0.0 ? " below an amplitude of " + std::to_string(until_amplitude) + " m" : "") +
                                 " (" + std::to_string(e.size()) + " extremes in all); at least 3 are needed: start earlier, "
                                 "run longer, raise the amplitude limit or write frames more often");
-  double mt = 0.0, ml = 0.0;
-  for (int k = 0; k < n; ++k) {
-    mt += tm[k] / n;
-    ml += lnh[k] / n;
-  }
-  double stt = 0.0, stl = 0.0, sll = 0.0, mean_spacing = 0.0;
-  for (int k = 0; k < n; ++k) {
-    stt += (tm[k] - mt) * (tm[k] - mt);
-    stl += (tm[k] - mt) * (lnh[k] - ml);
-    sll += (lnh[k] - ml) * (lnh[k] - ml);
-    mean_spacing += spacing[k] / n;
-  }
-  g.rate = stl / stt;
-  g.r_squared = sll > 0.0 ? stl * stl / (stt * sll) : 1.0;
+  double intercept = 0.0, mean_spacing = 0.0;
+  fit_line(tm, lnh, intercept, g.rate, &g.r_squared);  // the midpoints increase: never all equal
+  for (const double s : spacing) mean_spacing += s / n;
   g.angular_frequency = std::acos(-1.0) / mean_spacing;
   g.half_cycles = n;
   g.from = tm.front();

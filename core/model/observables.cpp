@@ -8,6 +8,20 @@ namespace spinflate::model {
 
 namespace {
 constexpr double kPi = 3.141592653589793;
+
+// Centroid of ring i: the mean of its node positions in q.
+Eigen::Vector3d ring_centroid(const mesh::ShellMesh& mesh, const Eigen::VectorXd& q, int i) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int j = 0; j < mesh.circumferential; ++j) c += q.segment<3>(9 * mesh.node(i, j));
+  return c / mesh.circumferential;
+}
+
+// A point's offset from the reference axis line origin + s·axis, perpendicular to it.
+Eigen::Vector3d off_axis(const mesh::ShellMesh& mesh, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d d = c - mesh.origin;
+  return d - d.dot(mesh.axis) * mesh.axis;
+}
+
 }
 
 double body_spin_rate(const model::BodyModel& b, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
@@ -37,33 +51,22 @@ Eigen::VectorXd spin_direction(const Eigen::VectorXd& q) {
 }
 
 std::vector<Eigen::Vector3d> ring_centroids(const mesh::ShellMesh& mesh, const Eigen::VectorXd& q) {
-  const int na = mesh.axial, nc = mesh.circumferential;
-  std::vector<Eigen::Vector3d> centre(static_cast<size_t>(na + 1), Eigen::Vector3d::Zero());
-  for (int i = 0; i <= na; ++i) {
-    for (int j = 0; j < nc; ++j) centre[static_cast<size_t>(i)] += q.segment<3>(9 * mesh.node(i, j));
-    centre[static_cast<size_t>(i)] /= nc;
-  }
+  std::vector<Eigen::Vector3d> centre;
+  centre.reserve(static_cast<size_t>(mesh.axial + 1));
+  for (int i = 0; i <= mesh.axial; ++i) centre.push_back(ring_centroid(mesh, q, i));
   return centre;
 }
 
 double axis_deflection(const model::SystemModel& sys, const Eigen::VectorXd& q) {
   const auto& mesh = sys.tube().mesh();
   double worst = 0.0;
-  for (const Eigen::Vector3d& c : ring_centroids(mesh, q)) {
-    Eigen::Vector3d d = c - mesh.origin;
-    d -= d.dot(mesh.axis) * mesh.axis;
-    worst = std::max(worst, d.norm());
-  }
+  for (const Eigen::Vector3d& c : ring_centroids(mesh, q)) worst = std::max(worst, off_axis(mesh, c).norm());
   return worst;
 }
 
 Eigen::Vector3d tip_lateral_displacement(const model::SystemModel& sys, const Eigen::VectorXd& q) {
   const auto& mesh = sys.tube().mesh();
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (int j = 0; j < mesh.circumferential; ++j) c += q.segment<3>(9 * mesh.node(mesh.axial, j));
-  Eigen::Vector3d d = c / mesh.circumferential - mesh.origin;
-  d -= d.dot(mesh.axis) * mesh.axis;
-  return d;
+  return off_axis(mesh, ring_centroid(mesh, q, mesh.axial));
 }
 
 double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q, double threshold) {

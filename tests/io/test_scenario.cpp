@@ -674,20 +674,25 @@ TEST(ScenarioErrors, ManyKeysAndHugeFiles) {
   }
 }
 
+// A scenario whose one analysis is a transient of `duration` seconds with the `extra` keys (each
+// line indented as an analysis key), and that transient as loaded.
+std::string transient_scenario(const std::string& extra, const std::string& duration = "1.0") {
+  return with("  - type: modal\n", "  - type: transient\n    duration: " + duration + "\n    output_interval: 0.5\n" + extra);
+}
+TransientAnalysisSpec loaded_transient(const std::string& yaml) {
+  return std::get<TransientAnalysisSpec>(load_scenario_string(yaml, kName).analyses.at(0));
+}
+
 // The transient's linear solver (docs/scenario_reference.md): the four choices are read; the
 // reduced solver needs the index-3 form, whose first rows it eliminates.
 TEST(ScenarioErrors, LinearSolverChoices) {
-  auto transient = [](const std::string& extra) {
-    return with("  - type: modal\n", "  - type: transient\n    duration: 1.0\n    output_interval: 0.5\n" + extra);
-  };
+  const auto transient = [](const std::string& extra) { return transient_scenario(extra); };
   using L = TransientAnalysisSpec::LinearSolver;
   const std::pair<const char*, L> choices[] = {{"auto", L::Auto}, {"klu", L::Klu}, {"klu_no_btf", L::KluNoBtf}};
   for (const auto& [text, value] : choices) {
-    const auto spec = load_scenario_string(transient(std::string("    linear_solver: ") + text + "\n"), kName);
-    EXPECT_EQ(std::get<TransientAnalysisSpec>(spec.analyses.at(0)).linear_solver, value) << text;
+    EXPECT_EQ(loaded_transient(transient(std::string("    linear_solver: ") + text + "\n")).linear_solver, value) << text;
   }
-  const auto reduced = load_scenario_string(transient("    formulation: index3\n    linear_solver: reduced\n"), kName);
-  EXPECT_EQ(std::get<TransientAnalysisSpec>(reduced.analyses.at(0)).linear_solver, L::Reduced);
+  EXPECT_EQ(loaded_transient(transient("    formulation: index3\n    linear_solver: reduced\n")).linear_solver, L::Reduced);
   const std::string ggl = error_of(transient("    formulation: index2\n    linear_solver: reduced\n"));
   EXPECT_TRUE(Contains(ggl, "analyses[0].linear_solver: reduced needs formulation: index3")) << ggl;
   const std::string bad = error_of(transient("    linear_solver: pardiso\n"));
@@ -697,14 +702,11 @@ TEST(ScenarioErrors, LinearSolverChoices) {
 // The Newton policy (docs/scenario_reference.md): defaults are SUNDIALS' own, values are read,
 // out-of-range ones are refused with what is allowed.
 TEST(ScenarioErrors, NewtonPolicy) {
-  auto transient = [](const std::string& extra) {
-    return with("  - type: modal\n", "  - type: transient\n    duration: 1.0\n    output_interval: 0.5\n" + extra);
-  };
-  const auto plain = std::get<TransientAnalysisSpec>(load_scenario_string(transient(""), kName).analyses.at(0));
+  const auto transient = [](const std::string& extra) { return transient_scenario(extra); };
+  const auto plain = loaded_transient(transient(""));
   EXPECT_EQ(plain.jacobian_refresh, 0.25);
   EXPECT_EQ(plain.max_newton_iterations, 4);
-  const auto set = std::get<TransientAnalysisSpec>(
-      load_scenario_string(transient("    jacobian_refresh: 0.5\n    max_newton_iterations: 6\n"), kName).analyses.at(0));
+  const auto set = loaded_transient(transient("    jacobian_refresh: 0.5\n    max_newton_iterations: 6\n"));
   EXPECT_EQ(set.jacobian_refresh, 0.5);
   EXPECT_EQ(set.max_newton_iterations, 6);
   const std::string refresh = error_of(transient("    jacobian_refresh: 1.5\n"));
@@ -717,12 +719,9 @@ TEST(ScenarioErrors, NewtonPolicy) {
 // The growth fit (docs/scenario_reference.md): off by default; from and until read; a start at or
 // after the run's end, a negative amplitude and an unknown key are refused.
 TEST(ScenarioErrors, GrowthFit) {
-  auto transient = [](const std::string& extra) {
-    return with("  - type: modal\n", "  - type: transient\n    duration: 2.0\n    output_interval: 0.5\n" + extra);
-  };
-  EXPECT_FALSE(std::get<TransientAnalysisSpec>(load_scenario_string(transient(""), kName).analyses.at(0)).growth_fit);
-  const auto g = std::get<TransientAnalysisSpec>(
-      load_scenario_string(transient("    growth_fit: {from: 1.0, until: 0.05}\n"), kName).analyses.at(0));
+  const auto transient = [](const std::string& extra) { return transient_scenario(extra, "2.0"); };
+  EXPECT_FALSE(loaded_transient(transient("")).growth_fit);
+  const auto g = loaded_transient(transient("    growth_fit: {from: 1.0, until: 0.05}\n"));
   EXPECT_TRUE(g.growth_fit);
   EXPECT_EQ(g.growth_from, 1.0);
   EXPECT_EQ(g.growth_until, 0.05);
