@@ -205,17 +205,20 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
                    const std::string& started, RunSummary& s) {
   s.h5_path = options.output_path.empty() ? spec.output.file : options.output_path;
   const output::RunInfo info = run_info(spec, options, started);
-  const bool xdmf = spec.output.xdmf && s.has_modal;  // the XDMF describes mode shapes
-  if (!xdmf) {
+  const bool modal_xmf = spec.output.xdmf && s.has_modal;  // mode shapes
+  const bool sweep_xmf = spec.output.xdmf && s.sweep && s.sweep->node_displacement.size() > 0;  // tracked shapes
+  if (!modal_xmf && !sweep_xmf) {
     output::write_results_h5(s.h5_path, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
     return;
   }
-  // Both files or neither: the .h5 is the atomic write's partial file until the .xmf is written,
+  // All files or none: the .h5 is the atomic write's partial file until the .xmf are written,
   // so a failed .xmf leaves the earlier .h5 (and .xmf) as they were.
-  s.xmf_path = replace_extension(s.h5_path, ".xmf");
+  if (modal_xmf) s.xmf_path = replace_extension(s.h5_path, ".xmf");
+  if (sweep_xmf) s.sweep_xmf_path = replace_extension(s.h5_path, "_sweep.xmf");
   output::write_atomically(s.h5_path, [&](const std::string& staged) {
-    output::write_results_h5(staged, info, mesh, &s.modal, s.sweep ? &*s.sweep : nullptr);
-    output::write_modal_xdmf(s.xmf_path, base_name(s.h5_path), mesh, s.modal);
+    output::write_results_h5(staged, info, mesh, s.has_modal ? &s.modal : nullptr, s.sweep ? &*s.sweep : nullptr);
+    if (modal_xmf) output::write_modal_xdmf(s.xmf_path, base_name(s.h5_path), mesh, s.modal);
+    if (sweep_xmf) output::write_sweep_xdmf(s.sweep_xmf_path, base_name(s.h5_path), mesh, *s.sweep);
   });
 }
 
@@ -425,6 +428,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   write_outputs(spec, options, mesh, started, summary);
   out << "wrote " << summary.h5_path;
   if (!summary.xmf_path.empty()) out << " and " << summary.xmf_path;
+  if (!summary.sweep_xmf_path.empty()) out << " and " << summary.sweep_xmf_path;
   out << " (" << std::fixed << std::setprecision(2) << seconds_since(t0) << " s)\n" << std::defaultfloat;
   return summary;
 }

@@ -41,6 +41,7 @@ struct RunOptions {
 
 struct RunSummary {
   std::string h5_path, xmf_path;
+  std::string sweep_xmf_path;  ///< `<file>_sweep.xmf` of a sweep that kept its shapes ("" if none)
   bool has_modal = false;
   output::ModalData modal;
   std::optional<output::SweepData> sweep;

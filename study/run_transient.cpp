@@ -33,6 +33,7 @@
 #include "study/oscillation_growth.hpp"
 #include "study/output_paths.hpp"
 #include "study/transient_cross_check.hpp"
+#include "study/vis_surface.hpp"
 #include "core/model/observables.hpp"
 
 namespace spinflate::study {
@@ -347,15 +348,29 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
                                                   : "rotating frame: kinetic of the relative velocities, strain minus "
                                                     "centrifugal potential (the Jacobi integral)");
+  if (!xmf_path.empty()) writer->write_xdmf_on_flush(xmf_path);  // refreshed at every flush, written now
   const auto& M = sys.mass_matrix();
   const auto& Pc = sys.frame_matrices().Pc;
+  // What a viewer shows of a frame: the viewing surface (tube and bodies) in the inertial frame,
+  // and its displacement relative to the hub (TransientFrame::surface_position).
+  const int vis_k = spec.output.vis_subdivision;
+  auto add_surface = [&](output::TransientFrame& f) {
+    if (xmf_path.empty() || mesh.vis_points.rows() == 0) return;
+    const Eigen::VectorXd x = study::vis_field(sys, vis_k, f.q);
+    const body::NcfVector e = f.q.segment<body::kNcfCoords>(hub_body.offset);
+    const Eigen::Matrix3d Rh = body::rotation_from_ncf(hub_body.frame, e);
+    const Eigen::Matrix3d Rf = Eigen::AngleAxisd(f.frame_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d rh = e.head<3>(), rh0 = hub_body.frame.ri;
+    f.surface_position.resize(x.size());
+    f.surface_displacement.resize(x.size());
+    for (Eigen::Index p = 0; p < mesh.vis_points.rows(); ++p) {
+      const Eigen::Vector3d xp = x.segment<3>(3 * p);
+      f.surface_position.segment<3>(3 * p) = Rf * xp;
+      f.surface_displacement.segment<3>(3 * p) = Rh.transpose() * (xp - rh) - (mesh.vis_points.row(p).transpose() - rh0);
+    }
+  };
 
   TransientSummary sum;
-  std::vector<double> times;
-  if (resume) {
-    // The XDMF lists every frame in the file.
-    times.assign(saved.times.begin(), saved.times.end() - 1);
-  }
   double Wp = 0.0, Wt = 0.0, Wd = 0.0, E0 = 0.0, prev_t = 0.0, prev_P = 0.0, prev_V = 0.0;
   double prev_power = 0.0, prev_p_power = 0.0, prev_diss = 0.0, angle = follower.angle(t0), prev_torque = 0.0, Ht = 0.0, H0 = 0.0;
   bool first_frame = true;
@@ -478,11 +493,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   integrators::CallbackObserver observer;
   observer.on_started = [&](const integrators::IdaIntegrator& ida) {
     last = frame_at(t0, ida.y());
-    times.push_back(t0);
     if (t.growth_fit) tip_track.emplace_back(t0, model::tip_lateral_displacement(sys, last.q));
     if (on_frame) on_frame(last);
     if (resume) return;  // the file has this frame already
     check_room(t0);
+    add_surface(last);
     writer->append(last);
     if (t.modal_every > 0) modal_snapshot(t0, ida.y(), last.spin_rate);
   };
@@ -509,11 +524,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     }
   };
   observer.on_output = [&](int k, const integrators::IdaIntegrator& ida) {
-    const output::TransientFrame f = frame_at(ida.t(), ida.y());
+    output::TransientFrame f = frame_at(ida.t(), ida.y());
     check_room(f.time);
+    add_surface(f);
     writer->append(f);
     if (on_frame) on_frame(f);
-    times.push_back(f.time);
     if (t.growth_fit) tip_track.emplace_back(f.time, model::tip_lateral_displacement(sys, f.q));
     sum.max_spin = std::max(sum.max_spin, std::abs(f.spin_rate));
     last = f;
@@ -550,7 +565,6 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   // Ends the journal with its final status and writes the .xmf of the frames it holds.
   auto close_journal = [&](const std::string& status) {
     writer->finish(status);
-    if (!xmf_path.empty()) output::write_transient_xdmf(xmf_path, base_name(h5_path), mesh, times);
   };
   try {
     driver.run(observer);

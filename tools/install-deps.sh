@@ -19,7 +19,10 @@ PACKAGES=(
   python3-h5py python3-matplotlib python3-numpy
   pybind11-dev python3-dev python3-pytest   # the Python module (optional at build time) and its tests
   clang-14 libclang-rt-14-dev   # the scenario-loader fuzz target (preset fuzz: libFuzzer + ASan + UBSan)
+  paraview python3-paraview     # ParaView's pvbatch: the XDMF reader test (tests/viz) and docs/visualization.md
 )
+# --pictures: also what tools/paraview_pictures.py needs to render without a display.
+if [ "${1:-}" = "--pictures" ]; then PACKAGES+=(xvfb xauth); fi
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -71,10 +71,16 @@ Handle checksummed_layout(const std::vector<hsize_t>& dims, size_t value_bytes, 
 namespace {
 
 Handle write_numeric(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
-                     hid_t file_type, hid_t memory_type, const void* data) {
+                     hid_t file_type, hid_t memory_type, const void* data, bool compress = false) {
   const std::string where = child_where(parent, name);
   const Handle space = simple_space(dims, where);
   const Handle dcpl = checksummed_layout(dims, H5Tget_size(file_type), where);
+  if (compress && element_count(dims) > 0) {  // byte shuffle, then deflate: the checksum (already set) comes last
+    check_status(H5Premove_filter(dcpl.id(), H5Z_FILTER_FLETCHER32), "H5Premove_filter", where);
+    check_status(H5Pset_shuffle(dcpl.id()), "H5Pset_shuffle", where);
+    check_status(H5Pset_deflate(dcpl.id(), 4), "H5Pset_deflate", where);
+    check_status(H5Pset_fletcher32(dcpl.id()), "H5Pset_fletcher32", where);
+  }
   Handle dataset(check_id(H5Dcreate2(parent.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT, dcpl.id(),
                                      H5P_DEFAULT),
                           "H5Dcreate2", where),
@@ -172,6 +178,11 @@ Dataset write_doubles(const Object& parent, const std::string& name, const std::
 Dataset write_doubles_as_single(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
                                 const double* data) {
   return Dataset(write_numeric(parent, name, dims, H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE, data));
+}
+
+Dataset write_doubles_as_single_compressed(const Object& parent, const std::string& name,
+                                           const std::vector<hsize_t>& dims, const double* data) {
+  return Dataset(write_numeric(parent, name, dims, H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE, data, true));
 }
 
 Dataset write_ints(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims, const int* data) {

@@ -104,6 +104,8 @@ class Dataset : public Object {
   friend Dataset write_doubles(const Object&, const std::string&, const std::vector<hsize_t>&, const double*);
   friend Dataset write_ints(const Object&, const std::string&, const std::vector<hsize_t>&, const int*);
   friend Dataset write_doubles_as_single(const Object&, const std::string&, const std::vector<hsize_t>&, const double*);
+  friend Dataset write_doubles_as_single_compressed(const Object&, const std::string&, const std::vector<hsize_t>&,
+                                                    const double*);
   friend Dataset write_strings(const Object&, const std::string&, const std::vector<std::string>&,
                                const std::vector<hsize_t>&);
   using Object::Object;
@@ -127,6 +129,10 @@ Dataset write_doubles(const Object& parent, const std::string& name, const std::
 /// single precision only, so that the file's type says what the numbers are worth.
 Dataset write_doubles_as_single(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims,
                                 const double* data);
+/// The same, byte-shuffled and deflated (zlib level 4) before the checksum: for bulky viewing data
+/// (the transient's per-frame surfaces) that every HDF5 reader decodes transparently.
+Dataset write_doubles_as_single_compressed(const Object& parent, const std::string& name,
+                                           const std::vector<hsize_t>& dims, const double* data);
 /// The same for 32-bit integers.
 Dataset write_ints(const Object& parent, const std::string& name, const std::vector<hsize_t>& dims, const int* data);
 /// A dataset of variable-length UTF-8 strings: one-dimensional, or of shape `dims` (row-major,

@@ -53,6 +53,21 @@ void write_point_displacement(const h5::Object& group, const std::string& name, 
   d.close();
 }
 
+// /modal/view/mode_<k>: mode k's [points, 3] displacement as a dataset of its own (the slab k − 1
+// of /modal/vis_displacement, or of node_displacement without a viewing surface), because the
+// Xdmf3 readers of ParaView and VTK skip HyperSlab data items: the .xmf points at these.
+void write_mode_views(const h5::Object& modal_group, const Eigen::MatrixXd& displacement) {
+  h5::Group view = h5::Group::create(modal_group, "view");
+  for (Eigen::Index k = 0; k < displacement.rows(); ++k) {
+    const Eigen::VectorXd row = displacement.row(k).transpose();
+    h5::Dataset d = h5::write_doubles(view, mode_view_name(static_cast<int>(k) + 1),
+                                      {static_cast<hsize_t>(row.size() / 3), 3}, row.data());
+    h5::write_attribute(d, "units", std::string("kg^-1/2 (mass-normalized)"));
+    d.close();
+  }
+  view.close();
+}
+
 void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& modal) {
   h5::Group g = h5::Group::create(file, "modal");
   h5::write_attribute(g, "solver", modal.solver);
@@ -79,6 +94,7 @@ void write_modal(const h5::File& file, const MeshData& mesh, const ModalData& mo
   }
   write_point_displacement(g, "node_displacement", node_displacement);
   if (modal.vis_displacement.size() > 0) write_point_displacement(g, "vis_displacement", modal.vis_displacement);
+  write_mode_views(g, has_vis_data(mesh, modal) ? modal.vis_displacement : node_displacement);
 
   write_vector(g, "rigid_frequency_hz", modal.rigid_frequency_hz, "Hz");
   write_matrix(g, "rigid_shape", modal.rigid_shape, "kg^-1/2 (mass-normalized)");

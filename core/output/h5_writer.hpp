@@ -41,4 +41,12 @@ void check_consistent(const MeshData& mesh, const ModalData& modal);
 /// True when both the mesh and the modes carry the smooth viewing surface (vis_*).
 bool has_vis_data(const MeshData& mesh, const ModalData& modal);
 
+/// Name of mode k's dataset (k from 1) in /modal/view: "mode_<k>", what the modal .xmf reads.
+inline std::string mode_view_name(int k) { return "mode_" + std::to_string(k); }
+
+/// Name of track j's shape at sweep point p (both from 0) in /sweep/view: "point_<p>_mode_<j+1>".
+inline std::string sweep_view_name(int p, int j) {
+  return "point_" + std::to_string(p) + "_mode_" + std::to_string(j + 1);
+}
+
 }  // namespace spinflate::output

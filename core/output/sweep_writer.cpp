@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/output/h5_arrays.hpp"
+#include "core/output/h5_writer.hpp"
 
 namespace spinflate::output {
 
@@ -83,6 +84,20 @@ void write_sweep(const h5::File& file, const SweepData& s) {
                      {static_cast<hsize_t>(points), static_cast<hsize_t>(s.modes),
                       static_cast<hsize_t>(s.node_displacement.cols() / 3), 3},
                      /*single=*/true);  // the sweep keeps them in single precision (SweepLine::node_displacement)
+  if (s.node_displacement.size() > 0) {
+    // /sweep/view/point_<p>_mode_<j+1>: each shape as a [nodes, 3] dataset of its own (the same
+    // f32 values), for the Xdmf3 readers, which skip HyperSlab data items (sweep .xmf).
+    h5::Group view = h5::Group::create(g, "view");
+    const auto nodes = static_cast<hsize_t>(s.node_displacement.cols() / 3);
+    for (Eigen::Index p = 0; p < points; ++p)
+      for (int j = 0; j < s.modes; ++j) {
+        const Eigen::VectorXd row = s.node_displacement.row(p * s.modes + j).transpose();
+        h5::Dataset d = h5::write_doubles_as_single(view, sweep_view_name(static_cast<int>(p), j), {nodes, 3}, row.data());
+        h5::write_attribute(d, "units", std::string("kg^-1/2 (mass-normalized)"));
+        d.close();
+      }
+    view.close();
+  }
   h5::write_string_vector(g, "line_message", s.line_message);
 
   h5::Group ev = h5::Group::create(g, "events");

@@ -1,4 +1,5 @@
 #include "core/output/transient_writer.hpp"
+#include "core/output/transient_xdmf.hpp"
 
 #include "core/output/h5_file.hpp"
 #include "core/output/atomic_file.hpp"
@@ -366,6 +367,12 @@ void create_transient_file(const std::string& path, const RunInfo& run, const Me
   h5::write_attribute(transient, "nodes", static_cast<int>(mesh.nodes.rows()));
   h5::write_attribute(transient, "coords_per_node", mesh.coords_per_node);
   h5::write_attribute(transient, "restarts", 0);
+  // The viewing meshes' sizes, for the .xmf of a resumed run (transient_xdmf.hpp).
+  h5::write_attribute(transient, "surface_points", static_cast<int>(mesh.vis_points.rows()));
+  h5::write_attribute(transient, "surface_cells", static_cast<int>(mesh.vis_quads.rows()));
+  h5::write_attribute(transient, "quads", static_cast<int>(mesh.quads.rows()));
+  h5::Group surface = h5::Group::create(transient, "surface");
+  surface.close();
   const auto C = static_cast<hsize_t>(n_coordinates);
   const auto N = static_cast<hsize_t>(mesh.nodes.rows());
   Series::create(transient, "time", {}, Kind::f64, "s").close();
@@ -401,6 +408,10 @@ struct TransientWriter::Impl {
   Series event_name, event_time, event_value;
   std::vector<Series> modes;  // /transient/modes: time, spin_rate_rad_s, frequency_hz, growth_rate (empty: none yet)
   std::optional<Obj> modes_group;
+  std::optional<Obj> surface;   // /transient/surface (absent in files of older versions)
+  TransientXdmfMesh xdmf_mesh;  // sizes of the meshes the frames' surfaces use
+  std::vector<TransientXdmfFrame> xdmf_frames;  // every frame in the file that has a surface
+  std::string xmf_path;         // "" until write_xdmf_on_flush
   int n_coordinates = 0, nodes = 0, coords_per_node = 9;
   int flush_every = 10, frames = 0, since_flush = 0;
   double room_needed = 0.0;  // bytes, TransientWriter::room_needed (constant: set once the series are open)
@@ -432,12 +443,19 @@ struct TransientWriter::Impl {
                                "n_coordinates = " + std::to_string(n_coordinates) + ", nodes = " +
                                std::to_string(nodes));
     }
+    auto size_attribute = [&](const char* name) {
+      return has_attribute(transient, name) ? read_int_attribute(transient, name) : 0;
+    };
+    xdmf_mesh = {size_attribute("surface_points"), size_attribute("surface_cells"), nodes, size_attribute("quads")};
+    if (has_link(transient, "surface")) surface.emplace(open_group(transient, "surface"));
     row.resize(3 * static_cast<size_t>(nodes));
     // New chunks are allocated whole when a frame starts one (for each per-frame dataset at
     // once, in the worst case), plus the metadata of a flush: twice that, and 1 MiB.
     double chunks = 0.0;
     for (Series* s : per_frame()) chunks += static_cast<double>(s->chunk_bytes());
-    room_needed = 2.0 * chunks + 1024.0 * 1024.0;
+    // A frame's surface datasets (position and displacement, f32) are written whole.
+    const double surface_bytes = 2.0 * 12.0 * static_cast<double>(std::max<long long>(xdmf_mesh.surface_points, nodes));
+    room_needed = 2.0 * chunks + surface_bytes + 1024.0 * 1024.0;
     if (has_link(transient, "modes")) {
       modes_group.emplace(open_group(transient, "modes"));
       for (const char* name : kModeSeries) modes.push_back(Series::open(*modes_group, name, Kind::f64));
@@ -465,6 +483,48 @@ struct TransientWriter::Impl {
   void flush() {
     check_status(H5Fflush(file.id(), H5F_SCOPE_LOCAL), "H5Fflush", file.where());
     since_flush = 0;
+    // After the flush, so that the .xmf never names a frame the .h5 on disk does not hold.
+    if (!xmf_path.empty())
+      write_transient_xdmf(xmf_path, std::filesystem::path(path).filename().string(), xdmf_mesh, xdmf_frames);
+  }
+
+  // Before anything of the frame is written: a surface of the wrong size.
+  void check_surface(const TransientFrame& frame) const {
+    const Eigen::Index n = frame.surface_position.size();
+    if (n == 0 && frame.surface_displacement.size() == 0) return;
+    if (n != 3 * xdmf_mesh.surface_points || frame.surface_displacement.size() != n)
+      throw std::invalid_argument("TransientWriter::append: the surface has " + std::to_string(n) + " position and " +
+                                  std::to_string(frame.surface_displacement.size()) + " displacement values, expected " +
+                                  std::to_string(3 * xdmf_mesh.surface_points) + " each ('" + path + "')");
+  }
+
+  // Frame k's surface datasets (TransientFrame::surface_position), in single precision: what a
+  // picture needs, half the bytes.
+  void write_surface(const TransientFrame& frame) {
+    if (!surface || xmf_path.empty()) return;  // only for a viewer (write_xdmf_on_flush)
+    const bool fine = frame.surface_position.size() > 0;
+    const TransientXdmfFrame x{frames, frame.time, frame.spin_rate, frame.pressure, frame.wrinkle_indicator,
+                               frame.buckling_ratio, frame.frame_angle, fine};
+    auto write = [&](const std::string& name, const double* data, hsize_t points) {
+      h5::Dataset d = h5::write_doubles_as_single_compressed(*surface, name, {points, 3}, data);
+      h5::write_attribute(d, "units", std::string("m"));
+      d.close();
+    };
+    if (fine) {
+      const auto points = static_cast<hsize_t>(xdmf_mesh.surface_points);
+      write(surface_position_name(frames), frame.surface_position.data(), points);
+      write(surface_displacement_name(frames), frame.surface_displacement.data(), points);
+    } else {  // the nodes' r, turned from q's frame into the inertial one
+      const double c = std::cos(frame.frame_angle), s = std::sin(frame.frame_angle);
+      std::vector<double> inertial(row.size());
+      for (size_t n = 0; n < row.size(); n += 3) {
+        inertial[n] = c * row[n] - s * row[n + 1];
+        inertial[n + 1] = s * row[n] + c * row[n + 1];
+        inertial[n + 2] = row[n + 2];
+      }
+      write(surface_position_name(frames), inertial.data(), static_cast<hsize_t>(nodes));
+    }
+    xdmf_frames.push_back(x);
   }
 
   void require_open(const char* what) const {
@@ -475,6 +535,7 @@ struct TransientWriter::Impl {
     for (Series* s : per_frame()) s->close();
     for (Series& s : modes) s.close();
     if (modes_group) modes_group->close();
+    if (surface) surface->close();
     event_name.close();
     event_time.close();
     event_value.close();
@@ -526,6 +587,7 @@ void TransientWriter::append(const TransientFrame& frame) {
                                 " is not finite or not later than the previous frame's " + number(w.last_time) +
                                 " ('" + w.path + "')");
   }
+  w.check_surface(frame);
   for (int n = 0; n < w.nodes; ++n)
     for (int c = 0; c < 3; ++c) w.row[3 * n + c] = frame.q[static_cast<Eigen::Index>(w.coords_per_node) * n + c];
   w.time.append(&frame.time);
@@ -534,9 +596,16 @@ void TransientWriter::append(const TransientFrame& frame) {
   w.node_position.append(w.row.data());
   w.order.append(&frame.order);
   for (size_t k = 0; k < w.scalars.size(); ++k) w.scalars[k].append(&(frame.*kScalars[k].member));
+  w.write_surface(frame);
   w.last_time = frame.time;
   ++w.frames;
-  if (++w.since_flush >= w.flush_every) w.flush();
+  if (++w.since_flush >= w.flush_every) {
+    w.flush();
+  } else if (w.frames == 1) {  // the first frame at once, so that a viewer has something to open from the start
+    const int since = w.since_flush;
+    w.flush();
+    w.since_flush = since;  // the cadence stays every flush_every frames
+  }
 }
 
 void TransientWriter::set_attribute(const std::string& name, const std::string& value) {
@@ -583,6 +652,12 @@ void TransientWriter::add_modal_snapshot(double time, double spin_rate, const Ei
 
 void TransientWriter::flush() {
   impl_->require_open("flush");
+  impl_->flush();
+}
+
+void TransientWriter::write_xdmf_on_flush(const std::string& xmf_path) {
+  impl_->require_open("write_xdmf_on_flush");
+  impl_->xmf_path = xmf_path;
   impl_->flush();
 }
 
@@ -683,6 +758,26 @@ std::unique_ptr<TransientWriter> reopen_transient(const std::string& path, doubl
   for (Series* s : w->per_frame()) keep = std::min(keep, s->rows());
   for (Series* s : w->per_frame()) s->resize(keep);
   w->frames = static_cast<int>(keep);
+  if (w->surface) {  // the kept frames' surfaces stay (and go into the .xmf); later ones go
+    for (int k = static_cast<int>(keep);; ++k) {
+      const std::string p = surface_position_name(k), d = surface_displacement_name(k);
+      if (!has_link(*w->surface, p)) break;
+      check_status(H5Ldelete(w->surface->id(), p.c_str(), H5P_DEFAULT), "H5Ldelete", w->surface->where());
+      if (has_link(*w->surface, d))
+        check_status(H5Ldelete(w->surface->id(), d.c_str(), H5P_DEFAULT), "H5Ldelete", w->surface->where());
+    }
+    std::vector<std::vector<double>> values;
+    for (const char* name : {"spin_rate_rad_s", "pressure_pa", "wrinkle_indicator", "buckling_ratio", "frame_angle_rad"})
+      for (size_t i = 0; i < std::size(kScalars); ++i)
+        if (std::string(kScalars[i].name) == name) values.push_back(w->scalars[i].read_all_doubles());
+    for (hsize_t k = 0; k < keep; ++k) {
+      const int i = static_cast<int>(k);
+      if (!has_link(*w->surface, surface_position_name(i))) continue;
+      auto at = [&](size_t series) { return k < values[series].size() ? values[series][k] : 0.0; };
+      w->xdmf_frames.push_back({i, times[k], at(0), at(1), at(2), at(3), at(4),
+                                has_link(*w->surface, surface_displacement_name(i))});
+    }
+  }
   w->last_time = keep > 0 ? times[keep - 1] : -std::numeric_limits<double>::infinity();
 
   // Events after t_restart will happen again (or not) in the continued run.

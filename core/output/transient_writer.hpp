@@ -42,6 +42,8 @@
 // | `/transient/buckling_ratio`               | [S]       | f64    | 1     | −that / local buckling stress of the wall (≥ 1: buckled) |
 // | `/transient/angular_momentum_z`          | [S]       | f64    | kg m²/s | inertial angular momentum about Z |
 // | `/transient/angular_momentum_error`      | [S]       | f64    | kg m²/s | H_z − H_z(0) − ∫ thruster torque dt (exact: 0 for a hub free about Z) |
+// | `/transient/surface/position_<k>`          | [P, 3]    | f32    | m     | frame k's viewing points (/mesh/vis_points: tube surface, then the bodies' faces) in the inertial frame; [N, 3] node positions when the run gave no surface |
+// | `/transient/surface/displacement_<k>`      | [P, 3]    | f32    | m     | their displacement relative to the main satellite (TransientFrame::surface_displacement); only with the surface |
 // | `/transient/modes/time`, `spin_rate_rad_s` | [K]      | f64    | s, rad/s | modal snapshots about the computed states (K of them) |
 // | `/transient/modes/frequency_hz`, `growth_rate` | [K, m] | f64  | Hz, 1/s | per mode: frequency (real pair: −|r|/2π), Re of the root |
 // | `/transient/events/name`                  | [E]       | string | 1     | event name (e.g. `wrinkle_onset`; `restart` is written by reopen_transient) |
@@ -90,6 +92,12 @@ struct TransientFrame {
   double buckling_ratio = 0.0;     ///< 1, −(that stress) / local buckling stress (≥ 1: buckled)
   double angular_momentum = 0.0;   ///< kg m²/s, inertial H_z about the origin
   double angular_momentum_error = 0.0;  ///< kg m²/s, H_z − H_z(0) − ∫ thruster torque dt
+  /// For viewing (optional): the positions of the mesh's viewing points (/mesh/vis_points, 3 per
+  /// point) in the inertial frame (m), and their displacement relative to the main satellite
+  /// (m): R_hᵀ(x − r_h) − (X − r_h,0), the motion once the hub's rigid rotation and translation
+  /// are taken out. Both or neither; when empty the writer keeps the tube nodes' inertial
+  /// positions instead (q's r parts turned by frame_angle about Z).
+  Eigen::VectorXd surface_position, surface_displacement;
 };
 
 /// Appends frames to the /transient group of a result file (layout above). Move-only; not
@@ -124,8 +132,13 @@ class TransientWriter {
   /// /sweep) and the real part of the root (1/s, > 0: growing). All calls give the same count.
   void add_modal_snapshot(double time, double spin_rate, const Eigen::VectorXd& frequency_hz,
                           const Eigen::VectorXd& growth_rate);
-  /// Flushes now (also done every flush_every frames and by finish()).
+  /// Flushes now (also done after the first frame, every flush_every frames and by finish()).
   void flush();
+  /// From now on every frame also gets its surface datasets (/transient/surface) and every flush
+  /// (and finish) rewrites the XDMF file `xmf_path` (which refers to the .h5 by its bare name:
+  /// keep both in one folder) for the frames flushed so far; written once at once.
+  /// transient_xdmf.hpp.
+  void write_xdmf_on_flush(const std::string& xmf_path);
   /// Ends the run: /transient@status = `status` ("complete", or "stopped: <reason>"), flush,
   /// close. The destructor closes too, leaving status "running" unless finish() was called.
   void finish(const std::string& status);

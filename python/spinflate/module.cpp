@@ -190,6 +190,7 @@ py::dict run(const scenario::ScenarioSpec& spec, const std::string& output, bool
   py::dict d;
   d["h5_path"] = summary.h5_path;
   d["xmf_path"] = summary.xmf_path;
+  d["sweep_xmf_path"] = summary.sweep_xmf_path;
   d["modal"] = summary.has_modal ? py::object(modal_dict(summary.modal)) : py::object(py::none());
   d["sweep"] = summary.sweep ? py::object(sweep_dict(*summary.sweep)) : py::object(py::none());
   d["onset"] = summary.onset ? py::object(onset_dict(*summary.onset)) : py::object(py::none());
@@ -242,7 +243,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("run", &run, py::arg("scenario"), py::arg("output") = "", py::arg("quiet") = true, py::arg("resume") = false,
         py::arg("command") = "python: spinflate.run",
         "Runs every analysis of the scenario as `spinflate run` does and writes the same file (`output`; default the "
-        "scenario's output.file). Returns a dict: h5_path, xmf_path, modal, sweep, onset, stability_map, static (dicts of "
+        "scenario's output.file). Returns a dict: h5_path, xmf_path, sweep_xmf_path, modal, sweep, onset, stability_map, static (dicts of "
         "numpy arrays, or None), and the printed text as out and log (quiet=True; else it goes to the terminal). "
         "Raises ScenarioError for bad input, SolverStopped for a transient the integrator could not continue "
         "(frames kept), KeyboardInterrupt on Ctrl-C during a run in time (frames kept).");

@@ -168,7 +168,8 @@ TEST(CliTransient, ShortInflationCompletesWithFramesAtTheOutputInterval) {
   H5Fclose(f);
   const std::string xmf = slurp(dir / "inf.xmf");
   EXPECT_NE(xmf.find("inf.h5"), std::string::npos);
-  EXPECT_NE(xmf.find("/transient/node_position"), std::string::npos);
+  EXPECT_NE(xmf.find("/transient/surface/position_10"), std::string::npos);  // every frame, the last one too
+  EXPECT_EQ(xmf.find("position_11"), std::string::npos);
 }
 
 // (b) Bad transient input: exit 2, one line on stderr naming the key, no file.

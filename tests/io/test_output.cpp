@@ -360,12 +360,19 @@ TEST_F(OutputTest, XdmfReferencesVisData) {
   EXPECT_TRUE(Contains(x, "TopologyType=\"Quadrilateral\" NumberOfElements=\"2\""));
   EXPECT_TRUE(Contains(x, "Dimensions=\"2 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">run.h5:/mesh/vis_quads<"));
   EXPECT_TRUE(Contains(x, "Dimensions=\"5 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/mesh/vis_points<"));
-  EXPECT_TRUE(Contains(x, "Dimensions=\"2 5 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/modal/vis_displacement<"));
+  // One whole dataset per mode: the Xdmf3 readers skip HyperSlab and Function items.
+  EXPECT_TRUE(Contains(x, "Dimensions=\"5 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/modal/view/mode_1<"));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"5 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/modal/view/mode_2<"));
+  EXPECT_FALSE(Contains(x, "HyperSlab"));
+  EXPECT_FALSE(Contains(x, "Function"));
   EXPECT_TRUE(Contains(x, "<Attribute Name=\"mode_shape\" AttributeType=\"Vector\" Center=\"Node\">"));
-  EXPECT_TRUE(Contains(x, ">0 0 0 1 1 1 1 5 3<"));  // mode 1: start, stride, count
-  EXPECT_TRUE(Contains(x, ">1 0 0 1 1 1 1 5 3<"));  // mode 2
-  EXPECT_TRUE(Contains(x, "<Information Name=\"frequency_hz\" Value=\"13.3\" />"));
-  EXPECT_TRUE(Contains(x, "<Information Name=\"label\" Value=\"torsion_breathing\" />"));
+  // Field data: the frequency, the mode number and the label's character codes.
+  EXPECT_TRUE(Contains(x, "<Attribute Name=\"frequency_hz\" AttributeType=\"Scalar\" Center=\"Grid\">"));
+  EXPECT_TRUE(Contains(x, "Format=\"XML\">13.300000000000001<"));  // 17 digits: the stored double
+  EXPECT_TRUE(Contains(x, "<Attribute Name=\"mode_number\" AttributeType=\"Scalar\" Center=\"Grid\">"));
+  std::string codes;  // "torsion_breathing" as the UChar item spells it
+  for (char c : std::string("torsion_breathing")) codes += (codes.empty() ? "" : " ") + std::to_string(int(c));
+  EXPECT_TRUE(Contains(x, "NumberType=\"UChar\" Precision=\"1\" Format=\"XML\">" + codes + "<"));
 }
 
 TEST_F(OutputTest, XdmfFallsBackToNodes) {
@@ -377,7 +384,7 @@ TEST_F(OutputTest, XdmfFallsBackToNodes) {
   const std::string x = modal_xdmf_text("a&b.h5", mesh, modes);
   EXPECT_TRUE(Contains(x, "a&amp;b.h5:/mesh/quads<"));
   EXPECT_TRUE(Contains(x, "Dimensions=\"4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">a&amp;b.h5:/mesh/nodes<"));
-  EXPECT_TRUE(Contains(x, "Dimensions=\"2 4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">a&amp;b.h5:/modal/node_displacement<"));
+  EXPECT_TRUE(Contains(x, "Dimensions=\"4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">a&amp;b.h5:/modal/view/mode_2<"));
   EXPECT_FALSE(Contains(x, "vis_"));
 }
 

@@ -7,12 +7,15 @@
 #include "support/run_info.hpp"
 #include "core/output/h5_writer.hpp"
 #include "core/output/sweep_writer.hpp"
+#include "core/output/xdmf_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -264,6 +267,47 @@ TEST_F(H5Sweep, NodeDisplacementIsPointsModesNodes3) {
           EXPECT_EQ(v.values[static_cast<size_t>(((p * kModes + j) * kNodes + n) * 3 + c)],
                     static_cast<double>(static_cast<float>(sweep_.node_displacement(p * kModes + j, 3 * n + c))))
               << p << " " << j << " " << n << " " << c;
+}
+
+// /sweep/view holds each shape as a [nodes, 3] dataset of its own (what the sweep .xmf reads):
+// the same f32 values as /sweep/node_displacement.
+TEST_F(H5Sweep, ViewDatasetsRepeatTheShapes) {
+  for (int p = 0; p < kPoints; ++p)
+    for (int j = 0; j < kModes; ++j) {
+      const std::string name = "/sweep/view/point_" + std::to_string(p) + "_mode_" + std::to_string(j + 1);
+      const Doubles v = read_doubles(file_, name, 4);
+      ASSERT_EQ(v.dims, (std::vector<hsize_t>{kNodes, 3})) << name;
+      for (int c = 0; c < 3 * kNodes; ++c)
+        EXPECT_EQ(v.values[static_cast<size_t>(c)],
+                  static_cast<double>(static_cast<float>(sweep_.node_displacement(p * kModes + j, c))))
+            << name << " " << c;
+    }
+  EXPECT_FALSE(exists(file_, "/sweep/view/point_" + std::to_string(kPoints) + "_mode_1"));
+}
+
+// The sweep .xmf: one grid per point (Time = its index), the coarse mesh, one vector per track
+// from /sweep/view, and the point's numbers as field data.
+TEST_F(H5Sweep, XdmfNamesOneDatasetPerShape) {
+  write_sweep_xdmf(path("sweep_sweep.xmf"), "sweep.h5", mesh_, sweep_);
+  std::ifstream in(path("sweep_sweep.xmf"));
+  const std::string x((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(x.find("<Time Value=\"4\" />"), std::string::npos);
+  EXPECT_EQ(x.find("<Time Value=\"5\" />"), std::string::npos);
+  EXPECT_NE(x.find(">sweep.h5:/sweep/view/point_4_mode_3<"), std::string::npos);
+  EXPECT_NE(x.find("<Attribute Name=\"mode_3\" AttributeType=\"Vector\" Center=\"Node\">"), std::string::npos);
+  EXPECT_NE(x.find("<Attribute Name=\"spin_rad_s\" AttributeType=\"Scalar\" Center=\"Grid\">"), std::string::npos);
+  EXPECT_EQ(x.find("HyperSlab"), std::string::npos);
+  size_t refs = 0;
+  for (size_t i = x.find("Format=\"HDF\">"); i != std::string::npos; i = x.find("Format=\"HDF\">", i + 1)) {
+    const size_t at = i + 13;
+    const std::string dataset = x.substr(at + 9, x.find('<', at) - at - 9);  // after "sweep.h5:"
+    EXPECT_TRUE(exists(file_, dataset)) << dataset;
+    ++refs;
+  }
+  EXPECT_EQ(refs, static_cast<size_t>(kPoints) * (2 + kModes));  // quads, nodes and the shapes
+  SweepData none = sweep_;
+  none.node_displacement.resize(0, 0);
+  EXPECT_THROW(write_sweep_xdmf(path("x.xmf"), "sweep.h5", mesh_, none), std::invalid_argument);
 }
 
 TEST_F(H5Sweep, LineMessages) {

@@ -744,17 +744,47 @@ TEST_F(TransientTest, ReopenMissingFileNamesPath) {
   return ::testing::AssertionSuccess();
 }
 
+// Every HDF reference of `x` names a dataset of `h5` whose shape is the declared Dimensions;
+// returns how many there are.
+size_t check_references(const std::string& x, const std::string& h5_path, const std::string& h5_name) {
+  const File f(h5_path);
+  EXPECT_GE(f.id, 0);
+  size_t refs = 0, i = 0;
+  while ((i = x.find("Format=\"HDF\">", i)) != std::string::npos) {
+    const size_t dim_at = x.rfind("Dimensions=\"", i) + 12;
+    const std::string dims_text = x.substr(dim_at, x.find('"', dim_at) - dim_at);
+    i += 13;
+    const std::string ref = x.substr(i, x.find('<', i) - i);
+    EXPECT_EQ(ref.rfind(h5_name + ":", 0), 0u) << ref;
+    const std::string dataset = ref.substr(h5_name.size() + 1);
+    std::istringstream ds(dims_text);
+    Dims declared;
+    for (hsize_t d; ds >> d;) declared.push_back(d);
+    EXPECT_EQ(dims_of(f.id, dataset), declared) << dataset;
+    ++refs;
+  }
+  return refs;
+}
+
+size_t count(const std::string& x, const std::string& what) {
+  size_t n = 0;
+  for (size_t i = x.find(what); i != std::string::npos; i = x.find(what, i + 1)) ++n;
+  return n;
+}
+
+// Without a viewing surface each frame shows the coarse node mesh, its positions turned from
+// q's frame into the inertial one by the frame angle, each a dataset of its own.
 TEST_F(TransientTest, XdmfParsesAndReferencesExistingDatasets) {
-  std::vector<double> times;
   {
-    TransientWriter w(path("run.h5"), synthetic_run(), synthetic_mesh(), kCoordinates);
+    TransientWriter w(path("run.h5"), synthetic_run(), synthetic_mesh(), kCoordinates, 2);
+    w.write_xdmf_on_flush(path("run.xmf"));
     for (int k = 0; k < 3; ++k) {
-      w.append(frame(k));
-      times.push_back(frame(k).time);
+      TransientFrame fr = frame(k);
+      fr.frame_angle = 0.5 * std::acos(-1.0) * k;  // a quarter turn per frame
+      w.append(fr);
     }
     w.finish("complete");
   }
-  write_transient_xdmf(path("run.xmf"), "run.h5", synthetic_mesh(), times);
   EXPECT_TRUE(spinflate::testing::partial_files(dir_).empty());
   const std::string x = read_text(path("run.xmf"));
   EXPECT_TRUE(WellFormedXml(x));
@@ -763,38 +793,96 @@ TEST_F(TransientTest, XdmfParsesAndReferencesExistingDatasets) {
   EXPECT_TRUE(Contains(x, "<Time Value=\"0\" />"));
   EXPECT_TRUE(Contains(x, "<Time Value=\"0.01\" />"));
   EXPECT_TRUE(Contains(x, "<Time Value=\"0.02\" />"));
-  EXPECT_TRUE(Contains(x, ">0 0 0 1 1 1 1 4 3<"));  // frame 0: start, stride, count
-  EXPECT_TRUE(Contains(x, ">2 0 0 1 1 1 1 4 3<"));
-  EXPECT_FALSE(Contains(x, ">3 0 0 1 1 1 1 4 3<"));
-  EXPECT_TRUE(Contains(x, ">2 1 1<"));  // frame 2 of the scalar series
-  EXPECT_TRUE(Contains(x, "Function=\"$0 - $1\""));
-  EXPECT_TRUE(Contains(x, "Dimensions=\"3 4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run.h5:/transient/node_position<"));
+  EXPECT_FALSE(Contains(x, "HyperSlab"));
+  EXPECT_FALSE(Contains(x, "Function"));
+  EXPECT_TRUE(Contains(x, "run.h5:/transient/surface/position_2<"));
+  EXPECT_FALSE(Contains(x, "position_3"));
+  EXPECT_TRUE(Contains(x, "<Attribute Name=\"spin_rate_rad_s\" AttributeType=\"Scalar\" Center=\"Grid\">"));
+  EXPECT_TRUE(Contains(x, "Format=\"XML\">0.20000000000000001<"));  // frame 2's spin, as stored
+  EXPECT_EQ(check_references(x, path("run.h5"), "run.h5"), 3u * 2);  // per frame: quads, positions
 
-  // Every HDF reference names a dataset of run.h5 whose shape is the declared Dimensions.
+  // Frame 1's positions are the nodes' r turned by a quarter turn about Z: (x, y) -> (-y, x).
   const File f(path("run.h5"));
-  ASSERT_GE(f.id, 0);
-  size_t refs = 0, i = 0;
-  while ((i = x.find("Format=\"HDF\">", i)) != std::string::npos) {
-    const size_t dim_at = x.rfind("Dimensions=\"", i) + 12;
-    const std::string dims_text = x.substr(dim_at, x.find('"', dim_at) - dim_at);
-    i += 13;
-    const std::string ref = x.substr(i, x.find('<', i) - i);
-    ASSERT_EQ(ref.rfind("run.h5:", 0), 0u) << ref;
-    const std::string dataset = ref.substr(7);
-    std::istringstream ds(dims_text);
-    Dims declared;
-    for (hsize_t d; ds >> d;) declared.push_back(d);
-    EXPECT_EQ(dims_of(f.id, dataset), declared) << dataset;
-    ++refs;
+  std::vector<double> p(3 * kNodes);
+  const hid_t d = H5Dopen2(f.id, "/transient/surface/position_1", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()), 0);
+  H5Dclose(d);
+  const TransientFrame f1 = frame(1);
+  for (int n = 0; n < kNodes; ++n) {
+    // f32 storage: relative 2^-24 of values up to ~1e3.
+    EXPECT_NEAR(p[3 * n], -f1.q[9 * n + 1], 1e-4);
+    EXPECT_NEAR(p[3 * n + 1], f1.q[9 * n], 1e-4);
+    EXPECT_NEAR(p[3 * n + 2], f1.q[9 * n + 2], 1e-4);
   }
-  EXPECT_EQ(refs, 3u * 7);  // per frame: quads, positions twice, nodes, three scalars
+}
+
+// With a viewing surface: position and displacement per frame; the .xmf exists from the first
+// frame on and names only flushed frames, also when the run dies; a restart drops the later
+// frames' surfaces and lists the kept ones.
+TEST_F(TransientTest, XdmfFollowsTheJournal) {
+  MeshData mesh = synthetic_mesh();
+  mesh.vis_points.resize(6, 3);
+  mesh.vis_points.setRandom();
+  mesh.vis_quads.resize(2, 4);
+  mesh.vis_quads << 0, 1, 2, 3, 2, 3, 4, 5;
+  auto with_surface = [&](int k) {
+    TransientFrame fr = frame(k);
+    fr.surface_position = Eigen::VectorXd::Constant(18, 1.0 + k);
+    fr.surface_displacement = Eigen::VectorXd::Constant(18, 0.1 * k);
+    return fr;
+  };
+  {
+    TransientWriter w(path("run.h5"), synthetic_run(), mesh, kCoordinates, 3);
+    w.write_xdmf_on_flush(path("run.xmf"));
+    EXPECT_EQ(count(read_text(path("run.xmf")), "<Grid Name=\"frame_"), 0u);  // there from the start
+    EXPECT_TRUE(WellFormedXml(read_text(path("run.xmf"))));
+    w.append(with_surface(0));
+    EXPECT_EQ(count(read_text(path("run.xmf")), "<Grid Name=\"frame_"), 1u);  // the first frame at once
+    for (int k = 1; k < 5; ++k) w.append(with_surface(k));
+    // Flushed after the first frame and every third (flush_every 3): frames 0..2 are listed, 3 and 4 not yet.
+    const std::string x = read_text(path("run.xmf"));
+    EXPECT_EQ(count(x, "<Grid Name=\"frame_"), 3u);
+    EXPECT_TRUE(Contains(x, "run.h5:/mesh/vis_quads<"));
+    EXPECT_TRUE(Contains(x, "Dimensions=\"6 3\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">run.h5:/transient/surface/displacement_2<"));
+    EXPECT_FALSE(Contains(x, "displacement_3"));
+    EXPECT_THROW(w.append([&] {
+                   TransientFrame bad = with_surface(5);
+                   bad.surface_displacement.resize(3);
+                   return bad;
+                 }()),
+                 std::invalid_argument);
+  }  // destroyed without finish(): a killed run
+  {
+    const std::string x = read_text(path("run.xmf"));
+    EXPECT_EQ(count(x, "<Grid Name=\"frame_"), 3u);
+    EXPECT_EQ(check_references(x, path("run.h5"), "run.h5"), 3u * 3);  // quads, positions, displacement
+  }
+  auto w = reopen_transient(path("run.h5"), 0.015);  // keeps frames 0 and 1
+  w->write_xdmf_on_flush(path("run.xmf"));
+  {
+    const std::string x = read_text(path("run.xmf"));
+    EXPECT_EQ(count(x, "<Grid Name=\"frame_"), 2u);
+    EXPECT_EQ(check_references(x, path("run.h5"), "run.h5"), 2u * 3);
+    EXPECT_TRUE(Contains(x, "Format=\"XML\">100<"));  // frame 1's pressure, read back from the file
+    const File f(path("run.h5"));
+    EXPECT_EQ(dims_of(f.id, "transient/surface/position_1"), (Dims{6, 3}));
+    EXPECT_TRUE(dims_of(f.id, "transient/surface/position_2").empty());
+  }
+  w->append(with_surface(2));
+  w->finish("complete");
+  const std::string x = read_text(path("run.xmf"));
+  EXPECT_EQ(count(x, "<Grid Name=\"frame_"), 3u);
+  EXPECT_EQ(check_references(x, path("run.h5"), "run.h5"), 3u * 3);
 }
 
 TEST_F(TransientTest, XdmfRejectsBadTimes) {
-  EXPECT_THROW(write_transient_xdmf(path("a.xmf"), "a.h5", synthetic_mesh(), {0.0, 0.0}), std::invalid_argument);
+  const TransientXdmfMesh mesh{0, 0, 4, 1};
+  EXPECT_THROW(write_transient_xdmf(path("a.xmf"), "a.h5", mesh, {{0, 0.0}, {1, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(write_transient_xdmf(path("a.xmf"), "a.h5", mesh, {{0, 0.0, 0, 0, 0, 0, 0, true}}), std::invalid_argument);
   EXPECT_FALSE(fs::exists(path("a.xmf")));
-  EXPECT_TRUE(WellFormedXml(transient_xdmf_text("a&b.h5", synthetic_mesh(), {})));
-  EXPECT_TRUE(Contains(transient_xdmf_text("a&b.h5", synthetic_mesh(), {1.0}), "a&amp;b.h5:/mesh/quads<"));
+  EXPECT_TRUE(WellFormedXml(transient_xdmf_text("a&b.h5", mesh, {})));
+  EXPECT_TRUE(Contains(transient_xdmf_text("a&b.h5", mesh, {{0, 1.0}}), "a&amp;b.h5:/mesh/quads<"));
 }
 
 }  // namespace
