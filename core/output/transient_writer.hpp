@@ -21,7 +21,7 @@
 // | `/transient/time`                         | [S]       | f64    | s     | output times, strictly increasing |
 // | `/transient/q`                            | [S, C]    | f64    | m, 1  | generalized coordinates: 9 per tube node [r (m), r_x, r_y (1)], then 12 per rigid body |
 // | `/transient/v`                            | [S, C]    | f64    | m/s, 1/s | their time derivatives |
-// | `/transient/node_position`                | [S, N, 3] | f64    | m     | the r part of q per tube node (what the XDMF animates) |
+// | `/transient/node_position`                | [S, N, 3] | f64    | m     | the r part of q per tube node, in the frame q is written in |
 // | `/transient/spin_rate_rad_s`              | [S]       | f64    | rad/s | spin rate of the main satellite about Z |
 // | `/transient/pressure_pa`                  | [S]       | f64    | Pa    | applied pressure |
 // | `/transient/energy/kinetic`               | [S]       | f64    | J     | kinetic energy |
