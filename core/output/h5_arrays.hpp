@@ -56,4 +56,20 @@ inline void write_string_vector(const Object& group, const std::string& name, co
   d.close();
 }
 
+/// Scalars and arrays with their `units` attribute in one call (shape `dims`, row-major data;
+/// no dims: a scalar).
+inline void write_doubles(const Object& group, const std::string& name, const std::vector<hsize_t>& dims,
+                          const double* data, const std::string& units) {
+  Dataset d = write_doubles(group, name, dims, data);
+  write_attribute(d, "units", units);
+  d.close();
+}
+
+inline void write_ints(const Object& group, const std::string& name, const std::vector<hsize_t>& dims, const int* data,
+                       const std::string& units) {
+  Dataset d = write_ints(group, name, dims, data);
+  write_attribute(d, "units", units);
+  d.close();
+}
+
 }  // namespace spinflate::output::h5

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/output/atomic_file.hpp"
-#include "core/output/h5_file.hpp"
+#include "core/output/h5_arrays.hpp"
 #include "core/output/h5_writer.hpp"
 
 namespace spinflate::output {
@@ -21,18 +21,20 @@ void write_onset_h5(const std::string& path, const RunInfo& run, const MeshData&
     h5::write_attribute(g, "parameter", o.parameter);
     h5::write_attribute(g, "unit", o.unit);
     h5::write_attribute(g, "criterion", o.criterion);
-    h5::write_doubles(g, "dynamic_onset", {}, &o.dynamic_onset);
-    h5::write_doubles(g, "modal_critical", {}, &o.modal_critical);
-    h5::write_doubles(g, "modal_critical_seed", {}, &o.modal_critical_seed);
-    if (o.reference) h5::write_doubles(g, "reference", {}, &*o.reference);
+    const std::string& u = o.unit;  // of the ramped parameter: rad/s or Pa
+    const std::string rate = u == "rad/s" ? "rad/s^2" : u + "/s";
+    h5::write_doubles(g, "dynamic_onset", {}, &o.dynamic_onset, u);
+    h5::write_doubles(g, "modal_critical", {}, &o.modal_critical, u);
+    h5::write_doubles(g, "modal_critical_seed", {}, &o.modal_critical_seed, u);
+    if (o.reference) h5::write_doubles(g, "reference", {}, &*o.reference, u);
     const std::vector<hsize_t> dims{static_cast<hsize_t>(r)};
-    h5::write_doubles(g, "ramp_duration", dims, o.ramp_duration.data());
-    h5::write_doubles(g, "ramp_rate", dims, o.ramp_rate.data());
-    h5::write_doubles(g, "run_onset", dims, o.run_onset.data());
-    h5::write_doubles(g, "southwell_imperfection", dims, o.southwell_imperfection.data());
-    h5::write_doubles(g, "peak_parameter", dims, o.peak_parameter.data());
-    h5::write_doubles(g, "peak_deflection", dims, o.peak_deflection.data());
-    h5::write_doubles(g, "peak_quasi_static", {}, &o.peak_quasi_static);
+    h5::write_doubles(g, "ramp_duration", dims, o.ramp_duration.data(), "s");
+    h5::write_doubles(g, "ramp_rate", dims, o.ramp_rate.data(), rate);
+    h5::write_doubles(g, "run_onset", dims, o.run_onset.data(), u);
+    h5::write_doubles(g, "southwell_imperfection", dims, o.southwell_imperfection.data(), "m");
+    h5::write_doubles(g, "peak_parameter", dims, o.peak_parameter.data(), u);
+    h5::write_doubles(g, "peak_deflection", dims, o.peak_deflection.data(), "m");
+    h5::write_doubles(g, "peak_quasi_static", {}, &o.peak_quasi_static, u);
     h5::write_strings(g, "run_file", o.run_file);
     h5::write_strings(g, "run_status", o.run_status);
     g.close();

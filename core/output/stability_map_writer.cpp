@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/output/atomic_file.hpp"
-#include "core/output/h5_file.hpp"
+#include "core/output/h5_arrays.hpp"
 #include "core/output/h5_writer.hpp"
 
 namespace spinflate::output {
@@ -27,13 +27,13 @@ void write_stability_map_h5(const std::string& path, const RunInfo& run, const M
     h5::write_attribute(g, "held_unit", m.held_unit);
     h5::write_attribute(g, "criterion", m.criterion);
     const std::vector<hsize_t> dims{static_cast<hsize_t>(n)};
-    h5::write_doubles(g, "held_value", dims, m.held_value.data());
-    h5::write_doubles(g, "dynamic_onset", dims, m.dynamic_onset.data());
-    h5::write_doubles(g, "modal_critical", dims, m.modal_critical.data());
-    h5::write_doubles(g, "modal_critical_seed", dims, m.modal_critical_seed.data());
-    h5::write_doubles(g, "peak_quasi_static", dims, m.peak_quasi_static.data());
-    if (!m.reference.empty()) h5::write_doubles(g, "reference", dims, m.reference.data());
-    h5::write_doubles(g, "seconds", dims, m.seconds.data());
+    h5::write_doubles(g, "held_value", dims, m.held_value.data(), m.held_unit);
+    h5::write_doubles(g, "dynamic_onset", dims, m.dynamic_onset.data(), m.unit);
+    h5::write_doubles(g, "modal_critical", dims, m.modal_critical.data(), m.unit);
+    h5::write_doubles(g, "modal_critical_seed", dims, m.modal_critical_seed.data(), m.unit);
+    h5::write_doubles(g, "peak_quasi_static", dims, m.peak_quasi_static.data(), m.unit);
+    if (!m.reference.empty()) h5::write_doubles(g, "reference", dims, m.reference.data(), m.unit);
+    h5::write_doubles(g, "seconds", dims, m.seconds.data(), "s");
     h5::write_strings(g, "point_file", m.point_file);
     h5::write_strings(g, "point_status", m.point_status);
     g.close();

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/output/atomic_file.hpp"
-#include "core/output/h5_file.hpp"
+#include "core/output/h5_arrays.hpp"
 #include "core/output/h5_writer.hpp"
 
 namespace spinflate::output {
@@ -19,30 +19,30 @@ void write_static_h5(const std::string& path, const RunInfo& run, const MeshData
     h5::File file = h5::File::create(partial);
     write_run_header(file, run, mesh, true);
     h5::Group g = h5::Group::create(file, "static");
-    h5::write_doubles(g, "spin", {}, &d.spin);
-    h5::write_doubles(g, "pressure", {}, &d.pressure);
+    h5::write_doubles(g, "spin", {}, &d.spin, "rad/s");
+    h5::write_doubles(g, "pressure", {}, &d.pressure, "Pa");
     h5::write_attribute(g, "status", d.status);
     const hsize_t P = p, B = b, N = n, K = k;
-    h5::write_doubles(g, "load_factor", {P}, d.load_factor.data());
-    h5::write_doubles(g, "arc_length", {P}, d.arc_length.data());
-    h5::write_ints(g, "iterations", {P}, d.iterations.data());
-    h5::write_doubles(g, "body_rotation", {P, B}, d.body_rotation.data());
-    h5::write_doubles(g, "body_displacement", {P, B, 3}, d.body_displacement.data());
-    h5::write_doubles(g, "coordinates", {P, N}, d.q.data());
-    h5::write_doubles(g, "lowest_frequency_hz", {P, K}, d.lowest_frequency_hz.data());
-    h5::write_doubles(g, "min_membrane_stress", {P}, d.min_membrane_stress.data());
-    h5::write_doubles(g, "buckling_ratio", {P}, d.buckling_ratio.data());
-    h5::write_doubles(g, "wrinkle_factor", {}, &d.wrinkle_factor);
-    h5::write_doubles(g, "buckling_factor", {}, &d.buckling_factor);
-    h5::write_doubles(g, "span_min_membrane_stress", {P}, d.span_min_membrane_stress.data());
-    h5::write_doubles(g, "span_wrinkle_factor", {}, &d.span_wrinkle_factor);
-    h5::write_doubles(g, "limit_factor", {}, &d.limit_factor);
-    h5::write_doubles(g, "modal_limit_factor", {}, &d.modal_limit_factor);
-    h5::write_doubles(g, "limit_arc_length", {}, &d.limit_arc_length);
-    h5::write_doubles(g, "modal_limit_arc_length", {}, &d.modal_limit_arc_length);
-    if (d.reference) h5::write_doubles(g, "reference", {}, &*d.reference);
-    h5::write_doubles(g, "load_torque", {B, 3}, d.load_torque.data());
-    h5::write_doubles(g, "load_force", {B, 3}, d.load_force.data());
+    h5::write_doubles(g, "load_factor", {P}, d.load_factor.data(), "1");
+    h5::write_doubles(g, "arc_length", {P}, d.arc_length.data(), "1");
+    h5::write_ints(g, "iterations", {P}, d.iterations.data(), "1");
+    h5::write_doubles(g, "body_rotation", {P, B}, d.body_rotation.data(), "rad");
+    h5::write_doubles(g, "body_displacement", {P, B, 3}, d.body_displacement.data(), "m");
+    h5::write_doubles(g, "coordinates", {P, N}, d.q.data(), "m, 1 (r: m; r_x, r_y: 1)");
+    h5::write_doubles(g, "lowest_frequency_hz", {P, K}, d.lowest_frequency_hz.data(), "Hz");
+    h5::write_doubles(g, "min_membrane_stress", {P}, d.min_membrane_stress.data(), "Pa");
+    h5::write_doubles(g, "buckling_ratio", {P}, d.buckling_ratio.data(), "1");
+    h5::write_doubles(g, "wrinkle_factor", {}, &d.wrinkle_factor, "1");
+    h5::write_doubles(g, "buckling_factor", {}, &d.buckling_factor, "1");
+    h5::write_doubles(g, "span_min_membrane_stress", {P}, d.span_min_membrane_stress.data(), "Pa");
+    h5::write_doubles(g, "span_wrinkle_factor", {}, &d.span_wrinkle_factor, "1");
+    h5::write_doubles(g, "limit_factor", {}, &d.limit_factor, "1");
+    h5::write_doubles(g, "modal_limit_factor", {}, &d.modal_limit_factor, "1");
+    h5::write_doubles(g, "limit_arc_length", {}, &d.limit_arc_length, "1");
+    h5::write_doubles(g, "modal_limit_arc_length", {}, &d.modal_limit_arc_length, "1");
+    if (d.reference) h5::write_doubles(g, "reference", {}, &*d.reference, "1");
+    h5::write_doubles(g, "load_torque", {B, 3}, d.load_torque.data(), "N m");
+    h5::write_doubles(g, "load_force", {B, 3}, d.load_force.data(), "N");
     h5::write_strings(g, "load_body", d.load_body);
     g.close();
     file.close();

@@ -212,3 +212,13 @@ message(STATUS "path_path.png: ${size} bytes; exit code 2 as expected: ${err}")
 add_test(NAME plot_load_path_fixture
          COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:spinflate> -P ${CMAKE_CURRENT_BINARY_DIR}/plot_path_fixture.cmake)
 set_tests_properties(plot_load_path_fixture PROPERTIES LABELS unit TIMEOUT 120)
+
+# docs/output_format.md names every dataset and attribute of fresh files with their stored type
+# and units (output_format_check.py, tools/h5_layout.py --check). Not under the sanitizers: it
+# checks the doc, not the memory, and runs five scenarios.
+if(NOT SPINFLATE_SANITIZE)
+  add_test(NAME output_format_matches_files
+           COMMAND ${SPINFLATE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/output_format_check.py $<TARGET_FILE:spinflate>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_format_check)
+  set_tests_properties(output_format_matches_files PROPERTIES LABELS unit TIMEOUT 300)
+endif()
