@@ -172,6 +172,33 @@ TEST(CliTransient, ShortInflationCompletesWithFramesAtTheOutputInterval) {
   EXPECT_EQ(xmf.find("position_11"), std::string::npos);
 }
 
+// A load at full strength from t = 0 on an equilibrium computed without it (issue #15: a thruster at
+// full force from the start ended the run at t = 0 with IDA_CONV_FAIL): the initial accelerations
+// and multipliers take the load at t = 0+ (MultibodyDae::consistent_initial), and the run
+// integrates. Reference: a constant force F on the tip body, perpendicular to the arm r, gives
+// the angular impulse H_z = F r t about the hub's axis. The arm turns by ~0.01 rad in 0.5 s and
+// bends under the force by a tip rotation of the same order, so r x F about Z departs from F r
+// by O(1e-4): a tolerance of 1e-3 of H.
+TEST(CliTransient, ThrusterAtFullForceFromTheStartIntegrates) {
+  const fs::path dir = temp_dir("fullforce");
+  const auto r = run("run '" + kSpinup + "' -o full.h5" + kCoarse +
+                         " --set analyses.0.duration=0.5 --set analyses.0.output_interval=0.1"
+                         " --set 'analyses.0.cross_check={points: 2, to: 0.5}'"
+                         " --set 'analyses.0.modal_snapshots={every: 0, modes: 4}'"
+                         " --set 'analyses.0.thrusters.0.force={from: 2.0, to: 2.0, start: 0.0, duration: 10.0}'",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "full.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_string_attr(f, "/transient", "status"), "complete");
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  const std::vector<double> h = read_vector(f, "/transient/angular_momentum_z");
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), 6u);
+  const double force = 2.0, arm = 3.503109;  // N; m, the sub-satellite's centre (scenarios/spinup.yaml)
+  for (size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(h[k], force * arm * t[k], 1e-3 * force * arm * t[k]) << t[k];
+}
+
 // (b) Bad transient input: exit 2, one line on stderr naming the key, no file.
 TEST(CliTransient, NegativeDurationIsAnInputError) {
   const fs::path dir = temp_dir("bad_duration");
