@@ -222,6 +222,24 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
   });
 }
 
+// Elements much longer along the axis than around (issue #15 item 1): the element's bending is
+// non-conforming (Adini-Clough-Melosh), and there ring modes with axial waves come out below the
+// ring value that the exact shell bounds them by; above 5 the user hears how far
+// (docs/validation.md, "Elongated elements").
+void note_elongated_elements(const model::SystemModel& sys, std::ostream& log) {
+  double aspect = 0.0;
+  for (int e = 0; e < sys.tube().n_elements(); ++e) {
+    const auto& ref = sys.tube().element_reference(e);
+    aspect = std::max(aspect, ref.a / ref.b);
+  }
+  if (aspect <= 5.0) return;
+  log << "spinflate: note: the tube's elements are up to " << std::fixed << std::setprecision(1) << aspect
+      << " times longer than wide: ring modes with axial waves come out low (free tube, 32 around: n = 4 by 3.7 % at"
+         " 12.7, 1.0 % at 7.6, 0.1 % at 4.8); more rows along the axis fix it (docs/validation.md, \"Elongated"
+         " elements\")\n"
+      << std::defaultfloat;
+}
+
 // Input checks that need the whole scenario (exit code 2 like every input error): at most one
 // analysis of each type (one /modal and one /sweep group per file); what a lone tube cannot do.
 // Counts the model cannot supply are input errors, found before any solve: a lone tube has
@@ -346,6 +364,7 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   const model::SystemModel sys = build_system(spec);  // every scene: a lone tube is a system with no bodies
   const double build_seconds = seconds_since(t_build);
   check_counts_against_model(spec, sys, system);
+  note_elongated_elements(sys, log);
   if (system) {
     out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
         << " elements + " << sys.bodies().size() << " rigid bodies, " << sys.n_coordinates() << " coordinates, "

@@ -112,6 +112,39 @@ TEST(FreeTube, OvalizationMatchesRingFormula) {
   EXPECT_GT(label.fraction, 0.9);
 }
 
+// Elongated elements (issue #15 item 1). The element's interpolation is the non-conforming
+// Adini-Clough-Melosh rectangle (docs/theory/shell_element.md §12.1: the normal slope is continuous
+// only at the nodes), so its bending energy is no upper bound and a ring mode with axial waves can
+// come out *below* the axially uniform ring value, which the exact shell cannot: axial variation
+// only stiffens. Measured on the free-free tube with 32 elements around (docs/validation.md,
+// "Elongated elements"): the lowest n = 3 mode is 0.65 % below the ring formula at 24 rows
+// (elements 12.7 times longer than wide), 0.14 % below at 9.5, and above it from 7.6 on,
+// converging from below toward +0.13 % (the 32-around discretization's own stiffening, which
+// halves with each doubling around); quadrature 4 and 5 give the same numbers. The check: with
+// elements at most 7.6 times longer than wide the lowest n = 3 mode lies within [-0.1 %, +0.5 %]
+// of the ring formula; at 12.7 it is below it, by more than the 40-row mesh misses the 64-row one.
+TEST(FreeTube, ElongatedElementsLowerRingModesShortOnesBoundThem) {
+  const double f_ring = spinflate::testing::ring_mode_omega(kE, kNu, kRho, kC, kR, 3) / kTwoPi;
+  EXPECT_NEAR(f_ring, 51.69, 0.01);
+  auto lowest_n3 = [&](int axial) {
+    const auto s = solve(axial, 32, 3, 70);
+    double f = 0.0;
+    for (int i = 0; i < s.result.shapes.cols() && f == 0.0; ++i)
+      if (md::label_tube_mode(s.mesh, s.result.shapes.col(i)).label == "shell_n3") f = s.result.frequency_hz()(i);
+    EXPECT_GT(f, 0.0) << "no n = 3 mode among the lowest 70 at " << axial << "x32";
+    std::printf("[elongated] %dx32 (aspect %.1f): lowest n = 3 at %.4f Hz, ring formula %.4f Hz (%+.3f %%)\n", axial,
+                (kL / axial) / (kTwoPi * kR / 32), f, f_ring, 100.0 * (f / f_ring - 1.0));
+    return f;
+  };
+  const double f24 = lowest_n3(24), f40 = lowest_n3(40), f64 = lowest_n3(64);
+  for (const double f : {f40, f64}) {
+    EXPECT_GT(f, f_ring * (1.0 - 1e-3));
+    EXPECT_LT(f, f_ring * (1.0 + 5e-3));
+  }
+  EXPECT_LT(f24, f_ring);
+  EXPECT_GT(f64 - f24, f64 - f40);
+}
+
 // A mesh graded toward both end rings (longest / shortest element 4) converges to the uniform
 // mesh's limit: the lowest eight elastic frequencies of the free–free tube (beam bending pairs,
 // torsion, the first ring modes) on 12, 24 and 48 graded rows against a uniform 96-row mesh.
