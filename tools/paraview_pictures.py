@@ -147,6 +147,21 @@ def main():
         up = [0, 0, 1] if abs(along[2]) < 0.9 else [0, 1, 0]
         return eye, c, up, size
 
+    def warped(r, data, time, array, caption):
+        """A view of `array` warped by the scale rule of docs/visualization.md (0.15 x size /
+        largest displacement), coloured by its magnitude, captioned with caption(scale)."""
+        shape = vtk_to_numpy(data.GetPointData().GetArray(array))
+        eye, focus, up, size = bounds_camera(data, [0.35, -0.75, 0.55])
+        scale = 0.15 * size / max(np.abs(shape).max(), 1e-30)
+        v = view()
+        v.ViewTime = time
+        d = pv.Show(pv.WarpByVector(Input=r, Vectors=["POINTS", array], ScaleFactor=scale), v)
+        place(v, (eye, focus, up))
+        colour(d, v, array, f"|{array}|")
+        label(v, caption(scale))
+        pv.Render(v)
+        return v
+
     if a.modes:
         r = reader(a.modes)
         times = list(r.TimestepValues)
@@ -157,19 +172,9 @@ def main():
             data = fetch(r, float(k))
             if data.GetPointData().GetArray("mode_shape") is None:
                 fail(f"{a.modes}: no mode_shape array (an .xmf of an older spinflate? run it again)")
-            shape = vtk_to_numpy(data.GetPointData().GetArray("mode_shape"))
-            # docs/visualization.md: scale = 0.15 x length / largest displacement.
-            eye, focus, up, size = bounds_camera(data, [0.35, -0.75, 0.55])
-            scale = 0.15 * size / max(np.abs(shape).max(), 1e-30)
-            v = view()
-            v.ViewTime = float(k)
-            w = pv.WarpByVector(Input=r, Vectors=["POINTS", "mode_shape"], ScaleFactor=scale)
-            d = pv.Show(w, v)
-            place(v, (eye, focus, up))
-            colour(d, v, "mode_shape", "|mode_shape|")
             text = bytes(field(data, "label").astype(np.uint8)).decode() if field(data, "label") is not None else ""
-            label(v, f"mode {k}: {field(data, 'frequency_hz')[0]:.4g} Hz  {text}  (scale {scale:.3g})")
-            pv.Render(v)
+            caption = lambda scale: f"mode {k}: {field(data, 'frequency_hz')[0]:.4g} Hz  {text}  (scale {scale:.3g})"
+            v = warped(r, data, float(k), "mode_shape", caption)
             panels.append(snapshot(v, f"mode_{k}.png"))
         montage(panels, 2, "paraview_modes.png", f"{os.path.basename(a.modes)}: Xdmf3ReaderS, Warp By Vector on mode_shape")
 
@@ -182,19 +187,10 @@ def main():
             data = fetch(r, t)
             if data.GetPointData().GetArray(name) is None:
                 fail(f"{a.sweep}: no array {name} (tracks 1 ... {data.GetPointData().GetNumberOfArrays()})")
-            shape = vtk_to_numpy(data.GetPointData().GetArray(name))
-            eye, focus, up, size = bounds_camera(data, [0.35, -0.75, 0.55])
-            scale = 0.15 * size / max(np.abs(shape).max(), 1e-30)
-            v = view()
-            v.ViewTime = t
-            w = pv.WarpByVector(Input=r, Vectors=["POINTS", name], ScaleFactor=scale)
-            d = pv.Show(w, v)
-            place(v, (eye, focus, up))
-            colour(d, v, name, f"|{name}|")
             f = field(data, f"frequency_hz_{a.track}")[0]
-            label(v, f"point {int(t)}: spin {field(data, 'spin_rad_s')[0]:.3g} rad/s, "
-                     f"P {field(data, 'pressure_pa')[0]:.4g} Pa, track {a.track}: {f:.4g} Hz")
-            pv.Render(v)
+            caption = lambda scale: (f"point {int(t)}: spin {field(data, 'spin_rad_s')[0]:.3g} rad/s, "
+                                     f"P {field(data, 'pressure_pa')[0]:.4g} Pa, track {a.track}: {f:.4g} Hz")
+            v = warped(r, data, t, name, caption)
             panels.append(snapshot(v, f"sweep_{int(t)}.png"))
         montage(panels, 2, "paraview_sweep.png", f"{os.path.basename(a.sweep)}: tracked shape {a.track}, first and last point")
 
