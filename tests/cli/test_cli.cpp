@@ -58,6 +58,18 @@ TEST(Cli, FreeTubeRunsEndToEnd) {
   EXPECT_TRUE(spinflate::testing::partial_files(dir).empty());
   EXPECT_NE(r.out.find("rigid-body modes: 6"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bending"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("times longer than wide"), std::string::npos) << r.err;  // 2.9: no note
+}
+
+// Elements more than 5 times longer than wide get a note on stderr (docs/validation.md,
+// "Elongated elements"): 12 rows of 0.25 m, 16 around of 19.6 mm, aspect 12.7.
+TEST(Cli, ElongatedElementsAreNoted) {
+  const fs::path dir = temp_dir("elongated");
+  const auto r = run("run '" + kSource + "/scenarios/free_tube.yaml' -o tube.h5 --set tube.mesh.axial=12"
+                     " --set tube.mesh.circumferential=16 --set output.xdmf=false", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("spinflate: note: the tube's elements are up to 12.7 times longer than wide"), std::string::npos)
+      << r.err;
 }
 
 // `-o` never replaces the scenario itself (exit 2, naming output.file) or a symbolic link
