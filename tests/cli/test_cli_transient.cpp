@@ -199,6 +199,39 @@ TEST(CliTransient, ThrusterAtFullForceFromTheStartIntegrates) {
   for (size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(h[k], force * arm * t[k], 1e-3 * force * arm * t[k]) << t[k];
 }
 
+// An initial state with velocities (issue #15 item 4): the structure already spinning at 2 rad/s
+// in the inertial frame (`frame: co_rotating, spin: 2`, from its spinning equilibrium), nothing
+// driving it. A relative equilibrium is a steady rigid rotation, so the spin stays 2 rad/s, the
+// frame angle is Ω t, nothing deflects, and the angular momentum stays constant and equals
+// 2 T / Ω (H = IΩ, T = IΩ²/2 for a rigid rotation: the two are computed separately).
+TEST(CliTransient, AStructureAlreadySpinningStaysInRelativeEquilibrium) {
+  const fs::path dir = temp_dir("spinning");
+  const auto r = run("run '" + kSpinup + "' -o spin.h5" + kCoarse +
+                         " --set analyses.0.duration=2 --set analyses.0.output_interval=0.5 --set analyses.0.spin=2.0"
+                         " --set 'analyses.0.thrusters=[]' --set 'analyses.0.cross_check={points: 2, to: 2.5}'"
+                         " --set 'analyses.0.modal_snapshots={every: 0, modes: 4}'",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "spin.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  const std::vector<double> spin = read_vector(f, "/transient/spin_rate_rad_s");
+  const std::vector<double> angle = read_vector(f, "/transient/frame_angle_rad");
+  const std::vector<double> h = read_vector(f, "/transient/angular_momentum_z");
+  const std::vector<double> kinetic = read_vector(f, "/transient/energy/kinetic");
+  const std::vector<double> w = read_vector(f, "/transient/axis_deflection");
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), 5u);
+  for (size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(spin[k], 2.0, 1e-8) << t[k];
+    EXPECT_NEAR(angle[k], 2.0 * t[k], 1e-8) << t[k];
+    EXPECT_NEAR(h[k], h[0], 1e-9 * h[0]) << t[k];
+    EXPECT_NEAR(h[k], 2.0 * kinetic[k] / 2.0, 1e-9 * h[0]) << t[k];
+    EXPECT_LT(w[k], 1e-9) << t[k];  // m
+  }
+  EXPECT_GT(h[0], 1.0);  // it does spin: kg m^2/s
+}
+
 // (b) Bad transient input: exit 2, one line on stderr naming the key, no file.
 TEST(CliTransient, NegativeDurationIsAnInputError) {
   const fs::path dir = temp_dir("bad_duration");
