@@ -117,6 +117,9 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
                                        body::body_point_coefficients(m.frame, pa), pa, b.support.axis),
              "bodies." + b.name + " revolute");
     }
+    if (b.support.type == Type::Spherical)
+      cs.add(constraints::BodySpherical(m.offset, body::body_point_coefficients(m.frame, b.support.point), b.support.point),
+             "bodies." + b.name + " spherical");
   }
 
   const auto& mesh = tube.mesh();

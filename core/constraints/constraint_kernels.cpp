@@ -61,6 +61,12 @@ BodyRevolute::BodyRevolute(int body_offset, const Eigen::Vector3d& c_point, cons
   g.tail<2>() = B.transpose() * axis_point;
 }
 
+BodySpherical::BodySpherical(int body_offset, const Eigen::Vector3d& c_point, const Eigen::Vector3d& point) {
+  fill_range(coords, 0, body_offset, 12);
+  G = body::body_point_map(c_point);
+  g = point;
+}
+
 BodyRigidity::BodyRigidity(int body_offset, const body::NcfBodyFrame& ref) : reference(ref) {
   fill_range(coords, 0, body_offset, 12);
 }

@@ -66,6 +66,12 @@ struct BodyRevolute : AffineKernel<5, 12> {
                const Eigen::Vector3d& c_axis, const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis);
 };
 
+/// A body on a spherical joint to ground (issue #15 item 4): the body point at `point` stays put,
+/// the body turns freely about it (3 equations, Φ = C(c) e − point).
+struct BodySpherical : AffineKernel<3, 12> {
+  BodySpherical(int body_offset, const Eigen::Vector3d& c_point, const Eigen::Vector3d& point);
+};
+
 /// The six rigidity conditions of an NCF body against its reference placement (docs/theory/ncf_bodies_and_constraints.md §3,
 /// equations (N5)–(N6) of core/body/ncf_body.hpp, whose functions this kernel wraps).
 struct BodyRigidity {

@@ -50,14 +50,17 @@ Eigen::Matrix3d read_axes(MapReader& map) {
 
 SupportSpec read_support(const ValueReader& v) {
   SupportSpec s;
-  const std::string allowed = "free, fixed, or {type: revolute, axis: [x, y, z], point: [x, y, z]}";
+  const std::string allowed =
+      "free, fixed, {type: revolute, axis: [x, y, z], point: [x, y, z]} or {type: spherical, point: [x, y, z]}";
   auto type_of = [&](const ValueReader& t) {
     using T = SupportSpec::Type;
-    return t.as_choice<T>({{"free", T::Free}, {"fixed", T::Fixed}, {"revolute", T::Revolute}}, "unknown support", allowed);
+    return t.as_choice<T>({{"free", T::Free}, {"fixed", T::Fixed}, {"revolute", T::Revolute}, {"spherical", T::Spherical}},
+                          "unknown support", allowed);
   };
   if (!v.is_map()) {
     s.type = type_of(v);
     if (s.type == SupportSpec::Type::Revolute) v.fail("a revolute support needs its axis", allowed);
+    if (s.type == SupportSpec::Type::Spherical) v.fail("a spherical support needs its point", allowed);
     return s;
   }
   MapReader map = v.as_map();
@@ -69,8 +72,12 @@ SupportSpec read_support(const ValueReader& v) {
     if (!(s.axis.norm() > 1e-12)) axis.fail("the axis has zero length", "3 numbers, not all zero");
     s.axis.normalize();
     if (const auto point = map.optional("point")) s.point = point->as_vector3();
+  } else if (s.type == SupportSpec::Type::Spherical) {
+    s.point = map.required("point").as_vector3();
+    if (map.has("axis")) map.required("axis").fail("a spherical support has a point, no axis", allowed);
   } else if (map.has("axis") || map.has("point")) {
-    map.required(map.has("axis") ? "axis" : "point").fail("only a revolute support has an axis and a point", allowed);
+    map.required(map.has("axis") ? "axis" : "point")
+        .fail("only a revolute support has an axis, and only it and a spherical one a point", allowed);
   }
   map.finish();
   return s;

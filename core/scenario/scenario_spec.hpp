@@ -67,12 +67,13 @@ struct TubeSpec {
   mesh::Imperfection imperfection;
 };
 
-/// How a rigid body is held: free, fixed in place, or turning about a fixed axis.
+/// How a rigid body is held: free, fixed in place, turning about a fixed axis, or about a fixed
+/// point (a spherical joint to ground).
 struct SupportSpec {
-  enum class Type { Free, Fixed, Revolute };
+  enum class Type { Free, Fixed, Revolute, Spherical };
   Type type = Type::Free;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< revolute: axis direction (normalized)
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< revolute: a point on the axis (m)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< revolute: a point on the axis; spherical: the centre (m)
 };
 
 /// A rigid satellite, modelled in natural coordinates (docs/theory/ncf_bodies_and_constraints.md).

@@ -232,6 +232,71 @@ TEST(CliTransient, AStructureAlreadySpinningStaysInRelativeEquilibrium) {
   EXPECT_GT(h[0], 1.0);  // it does spin: kg m^2/s
 }
 
+// A spherical joint to ground (issue #15 item 4): a cube (m = 1 kg, edge a = 0.1 m) hung from a
+// point d = 0.5 m above its centroid, let go at rest θ0 = 0.05 rad from the vertical under
+// g = 9.81 m/s², swings as a physical pendulum: T = 2π √(I_P / (m g d)) (1 + θ0²/16), with
+// I_P = m a²/6 + m d² about the pivot (1.42344 s). The tube between a fixed hub and a fixed tip body is only the
+// scene's required tube. The period is read from the zero crossings of the centroid's sideways
+// position (sampled every 0.01 s, interpolated linearly where the curve is straight): 2e-4.
+TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
+  const fs::path dir = temp_dir("pendulum");
+  const double theta0 = 0.05, d = 0.5, a = 0.1, g = 9.81, pi = std::acos(-1.0);
+  std::ostringstream yaml;
+  yaml.precision(17);
+  yaml << "scenario: pendulum\n"
+          "bodies:\n"
+          "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0], support: fixed}\n"
+          "  - {name: tip, shape: box, mass: 1.0, edges: [0.2, 0.2, 0.2], centroid: [1.203109, 0, 0], support: fixed}\n"
+          "  - name: bob\n"
+          "    shape: box\n"
+          "    mass: 1.0\n"
+          "    edges: [" << a << ", " << a << ", " << a << "]\n"
+          "    centroid: [3.0, " << d * std::sin(theta0) << ", " << -d * std::cos(theta0) << "]\n"
+          "    support: {type: spherical, point: [3.0, 0.0, 0.0]}\n"
+          "tube:\n"
+          "  length: 0.8\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0.0, 0.0]\n  axis: [1.0, 0.0, 0.0]\n"
+          "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
+          "  mesh: {axial: 4, circumferential: 6}\n"
+          "  ends: {root: hub, tip: tip, ring: rigid}\n"
+          "analyses:\n"
+          "  - {type: transient, duration: 3.0, output_interval: 0.01, gravity: [0, 0, " << -g << "], rtol: 1.0e-6, formulation: index3}\n"
+          "output: {file: pendulum.h5, xdmf: false}\n";
+  std::ofstream(dir / "pendulum.yaml") << yaml.str();
+  const auto r = run("run pendulum.yaml", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "pendulum.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  const hid_t ds = H5Dopen2(f, "/transient/q", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(ds);
+  hsize_t dims[2];
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<double> q(dims[0] * dims[1]);
+  H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, q.data());
+  H5Sclose(space);
+  H5Dclose(ds);
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), dims[0]);
+  // The bob is the last body: its r_i (the centroid) is the first 3 of the last 12 coordinates.
+  std::vector<double> y(t.size()), z(t.size());
+  for (size_t k = 0; k < t.size(); ++k) {
+    y[k] = q[k * dims[1] + dims[1] - 11];
+    z[k] = q[k * dims[1] + dims[1] - 10];
+  }
+  EXPECT_NEAR(y[0], d * std::sin(theta0), 1e-12);
+  std::vector<double> crossings;
+  for (size_t k = 1; k < t.size(); ++k)
+    if ((y[k - 1] > 0) != (y[k] > 0)) crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]));
+  ASSERT_GE(crossings.size(), 3u);
+  const double period = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double ip = a * a / 6.0 + d * d;  // per kg
+  const double expected = 2.0 * pi * std::sqrt(ip / (g * d)) * (1.0 + theta0 * theta0 / 16.0);
+  std::printf("[pendulum] period %.6f s, physical pendulum %.6f s (%zu crossings)\n", period, expected, crossings.size());
+  EXPECT_NEAR(period, expected, 2e-4 * expected);
+  for (size_t k = 0; k < t.size(); ++k)  // on the sphere of radius d about the pivot
+    EXPECT_NEAR(std::hypot(y[k], z[k]), d, 1e-6) << t[k];
+}
+
 // (b) Bad transient input: exit 2, one line on stderr naming the key, no file.
 TEST(CliTransient, NegativeDurationIsAnInputError) {
   const fs::path dir = temp_dir("bad_duration");

@@ -132,6 +132,27 @@ TEST(Constraints, RevoluteAllowsOnlyRotationAboutItsAxis) {
   check_derivatives(set, moved(f, tilt, point, Eigen::Vector3d(0.01, 0, 0)), 1e-7);
 }
 
+// A spherical joint to ground: any rotation about the centre satisfies it, a translation does
+// not; with the rigidity conditions 3 degrees of freedom remain (12 − 9).
+TEST(Constraints, SphericalAllowsEveryRotationAboutItsCentre) {
+  const auto f = frame();
+  const Eigen::Vector3d centre(1.1, 0.4, -0.3);
+  cs::ConstraintSet set(12);
+  set.add(cs::BodySpherical(0, bd::body_point_coefficients(f, centre), centre), "spherical");
+  set.add(cs::BodyRigidity(0, f), "rigidity");
+  EXPECT_EQ(set.n_equations(), 9);
+  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.3, -1.0, 0.4).normalized()}) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.8, axis).toRotationMatrix();
+    EXPECT_LT(set.residual(moved(f, R, centre, Eigen::Vector3d::Zero())).norm(), 1e-13);
+  }
+  EXPECT_NEAR(set.residual(moved(f, Eigen::Matrix3d::Identity(), centre, Eigen::Vector3d(0, 0.01, 0))).norm(), 0.01, 1e-12);
+  cs::SparseMatrix J;
+  set.jacobian(bd::reference_coordinates(f), J);
+  EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(J)).rank(), 9);
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.2, Eigen::Vector3d(0.5, 0.5, 1).normalized()).toRotationMatrix();
+  check_derivatives(set, moved(f, tilt, centre, Eigen::Vector3d(0.01, -0.02, 0)), 1e-7);
+}
+
 TEST(Constraints, FixedBodyAndNodeToGround) {
   const auto f = frame();
   cs::ConstraintSet set(15);

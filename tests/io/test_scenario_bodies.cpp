@@ -105,6 +105,19 @@ TEST(ScenarioBodies, Errors) {
   EXPECT_TRUE(Contains(error_of(replaced("type: revolute, axis: [0, 0, 2]", "type: revolute, axis: [0, 0, 0]")), "bodies[0].support.axis: the axis has zero length"));
   EXPECT_TRUE(Contains(error_of(replaced("{type: revolute, axis: [0, 0, 2], point: [0, 0, 0]}", "hinged")), "bodies[0].support: unknown support; got 'hinged'"));
   EXPECT_TRUE(Contains(error_of(replaced("{type: revolute, axis: [0, 0, 2], point: [0, 0, 0]}", "revolute")), "a revolute support needs its axis"));
+  // A spherical joint to ground takes its centre, no axis.
+  EXPECT_TRUE(Contains(error_of(replaced("{type: revolute, axis: [0, 0, 2], point: [0, 0, 0]}", "spherical")),
+                       "bodies[0].support: a spherical support needs its point"));
+  EXPECT_TRUE(Contains(error_of(replaced("{type: revolute, axis: [0, 0, 2], point: [0, 0, 0]}", "{type: spherical}")),
+                       "bodies[0].support.point"));
+  EXPECT_TRUE(Contains(error_of(replaced("type: revolute, axis: [0, 0, 2]", "type: spherical, axis: [0, 0, 2]")),
+                       "bodies[0].support.axis: a spherical support has a point, no axis"));
+  {
+    const ScenarioSpec sp = load_scenario_string(
+        replaced("{type: revolute, axis: [0, 0, 2], point: [0, 0, 0]}", "{type: spherical, point: [0, 0, 0.5]}"), "b.yaml");
+    EXPECT_EQ(sp.bodies[0].support.type, SupportSpec::Type::Spherical);
+    EXPECT_EQ(sp.bodies[0].support.point, Eigen::Vector3d(0, 0, 0.5));
+  }
   EXPECT_TRUE(Contains(error_of(replaced("    centroid: [3.50311, 0, 0]\n", "    centroid: [3.50311, 0, 0]\n    inertia: [1, 1, 3]\n")),
                        "bodies[1].inertia: violates the triangle inequality"));
   EXPECT_TRUE(Contains(error_of(replaced("    centroid: [3.50311, 0, 0]\n", "    centroid: [3.50311, 0, 0]\n    inertia: [1, -1, 1]\n")),

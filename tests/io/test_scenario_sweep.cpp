@@ -424,7 +424,7 @@ TEST(ScenarioIndexOverrides, NestedMapInsideAListItem) {
   EXPECT_EQ(s.origin.at("bodies[1].mass"), "--set bodies.1.mass=7.5");
   // A fixed support takes no axis: the key left from the file is reported.
   const std::string m = error_of(kSweep, {"bodies.0.support.type=fixed"});
-  EXPECT_TRUE(Contains(m, "bodies[0].support.axis: only a revolute support has an axis and a point"));
+  EXPECT_TRUE(Contains(m, "bodies[0].support.axis: only a revolute support has an axis"));
 }
 
 TEST(ScenarioIndexOverrides, BadValueThroughIndexIsLocatedAtOverride) {

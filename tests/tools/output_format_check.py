@@ -15,15 +15,17 @@ import sys
 BINARY, SOURCE, WORK = sys.argv[1], sys.argv[2], os.path.abspath(sys.argv[3])
 os.makedirs(WORK, exist_ok=True)
 
-RUNS = [
+COARSE = "tube.mesh={axial: 10, circumferential: 6}"
+RUNS = [  # small: about 10 s together on 2 cores
     ("coupled_tube.yaml", "modes.h5", []),
     ("spin_sweep.yaml", "sweep.h5", ["analyses.0.to=4.0", "analyses.0.points=3", "analyses.0.modes=4"]),
-    ("spinup.yaml", "transient.h5", ["analyses.0.duration=3.0", "analyses.0.output_interval=1.0",
+    ("spinup.yaml", "transient.h5", [COARSE, "analyses.0.duration=3.0", "analyses.0.output_interval=1.0",
                                      "analyses.0.cross_check={points: 2, to: 1.0}",
                                      "analyses.0.modal_snapshots={every: 2, modes: 4}", "output.vis_subdivision=1"]),
-    ("onset/brazier_bending.yaml", "static.h5", ["tube.mesh.circumferential=12", "tube.mesh.axial=22",
+    ("onset/brazier_bending.yaml", "static.h5", ["tube.mesh.circumferential=8", "tube.mesh.axial=12",
                                                  "analyses.0.modal_every=8"]),
-    ("onset/pressure_divergence.yaml", "onset.h5", ["analyses.0.ramp_durations=[10.0]", "tube.mesh.axial=12"]),
+    ("onset/pressure_divergence.yaml", "onset.h5", ["analyses.0.ramp_durations=[2.0]", "analyses.0.to=5000",
+                                                    "analyses.0.modal_points=2", "tube.mesh={axial: 8, circumferential: 6}"]),
 ]
 files = []
 for scenario, out, overrides in RUNS:

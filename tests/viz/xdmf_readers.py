@@ -177,7 +177,7 @@ run("coupled_tube.yaml", "modes.h5")
 modal(os.path.join(WORK, "modes.xmf"), os.path.join(WORK, "modes.h5"))
 run("spin_sweep.yaml", "sweep.h5", "analyses.0.to=4.0", "analyses.0.points=3", "analyses.0.modes=4")
 sweep(os.path.join(WORK, "sweep_sweep.xmf"), os.path.join(WORK, "sweep.h5"))
-run("spinup.yaml", "spinup.h5", "analyses.0.duration=12.0", "analyses.0.output_interval=4.0", "analyses.0.cross_check={points: 2, to: 1.0}",
+run("spinup.yaml", "spinup.h5", "tube.mesh={axial: 10, circumferential: 6}", "analyses.0.duration=12.0", "analyses.0.output_interval=4.0", "analyses.0.cross_check={points: 2, to: 1.0}",
     "analyses.0.modal_snapshots={every: 0, modes: 6}", "output.vis_subdivision=2")
 transient(os.path.join(WORK, "spinup.xmf"), os.path.join(WORK, "spinup.h5"))
 print("all XDMF reader checks passed")
