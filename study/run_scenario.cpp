@@ -224,7 +224,8 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
 
 // Elements much longer along the axis than around (issue #15 item 1): the element's bending is
 // non-conforming (Adini-Clough-Melosh), and there ring modes with axial waves come out below the
-// ring value that the exact shell bounds them by; above 5 the user hears how far
+// ring value that the exact shell bounds them by; above 8 (where n = 4 is off by more than 1 %)
+// the user hears how far
 // (docs/validation.md, "Elongated elements").
 void note_elongated_elements(const model::SystemModel& sys, std::ostream& log) {
   double aspect = 0.0;
@@ -232,7 +233,7 @@ void note_elongated_elements(const model::SystemModel& sys, std::ostream& log) {
     const auto& ref = sys.tube().element_reference(e);
     aspect = std::max(aspect, ref.a / ref.b);
   }
-  if (aspect <= 5.0) return;
+  if (aspect <= 8.0) return;
   log << "spinflate: note: the tube's elements are up to " << std::fixed << std::setprecision(1) << aspect
       << " times longer than wide: ring modes with axial waves come out low (free tube, 32 around: n = 4 by 3.7 % at"
          " 12.7, 1.0 % at 7.6, 0.1 % at 4.8); more rows along the axis fix it (docs/validation.md, \"Elongated"

@@ -61,7 +61,7 @@ TEST(Cli, FreeTubeRunsEndToEnd) {
   EXPECT_EQ(r.err.find("times longer than wide"), std::string::npos) << r.err;  // 2.9: no note
 }
 
-// Elements more than 5 times longer than wide get a note on stderr (docs/validation.md,
+// Elements more than 8 times longer than wide get a note on stderr (docs/validation.md,
 // "Elongated elements"): 12 rows of 0.25 m, 16 around of 19.6 mm, aspect 12.7.
 TEST(Cli, ElongatedElementsAreNoted) {
   const fs::path dir = temp_dir("elongated");
