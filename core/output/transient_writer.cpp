@@ -412,6 +412,7 @@ struct TransientWriter::Impl {
   TransientXdmfMesh xdmf_mesh;  // sizes of the meshes the frames' surfaces use
   std::vector<TransientXdmfFrame> xdmf_frames;  // every frame in the file that has a surface
   std::string xmf_path;         // "" until write_xdmf_on_flush
+  int xmf_frames_listed = 0;    // frames the .xmf on disk lists
   int n_coordinates = 0, nodes = 0, coords_per_node = 9;
   int flush_every = 10, frames = 0, since_flush = 0;
   double room_needed = 0.0;  // bytes, TransientWriter::room_needed (constant: set once the series are open)
@@ -480,12 +481,19 @@ struct TransientWriter::Impl {
     return impl;
   }
 
-  void flush() {
+  // `xmf_now`: rewrite the .xmf whatever it lists (the first frame, the end, a new .xmf). Else
+  // it is rewritten at every flush while it lists fewer than 100 frames, then once the file holds
+  // 10 % more frames than it lists: ever more rarely, so that a run of N frames
+  // writes O(N) text in all (about 10 times the final file), not O(N²/flush_every).
+  void flush(bool xmf_now = false) {
     check_status(H5Fflush(file.id(), H5F_SCOPE_LOCAL), "H5Fflush", file.where());
     since_flush = 0;
+    const int listed = xmf_frames_listed;
+    const int held = static_cast<int>(xdmf_frames.size());
+    if (xmf_path.empty() || !(xmf_now || held - listed >= (listed < 100 ? 1 : listed / 10))) return;
     // After the flush, so that the .xmf never names a frame the .h5 on disk does not hold.
-    if (!xmf_path.empty())
-      write_transient_xdmf(xmf_path, std::filesystem::path(path).filename().string(), xdmf_mesh, xdmf_frames);
+    write_transient_xdmf(xmf_path, std::filesystem::path(path).filename().string(), xdmf_mesh, xdmf_frames);
+    xmf_frames_listed = held;
   }
 
   // Before anything of the frame is written: a surface of the wrong size.
@@ -603,7 +611,7 @@ void TransientWriter::append(const TransientFrame& frame) {
     w.flush();
   } else if (w.frames == 1) {  // the first frame at once, so that a viewer has something to open from the start
     const int since = w.since_flush;
-    w.flush();
+    w.flush(true);
     w.since_flush = since;  // the cadence stays every flush_every frames
   }
 }
@@ -658,7 +666,7 @@ void TransientWriter::flush() {
 void TransientWriter::write_xdmf_on_flush(const std::string& xmf_path) {
   impl_->require_open("write_xdmf_on_flush");
   impl_->xmf_path = xmf_path;
-  impl_->flush();
+  impl_->flush(true);
 }
 
 void TransientWriter::finish(const std::string& status) {
@@ -666,7 +674,7 @@ void TransientWriter::finish(const std::string& status) {
   w.require_open("finish");
   replace_attribute(w.transient, "status", status);
   replace_attribute(w.file, "finished_utc", utc_now());
-  w.flush();
+  w.flush(true);
   w.finished = true;
   w.close();
   w.lock.release();  // the run is over: the file may be resumed or rewritten at once

@@ -134,10 +134,11 @@ class TransientWriter {
                           const Eigen::VectorXd& growth_rate);
   /// Flushes now (also done after the first frame, every flush_every frames and by finish()).
   void flush();
-  /// From now on every frame also gets its surface datasets (/transient/surface) and every flush
-  /// (and finish) rewrites the XDMF file `xmf_path` (which refers to the .h5 by its bare name:
-  /// keep both in one folder) for the frames flushed so far; written once at once.
-  /// transient_xdmf.hpp.
+  /// From now on every frame also gets its surface datasets (/transient/surface) and flushes
+  /// rewrite the XDMF file `xmf_path` (which refers to the .h5 by its bare name: keep both in one
+  /// folder) for the frames flushed so far: written at once, after the first frame, at every
+  /// flush for the first 100 frames, then once the file holds 10 % more frames than the .xmf
+  /// lists, and at finish(). transient_xdmf.hpp.
   void write_xdmf_on_flush(const std::string& xmf_path);
   /// Ends the run: /transient@status = `status` ("complete", or "stopped: <reason>"), flush,
   /// close. The destructor closes too, leaving status "running" unless finish() was called.

@@ -9,8 +9,8 @@
 //     rotation is taken out (transient_writer.hpp);
 //   * field data time_s, spin_rate_rad_s, pressure_pa, wrinkle_indicator, buckling_ratio,
 //     frame_angle_rad (inline numbers).
-// The writer rewrites the .xmf at every flush, so a running or killed run has one for the frames
-// its .h5 holds.
+// The writer rewrites the .xmf as frames are flushed (TransientWriter::write_xdmf_on_flush), so a
+// running or killed run has one for all but at most a tenth of the frames its .h5 holds.
 #pragma once
 
 #include <string>

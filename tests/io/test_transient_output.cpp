@@ -876,6 +876,22 @@ TEST_F(TransientTest, XdmfFollowsTheJournal) {
   EXPECT_EQ(check_references(x, path("run.h5"), "run.h5"), 3u * 3);
 }
 
+// A long run does not spend its time rewriting the .xmf: past 100 frames it is rewritten once the
+// file holds 10 % more frames than it lists, so it lags by at most that, and finish() lists all.
+TEST_F(TransientTest, XdmfOfALongRunLagsByAtMostATenth) {
+  TransientWriter w(path("long.h5"), synthetic_run(), synthetic_mesh(), kCoordinates, 1);  // a flush every frame
+  w.write_xdmf_on_flush(path("long.xmf"));
+  for (int k = 0; k < 100; ++k) w.append(frame(k));
+  EXPECT_EQ(count(read_text(path("long.xmf")), "<Grid Name=\"frame_"), 100u);  // every flush up to 100
+  for (int k = 100; k < 250; ++k) w.append(frame(k));
+  const size_t listed = count(read_text(path("long.xmf")), "<Grid Name=\"frame_");
+  EXPECT_GE(listed, 228u);  // 250 / 1.1 rounded up
+  EXPECT_LE(listed, 250u);
+  EXPECT_LT(listed, 250u);  // it did skip rewrites
+  w.finish("complete");
+  EXPECT_EQ(count(read_text(path("long.xmf")), "<Grid Name=\"frame_"), 250u);
+}
+
 TEST_F(TransientTest, XdmfRejectsBadTimes) {
   const TransientXdmfMesh mesh{0, 0, 4, 1};
   EXPECT_THROW(write_transient_xdmf(path("a.xmf"), "a.h5", mesh, {{0, 0.0}, {1, 0.0}}), std::invalid_argument);
