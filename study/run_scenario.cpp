@@ -225,8 +225,7 @@ void write_outputs(const scenario::ScenarioSpec& spec, const RunOptions& options
 // Elements much longer along the axis than around (issue #15 item 1): the element's bending is
 // non-conforming (Adini-Clough-Melosh), and there ring modes with axial waves come out below the
 // ring value that the exact shell bounds them by; above 8 (where n = 4 is off by more than 1 %)
-// the user hears how far
-// (docs/validation.md, "Elongated elements").
+// the user hears how far (docs/validation.md, "Elongated elements").
 void note_elongated_elements(const model::SystemModel& sys, std::ostream& log) {
   double aspect = 0.0;
   for (int e = 0; e < sys.tube().n_elements(); ++e) {

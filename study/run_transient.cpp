@@ -348,7 +348,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
                                                   : "rotating frame: kinetic of the relative velocities, strain minus "
                                                     "centrifugal potential (the Jacobi integral)");
-  if (!xmf_path.empty()) writer->write_xdmf_on_flush(xmf_path);  // refreshed at every flush, written now
+  if (!xmf_path.empty()) writer->write_xdmf_on_flush(xmf_path);  // written now, refreshed by flushes and finish()
   const auto& M = sys.mass_matrix();
   const auto& Pc = sys.frame_matrices().Pc;
   // What a viewer shows of a frame: the viewing surface (tube and bodies) in the inertial frame,
@@ -562,16 +562,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
     return true;
   };
-  // Ends the journal with its final status and writes the .xmf of the frames it holds.
-  auto close_journal = [&](const std::string& status) {
-    writer->finish(status);
-  };
   try {
     driver.run(observer);
   } catch (const StopRequest& r) {
     const std::string why = std::string("interrupted: ") + signal_name(r.signal) + " at t = " + std::to_string(r.time) +
                             " s (frames to t = " + std::to_string(last.time) + " s kept)";
-    close_journal(why);
+    writer->finish(why);
     if (tty) log << "\n";
     throw Interrupted(why, r.signal, last.time);
   } catch (const NoRoom& r) {
@@ -580,14 +576,14 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                   r.needed / 1048576.0);
     const std::string why = std::string("stopped: no room to grow (") + text + ") at t = " + std::to_string(r.time) + " s";
     const bool kept = writer->frames() > 0;
-    close_journal(why);
+    writer->finish(why);
     if (tty) log << "\n";
     throw std::runtime_error("the disk holding '" + h5_path + "' is nearly full or its file-size limit near (" + text +
                              "): " + (kept ? "stopped at t = " + std::to_string(r.time) +
                                                  " s with every frame kept; make room and go on with --resume"
                                            : std::string("stopped before the first frame; make room and run again")));
   } catch (const integrators::IntegrationStopped& e) {
-    close_journal(std::string("stopped: ") + e.what());
+    writer->finish(std::string("stopped: ") + e.what());
     if (tty) log << "\n";
     throw SolverStopped("the integrator stopped at t = " + std::to_string(e.time) + " s: " + e.what(), e.time);
   }
@@ -652,7 +648,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
                             mth.found ? mth.kind + " at " + std::to_string(mth.value) : "none up to " + std::to_string(c.to));
     out << "  (modal sweeps " << std::fixed << std::setprecision(1) << c.seconds << " s)\n" << std::defaultfloat;
   }
-  close_journal("complete");
+  writer->finish("complete");
   return sum;
 }
 

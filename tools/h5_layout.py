@@ -69,7 +69,7 @@ def layout(path):
     with f:
         def attributes(name, obj):
             for a in obj.attrs:
-                key = generic(("" if name == "/" else "/" + name) + "@" + a) if name != "/" else generic("/@" + a)
+                key = generic(("/" if name == "/" else "/" + name) + "@" + a)
                 value = obj.attrs[a]
                 kind = "string" if isinstance(value, (str, bytes)) or (
                     isinstance(value, np.ndarray) and value.dtype.kind in "SUO") else "int"
@@ -115,8 +115,6 @@ def doc_rows(doc_path):
         if " attribute" in first:  # `/g` attribute(s) `a`, `b`
             group = base.rstrip("/")
             keys = [(group or "/") + "@" + n for n in names[1:]]
-            if group == "":
-                keys = ["/@" + n for n in names[1:]]
         else:
             group = base.rsplit("@", 1)[0] if "@" in base else base.rsplit("/", 1)[0]
             for n in names:
