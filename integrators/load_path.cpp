@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/linalg/klu_lu.hpp"
+#include "core/linalg/sparse_lu.hpp"
 #include "integrators/static_kkt.hpp"
 
 namespace spinflate::integrators {
@@ -119,7 +119,7 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
     for (int i = 0; i < m; ++i) lambda(i) = 1.0 + 1e-3 * i;
     assemble(p0.q, lambda, 1.0, model::LoadState{1.0, 1.0, 0.0});
   }
-  linalg::KluLu lu;
+  linalg::SparseLu lu(sys.solver_choices().sparse_lu);
   std::string why;
 
   auto residual = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& lambda, double mu) {

@@ -4,7 +4,7 @@
 #include <memory>
 #include <sstream>
 
-#include "core/linalg/klu_lu.hpp"
+#include "core/linalg/sparse_lu.hpp"
 #include "core/assembly/fixed_pattern.hpp"
 #include "integrators/static_kkt.hpp"
 
@@ -27,7 +27,7 @@ struct Newton {
   double force_scale; // for the relative residual
   bool gauge;
   const Eigen::VectorXd& g;  // gauge row (M t0), when used
-  linalg::KluLu& lu;
+  linalg::SparseLu& lu;
   Kkt& kkt_;
   mutable double rcond = 0.0;
 
@@ -97,11 +97,12 @@ struct StaticSolver::Data {
   double floor_force = 0.0; // force of a 1 nm deflection
   bool free_rotation = false;
   Eigen::VectorXd gauge_row;
-  mutable linalg::KluLu lu;
+  mutable linalg::SparseLu lu;
   mutable std::unique_ptr<Kkt> kkt;
+  explicit Data(linalg::LuBackend backend) : lu(backend) {}
 };
 
-StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Data) {
+StaticSolver::StaticSolver(const model::SystemModel& sys) : sys_(sys), d_(new Data(sys.solver_choices().sparse_lu)) {
   const Eigen::VectorXd& q0 = sys.reference_coordinates();
   d_->kd = sys.stiffness_scale();
   d_->floor_force = 1e-9 * d_->kd * std::sqrt(static_cast<double>(sys.n_coordinates()));

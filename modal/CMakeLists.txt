@@ -10,4 +10,4 @@ add_library(spinflate_modal
 )
 target_include_directories(spinflate_modal PUBLIC ${SPINFLATE_INCLUDES})
 target_link_libraries(spinflate_modal PUBLIC spinflate_core spinflate_constrained_eigen Eigen3::Eigen Spectra::Spectra
-                      PRIVATE spinflate_warnings)
+                      PRIVATE spinflate_linalg spinflate_warnings)

@@ -5,11 +5,15 @@
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
+#include <optional>
+#include <string>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
+#include "core/linalg/blas_info.hpp"
 #include "core/linalg/node_amd_ordering.hpp"
+#include "core/linalg/supernodal_cholesky.hpp"
 
 namespace spinflate::modal {
 
@@ -43,6 +47,45 @@ class ShiftInvertLdlt {
   const SparseMatrix& K_;
   const SparseMatrix& M_;
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Ordering> ldlt_;
+  mutable int applications_ = 0;
+};
+
+// The same operator with CHOLMOD's supernodal LLᵀ on the same fill-reducing ordering (the
+// ordering is computed by `Ordering` on the full pattern, as the simplicial solver would).
+template <typename Ordering>
+class ShiftInvertSupernodal {
+ public:
+  using Scalar = double;
+  ShiftInvertSupernodal(const SparseMatrix& K, const SparseMatrix& M) : K_(K), M_(M) {}
+  Eigen::Index rows() const { return K_.rows(); }
+  Eigen::Index cols() const { return K_.cols(); }
+  /// False where K − σM is not positive definite (the caller falls back to LDLᵀ).
+  bool try_shift(double sigma, std::string& why) {
+    const SparseMatrix A = K_ - sigma * M_;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P;
+    Ordering()(A, P);
+    const std::vector<int> perm(P.indices().data(), P.indices().data() + P.size());
+    if (!llt_.factor(A, perm, why)) return false;
+    factored_shift_ = sigma;
+    return true;
+  }
+  // Spectra sets the shift once when it is constructed: the factorization try_shift made is kept.
+  void set_shift(double sigma) {
+    std::string why;
+    if (factored_shift_ == sigma) return;
+    if (!try_shift(sigma, why)) throw std::runtime_error("free_vibration: supernodal factorization failed: " + why);
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    llt_.solve(x_in, y_out);
+    ++applications_;
+  }
+  int applications() const { return applications_; }
+
+ private:
+  const SparseMatrix& K_;
+  const SparseMatrix& M_;
+  linalg::SupernodalCholesky llt_;
+  std::optional<double> factored_shift_;
   mutable int applications_ = 0;
 };
 
@@ -88,10 +131,8 @@ Eigen::VectorXd to_hz(const Eigen::VectorXd& w2) {
 
 // Shift-invert Lanczos on (K − σM)⁻¹M with `Op` as the inverse; B products with `Mb`.
 template <typename Op>
-void krylov_solve(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& Mb, const FreeVibrationOptions& opt,
-                  int wanted, FreeVibrationResult& r) {
-  const int n = static_cast<int>(K.rows());
-  Op op(K, M);
+void krylov_solve(Op& op, const SparseMatrix& Mb, const FreeVibrationOptions& opt, int wanted, FreeVibrationResult& r) {
+  const int n = static_cast<int>(op.rows());
   Spectra::SparseSymMatProd<double> bop(Mb);
   const int ncv = std::min(n, std::max(2 * wanted + 1, 20));
   Spectra::SymGEigsShiftSolver<Op, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert> solver(
@@ -104,6 +145,28 @@ void krylov_solve(const SparseMatrix& K, const SparseMatrix& M, const SparseMatr
   r.iterations = static_cast<int>(solver.num_iterations());
   r.operator_applications = op.applications();
   split(solver.eigenvalues(), solver.eigenvectors(), opt, r);
+}
+
+// Supernodal LLᵀ where asked for (or, on Auto, where an optimized BLAS is loaded) and K − σM is
+// positive definite; simplicial LDLᵀ otherwise.
+template <typename Ordering>
+void krylov_with_ordering(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& Mb,
+                          const FreeVibrationOptions& opt, int wanted, FreeVibrationResult& r) {
+  using F = linalg::CholeskyBackend;
+  const std::string blas = linalg::optimized_blas();
+  const bool large = K.rows() >= kSupernodalMinCoordinates;
+  if (opt.factorization == F::Supernodal || (opt.factorization == F::Auto && !blas.empty() && large)) {
+    ShiftInvertSupernodal<Ordering> op(K, M);
+    std::string why;
+    if (op.try_shift(r.shift, why)) {
+      r.factorization = "supernodal LLT (" + (blas.empty() ? std::string("reference BLAS") : blas) + ")";
+      krylov_solve(op, Mb, opt, wanted, r);
+      return;
+    }
+  }
+  ShiftInvertLdlt<Ordering> op(K, M);
+  r.factorization = "simplicial LDLT";
+  krylov_solve(op, Mb, opt, wanted, r);
 }
 
 }  // namespace
@@ -137,9 +200,9 @@ FreeVibrationResult free_vibration(const SparseMatrix& K, const SparseMatrix& M,
   SparseMatrix Mb = M;
   Mb.prune(0.0);
   if (opt.coordinates_per_node == 9)
-    krylov_solve<ShiftInvertLdlt<linalg::NodeAmdOrdering<int, 9>>>(K, M, Mb, opt, wanted, r);
+    krylov_with_ordering<linalg::NodeAmdOrdering<int, 9>>(K, M, Mb, opt, wanted, r);
   else
-    krylov_solve<ShiftInvertLdlt<Eigen::AMDOrdering<int>>>(K, M, Mb, opt, wanted, r);
+    krylov_with_ordering<Eigen::AMDOrdering<int>>(K, M, Mb, opt, wanted, r);
   return r;
 }
 

@@ -8,6 +8,8 @@
 // reported apart and are not counted among the numbered elastic modes.
 #pragma once
 
+#include "core/linalg/lu_backend.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 #include <optional>
@@ -16,6 +18,10 @@
 namespace spinflate::modal {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+/// Auto takes the supernodal Cholesky from this many coordinates (60×6 has 3 294: there the
+/// simplicial one is as fast; docs/performance.md "Free-tube modal solve").
+inline constexpr int kSupernodalMinCoordinates = 5000;
 
 struct FreeVibrationOptions {
   int modes = 10;                 ///< elastic modes wanted
@@ -29,6 +35,11 @@ struct FreeVibrationOptions {
   /// computed on the node graph (core/linalg/node_amd_ordering.hpp; same fill, a fraction of the
   /// time); 1: scalar AMD, for any matrix.
   int coordinates_per_node = 1;
+  /// The factorization of K − σM: Eigen's simplicial LDLᵀ, or CHOLMOD's supernodal LLᵀ (its
+  /// dense blocks in the BLAS; core/linalg/supernodal_cholesky.hpp). Auto: supernodal where an
+  /// optimized BLAS (OpenBLAS) is loaded, simplicial otherwise. A supernodal factorization that
+  /// finds K − σM not positive definite (a shift above the lowest eigenvalue) falls back to LDLᵀ.
+  linalg::CholeskyBackend factorization = linalg::CholeskyBackend::Auto;
 };
 
 struct FreeVibrationResult {
@@ -41,6 +52,8 @@ struct FreeVibrationResult {
   int iterations = 0;              ///< Lanczos restarts (Krylov)
   int operator_applications = 0;   ///< solves with the factor (Krylov)
   std::string solver;              ///< "krylov" or "dense"
+  /// Krylov: "simplicial LDLT" or "supernodal LLT (<BLAS>)", what factored K − σM.
+  std::string factorization;
 
   Eigen::VectorXd frequency_hz() const;        ///< √ω² / 2π (negative ω² gives −√|ω²|/2π)
   Eigen::VectorXd rigid_frequency_hz() const;

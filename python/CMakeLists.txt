@@ -17,5 +17,5 @@ set(py_dir ${CMAKE_CURRENT_BINARY_DIR}/spinflate)
 # would only lengthen the link).
 pybind11_add_module(spinflate_python MODULE NO_EXTRAS spinflate/module.cpp)
 set_target_properties(spinflate_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${py_dir})
-target_link_libraries(spinflate_python PRIVATE spinflate_study spinflate_warnings)
+target_link_libraries(spinflate_python PRIVATE spinflate_study spinflate_linalg spinflate_warnings)
 configure_file(spinflate/__init__.py ${py_dir}/__init__.py COPYONLY)

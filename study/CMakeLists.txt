@@ -39,7 +39,7 @@ set_source_files_properties(provenance.cpp PROPERTIES
   INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated
   COMPILE_DEFINITIONS "SPINFLATE_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";SPINFLATE_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";SPINFLATE_BUILD_FLAGS=\"${spinflate_flags}\";SPINFLATE_YAML_CPP_VERSION=\"${yaml-cpp_VERSION}\";SPINFLATE_SPECTRA_VERSION=\"${Spectra_VERSION}\"")
 target_link_libraries(spinflate_study PUBLIC spinflate_core spinflate_modal spinflate_sweep spinflate_multibody_dae spinflate_transient
-                      spinflate_integrators spinflate_scenario spinflate_output PRIVATE SuiteSparse::KLU spinflate_warnings)
+                      spinflate_integrators spinflate_scenario spinflate_output PRIVATE spinflate_linalg SuiteSparse::KLU spinflate_warnings)
 
 # The MPI task farm over the points of a stability map (optional: Debian's OpenMPI).
 if(SPINFLATE_HAVE_MPI)

@@ -164,7 +164,7 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
   };
   cap(spec.tube.ends.root, 0, "root");
   cap(spec.tube.ends.tip, mesh.axial, "tip");
-  return model::SystemModel(std::move(tube), std::move(bodies), std::move(cs), std::move(caps));
+  return model::SystemModel(std::move(tube), std::move(bodies), std::move(cs), std::move(caps), spec.solver);
 }
 
 int body_index(const model::SystemModel& sys, const std::string& name) {

@@ -48,6 +48,7 @@ output::RunInfo run_info(const scenario::ScenarioSpec& spec, const RunOptions& o
   info.git_revision = git_revision();
   info.build = build_description();
   info.dependencies = dependency_versions();
+  info.linear_algebra = describe_linear_algebra(spec.solver);
   info.started_utc = started;
   return info;
 }
@@ -98,6 +99,7 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
   modal::FreeVibrationOptions opt;
   opt.modes = ms.modes;
   opt.coordinates_per_node = 9;  // a lone tube: r, r_x, r_y per node (node-graph ordering)
+  opt.factorization = sys.solver_choices().cholesky;
   if (ms.shift) opt.shift = -(*ms.shift) * (*ms.shift);  // K + α²M = K − σM with σ = −α²
   opt.solver = ms.solver == scenario::ModalAnalysisSpec::Solver::Dense ? modal::FreeVibrationOptions::Solver::Dense
                                                                         : modal::FreeVibrationOptions::Solver::Krylov;
@@ -105,8 +107,11 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
   const auto r = modal::free_vibration(K, M, opt);
   log_solve(log, r.solver + " eigensolve", seconds_since(t1), r.solver == "krylov", std::sqrt(-r.shift),
             r.operator_applications);
+  if (!r.factorization.empty()) log << "spinflate: K - sigma M factored by " << r.factorization << "\n";
 
-  output::ModalData& d = begin_modal_data(s, r.solver, describe(opt), r.frequency_hz());
+  output::ModalData& d = begin_modal_data(
+      s, r.solver, describe(opt) + (r.factorization.empty() ? "" : ", factorization " + r.factorization),
+      r.frequency_hz());
   const Eigen::Index n = d.frequency_hz.size();
   for (Eigen::Index i = 0; i < n; ++i) {
     // r = ±iω for the undamped problem; a negative ω² (unstable) is a real pair ±√|ω²|.

@@ -155,6 +155,7 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
       modal::ConstrainedProblem problem = modal::linearize(sys, p.q, p.lambda, held, model::Linearization::Correct);
       problem.K -= integrators::body_load_jacobian(sys, opt.loads, p.q, p.factor);
       modal::ConstrainedEigenOptions eo;
+      eo.sparse_lu = sys.solver_choices().sparse_lu;
       // At least 4: with fewer, the Krylov iteration can settle on the lowest oscillatory pair and
       // miss the real root of the descending branch (seen with 1 on the coarse Brazier tube).
       eo.modes = std::max(st.modes, 4);

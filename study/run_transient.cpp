@@ -1,3 +1,4 @@
+#include "core/linalg/sparse_lu.hpp"
 #include "study/run_transient.hpp"
 
 #include <Eigen/Geometry>
@@ -276,6 +277,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const bool reduced = t.linear_solver == L::Reduced || (t.linear_solver == L::Auto && index3);
     io.linear_solver = reduced ? integrators::IdaOptions::LinearSolver::Reduced : integrators::IdaOptions::LinearSolver::Klu;
     io.klu_btf = t.linear_solver != L::KluNoBtf;
+    io.sparse_lu = sys.solver_choices().sparse_lu;
   }
   if (resume) io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
   // The loads' kinks (ramp starts and ends, steps): the driver restarts the integrator there.
@@ -338,11 +340,17 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     std::ostringstream newton;
     newton << "jacobian_refresh " << t.jacobian_refresh << ", max_newton_iterations " << t.max_newton_iterations;
     writer->set_attribute("newton_policy", newton.str());
-    writer->set_attribute("linear_solver",
-                          io.linear_solver == integrators::IdaOptions::LinearSolver::Reduced
-                              ? "reduced (v eliminated; KLU on the n + m unknowns, AMD)"
-                              : (io.klu_btf ? "klu (KLU on the whole Newton matrix: BTF, AMD)"
-                                            : "klu_no_btf (KLU on the whole Newton matrix: AMD)"));
+    if (io.linear_solver == integrators::IdaOptions::LinearSolver::Reduced) {
+      // The reduced system has n + m unknowns; Auto resolves on that size (core/linalg/sparse_lu.hpp).
+      const linalg::LuBackend lu = io.sparse_lu == linalg::LuBackend::Auto ? linalg::auto_lu_backend(n + m) : io.sparse_lu;
+      writer->set_attribute("linear_solver", std::string("reduced (v eliminated; ") +
+                                                 (lu == linalg::LuBackend::Umfpack ? "UMFPACK" : "KLU, AMD") +
+                                                 " on the n + m unknowns; sparse_lu " +
+                                                 linalg::lu_backend_name(io.sparse_lu) + ")");
+    } else {
+      writer->set_attribute("linear_solver", io.klu_btf ? "klu (KLU on the whole Newton matrix: BTF, AMD)"
+                                                        : "klu_no_btf (KLU on the whole Newton matrix: AMD)");
+    }
   }
   writer->set_attribute("frame", frame_name(t.frame));
   writer->set_attribute("energy", inertial_energy ? "inertial: kinetic of the inertial velocities"
@@ -470,6 +478,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const Eigen::VectorXd lambda = dae.constraint_scale() * yy.segment(2 * n, m);
     const auto problem = modal::linearize(sys, yy.head(n), lambda, load, model::Linearization::Correct);
     modal::ConstrainedEigenOptions eo;
+    eo.sparse_lu = sys.solver_choices().sparse_lu;
     eo.modes = t.modal_modes;
     eo.max_zero_modes = 2;
     try {

@@ -1,3 +1,5 @@
+#include "core/linalg/blas_info.hpp"
+#include "core/linalg/sparse_lu.hpp"
 #include "study/solver_settings.hpp"
 
 #include <sstream>
@@ -21,6 +23,20 @@ std::string describe(const modal::FreeVibrationOptions& o) {
   if (o.shift) s << *o.shift << " rad^2/s^2";
   else s << "auto (-1e-6 mean diag K / mean diag M)";
   s << ", rigid tolerance " << o.rigid_tolerance << ", at most " << o.max_rigid_modes << " rigid modes";
+  return s.str();
+}
+
+std::string describe_linear_algebra(const model::SolverChoices& c) {
+  const std::string blas = linalg::optimized_blas();
+  std::ostringstream s;
+  s << "BLAS " << (blas.empty() ? std::string("reference (not optimized)") : blas) << "; sparse_lu "
+    << linalg::lu_backend_name(c.sparse_lu);
+  if (c.sparse_lu == linalg::LuBackend::Auto)
+    s << (blas.empty() ? " (KLU: no optimized BLAS)"
+                       : " (UMFPACK from " + std::to_string(linalg::SparseLu::kUmfpackMinRows) + " rows, KLU below)");
+  s << "; cholesky " << linalg::cholesky_backend_name(c.cholesky);
+  if (c.cholesky == linalg::CholeskyBackend::Auto)
+    s << (blas.empty() ? " (simplicial: no optimized BLAS)" : " (supernodal from " + std::to_string(modal::kSupernodalMinCoordinates) + " coordinates, simplicial below)");
   return s.str();
 }
 

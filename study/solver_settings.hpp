@@ -12,6 +12,10 @@ namespace spinflate::study {
 /// "lanczos (krylov): modes 10, tolerance 1e-10, shift sigma auto, rigid tolerance 1e-09, ..."
 std::string describe(const modal::FreeVibrationOptions& o);
 
+/// "BLAS OpenBLAS 0.3.21 …; sparse_lu auto (UMFPACK from 2000 rows, the BLAS being optimized;
+/// KLU below); cholesky auto (…)": the root attribute `linear_algebra` of every result file.
+std::string describe_linear_algebra(const model::SolverChoices& c);
+
 /// "statics: Newton tolerance 1e-09, ...; eigen: krylov, roots 15, Arnoldi tolerance 1e-12, ..."
 std::string describe(const modal::OperatingPointOptions& o);
 

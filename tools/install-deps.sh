@@ -7,7 +7,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev                 # Eigen 3.4
   libsundials-dev               # SUNDIALS 6.4 (IDAS, KLU linear solver)
-  libsuitesparse-dev            # KLU, UMFPACK, AMD, COLAMD
+  libsuitesparse-dev            # KLU, UMFPACK, CHOLMOD, AMD, COLAMD
+  libopenblas0-pthread          # OpenBLAS: UMFPACK's and CHOLMOD's dense kernels (docs/performance.md; run on one thread)
   libhdf5-dev                   # HDF5 C library
   libyaml-cpp-dev               # yaml-cpp 0.7
   libgtest-dev                  # GoogleTest

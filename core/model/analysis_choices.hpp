@@ -3,6 +3,8 @@
 // layer translates between mirrored copies.
 #pragma once
 
+#include "core/linalg/lu_backend.hpp"
+
 namespace spinflate::model {
 
 /// Stiffness of the linearization (docs/theory/model_facts.md §4.2): Correct = K_T with Σλ∇²Φ
@@ -15,5 +17,12 @@ enum class DaeFormulation { Index3, Index2 };
 
 /// The parameter a sweep varies.
 enum class SweepParameter { Spin, Pressure };
+
+/// The scenario's `solver:` section: which sparse factorizations the solvers use. Auto picks by
+/// the matrix's size and by the BLAS the process has loaded (core/linalg/sparse_lu.hpp).
+struct SolverChoices {
+  linalg::LuBackend sparse_lu = linalg::LuBackend::Auto;
+  linalg::CholeskyBackend cholesky = linalg::CholeskyBackend::Auto;
+};
 
 }  // namespace spinflate::model

@@ -6,8 +6,12 @@ namespace spinflate::model {
 
 
 SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints,
-                         std::vector<CapModel> caps)
-    : tube_(std::move(tube)), bodies_(std::move(bodies)), constraints_(std::move(constraints)), caps_(std::move(caps)) {
+                         std::vector<CapModel> caps, SolverChoices solver)
+    : tube_(std::move(tube)),
+      bodies_(std::move(bodies)),
+      constraints_(std::move(constraints)),
+      caps_(std::move(caps)),
+      solver_(solver) {
   n_ = tube_.n_coordinates() + body::kNcfCoords * static_cast<int>(bodies_.size());
   if (constraints_.n_coordinates() != n_)
     throw std::invalid_argument("SystemModel: the constraint set was built for another coordinate count");

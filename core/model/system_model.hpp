@@ -59,7 +59,10 @@ struct CapModel {
 class SystemModel {
  public:
   SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constraints::ConstraintSet constraints,
-              std::vector<CapModel> caps = {});
+              std::vector<CapModel> caps = {}, SolverChoices solver = {});
+
+  /// Which sparse factorizations the solvers of this model use (the scenario's `solver:`).
+  const SolverChoices& solver_choices() const { return solver_; }
 
   const ShellModel& tube() const { return tube_; }
   const std::vector<BodyModel>& bodies() const { return bodies_; }
@@ -121,6 +124,7 @@ class SystemModel {
   std::vector<BodyModel> bodies_;
   constraints::ConstraintSet constraints_;
   std::vector<CapModel> caps_;
+  SolverChoices solver_;
   std::vector<shell::PressureReference> pressure_refs_;  ///< one per distinct element size
   std::vector<int> pressure_ref_of_;                     ///< element → index into pressure_refs_
   int n_ = 0;

@@ -160,6 +160,7 @@ void write_run_header(const h5::File& file, const RunInfo& run, const MeshData& 
   h5::write_attribute(file, "git_revision", run.git_revision);
   h5::write_attribute(file, "build", run.build);
   h5::write_attribute(file, "dependencies", run.dependencies);
+  h5::write_attribute(file, "linear_algebra", run.linear_algebra);
   h5::write_attribute(file, "started_utc", run.started_utc);
   if (finished) h5::write_attribute(file, "finished_utc", utc_now());
   write_mesh(file, mesh);

@@ -78,6 +78,7 @@ struct RunInfo {
   std::string git_revision;   ///< source commit of the build (study/provenance.hpp)
   std::string build;          ///< build type, compiler and flags
   std::string dependencies;   ///< versions of the libraries it was built with
+  std::string linear_algebra; ///< the BLAS the run loaded and the scenario's sparse factorization choices
   std::string started_utc;    ///< when the run began, ISO 8601 UTC
 };
 

@@ -153,6 +153,22 @@ ElementSpec read_element(MapReader& map) {
   return e;
 }
 
+model::SolverChoices read_solver(MapReader& map) {
+  map.expect_keys({"sparse_lu", "cholesky"});
+  model::SolverChoices c;
+  using L = linalg::LuBackend;
+  using C = linalg::CholeskyBackend;
+  if (const auto lu = map.optional("sparse_lu"))
+    c.sparse_lu = lu->as_choice<L>({{"auto", L::Auto}, {"klu", L::Klu}, {"umfpack", L::Umfpack}}, "unknown sparse LU",
+                                   "auto (UMFPACK from 2000 rows where an optimized BLAS is loaded, KLU otherwise), klu, umfpack");
+  if (const auto ch = map.optional("cholesky"))
+    c.cholesky = ch->as_choice<C>({{"auto", C::Auto}, {"simplicial", C::Simplicial}, {"supernodal", C::Supernodal}},
+                                  "unknown Cholesky",
+                                  "auto (supernodal from 5000 coordinates where an optimized BLAS is loaded), simplicial, supernodal");
+  map.finish();
+  return c;
+}
+
 // A quantity's allowed values for messages, with the upper end of the program's physical scope.
 struct Range {
   const char* allowed;
@@ -685,7 +701,7 @@ OutputSpec read_output(MapReader& map, const std::string& scenario_name) {
 
 ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
   MapReader map(ctx, root, "", root.Mark());
-  map.expect_keys({"scenario", "description", "tube", "bodies", "element", "analyses", "output"});
+  map.expect_keys({"scenario", "description", "tube", "bodies", "element", "solver", "analyses", "output"});
   ScenarioSpec spec;
   spec.name = read_scenario_name(map);
   if (const auto description = map.optional("description")) spec.description = description->as_string();
@@ -695,6 +711,10 @@ ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
   if (const auto element = map.optional("element")) {
     MapReader e = element->as_map();
     spec.element = read_element(e);
+  }
+  if (const auto solver = map.optional("solver")) {
+    MapReader s = solver->as_map();
+    spec.solver = read_solver(s);
   }
   spec.analyses = read_analyses(map.required("analyses"));
   spec.output.file = spec.name + ".h5";
@@ -762,7 +782,7 @@ ScenarioSpec load_scenario_string(const std::string& yaml_text, const std::strin
                               : root.IsSequence()                ? "a sequence"
                                                                  : "a scalar";
     throw ScenarioError(display_name, "", "the scenario must be a map of keys at the top level, found " + found,
-                        std::nullopt, "scenario, description, tube, bodies, element, analyses, output");
+                        std::nullopt, "scenario, description, tube, bodies, element, solver, analyses, output");
   }
 
   std::map<std::string, std::string> override_locations = apply_overrides(root, overrides);

@@ -326,6 +326,7 @@ struct ScenarioSpec {
   TubeSpec tube;
   std::vector<BodySpec> bodies;
   ElementSpec element;
+  model::SolverChoices solver;  ///< `solver:` section (sparse_lu, cholesky)
   std::vector<AnalysisSpec> analyses;
   OutputSpec output;
   /// The input after --set overrides: the original text (comments kept) when there are

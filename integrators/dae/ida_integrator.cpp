@@ -416,7 +416,7 @@ IdaIntegrator::IdaIntegrator(DaeSystem& system, double t0, const Eigen::VectorXd
   if (options.linear_solver == IdaOptions::LinearSolver::Reduced) {
     const int nv = system.velocity_rows();
     if (nv <= 0) throw std::invalid_argument("IdaIntegrator: the reduced linear solver needs a system with velocity rows");
-    d.LS_klu = make_reduced_newton_solver(n, nv, d.ctx);
+    d.LS_klu = make_reduced_newton_solver(n, nv, d.ctx, options.sparse_lu);
   } else {
     d.LS_klu = check_ptr(SUNLinSol_KLU(d.nv_y, d.A, d.ctx), "SUNLinSol_KLU");
     SUNLinSol_KLUGetCommon(d.LS_klu)->btf = options.klu_btf ? 1 : 0;  // read by the first klu_analyze

@@ -38,6 +38,8 @@
 #include <string>
 #include <vector>
 
+#include "core/linalg/lu_backend.hpp"
+
 namespace spinflate::integrators {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -87,6 +89,8 @@ struct IdaOptions {
   enum class LinearSolver { Klu, Reduced };
   LinearSolver linear_solver = LinearSolver::Klu;
   bool klu_btf = true;
+  /// Reduced: the sparse LU of the reduced matrix (core/linalg/sparse_lu.hpp).
+  linalg::LuBackend sparse_lu = linalg::LuBackend::Auto;
   /// The modified-Newton policy (docs/performance.md "The Newton policy"). IDAS re-forms and
   /// refactors the Newton matrix when c_j = α/h has changed by more than this fraction since the
   /// last factorization (IDASetDeltaCjLSetup; SUNDIALS' default 0.25), besides after a failed

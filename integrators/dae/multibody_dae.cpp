@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/linalg/klu_lu.hpp"
+#include "core/linalg/sparse_lu.hpp"
 #include "core/model/rotating_frame.hpp"
 
 namespace spinflate::integrators {
@@ -173,7 +173,7 @@ void MultibodyDae::velocity_constraint_derivative(const Eigen::VectorXd& v, Spar
 void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, const Eigen::VectorXd& v_in,
                                       Eigen::VectorXd& y0, Eigen::VectorXd& yp0, double position_tolerance) const {
   if (q_in.size() != n_ || v_in.size() != n_) throw std::invalid_argument("consistent_initial: wrong sizes");
-  linalg::KluLu lu;
+  linalg::SparseLu lu(sys_.solver_choices().sparse_lu);
   std::string why;
   // [M, cΦ_qᵀ; cΦ_q, 0], c the scale of the step.
   assembly::FixedPatternAssembler assembler(n_ + m_, n_ + m_);

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/linalg/klu_lu.hpp"
+#include "core/linalg/sparse_lu.hpp"
 
 namespace spinflate::integrators {
 
@@ -29,7 +29,8 @@ struct Reduced {
   SparseMatrix a22;
   std::vector<int> a22_source;  // entry of A behind each a22 value
   SparseMatrix reduced;
-  linalg::KluLu lu{false};      // BTF only adds fill here (docs/performance.md "Fine meshes")
+  linalg::SparseLu lu;  // KLU without BTF, which only adds fill here (docs/performance.md "Fine meshes")
+  explicit Reduced(linalg::LuBackend backend) : lu(backend, false) {}
   double cj = 0.0;
   Eigen::VectorXd rhs;
   sunindextype last_flag = SUNLS_SUCCESS;
@@ -155,11 +156,11 @@ int free_solver(SUNLinearSolver S) {
 
 }  // namespace
 
-SUNLinearSolver make_reduced_newton_solver(int size, int n, SUNContext ctx) {
+SUNLinearSolver make_reduced_newton_solver(int size, int n, SUNContext ctx, linalg::LuBackend backend) {
   if (n <= 0 || size < 2 * n) throw std::invalid_argument("make_reduced_newton_solver: needs size >= 2n, n > 0");
   SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
   if (S == nullptr) throw std::runtime_error("SUNLinSolNewEmpty failed");
-  auto* c = new Reduced;
+  auto* c = new Reduced(backend);
   c->size = size;
   c->n = n;
   S->content = c;

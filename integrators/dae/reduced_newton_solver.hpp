@@ -20,10 +20,13 @@
 
 #include <sundials/sundials_linearsolver.h>
 
+#include "core/linalg/lu_backend.hpp"
+
 namespace spinflate::integrators {
 
 /// A new solver for Newton matrices of `size` unknowns whose first `n` rows are q̇ − v (see
-/// above). Freed with SUNLinSolFree.
-SUNLinearSolver make_reduced_newton_solver(int size, int n, SUNContext ctx);
+/// above), factoring the reduced matrix with `backend`. Freed with SUNLinSolFree.
+SUNLinearSolver make_reduced_newton_solver(int size, int n, SUNContext ctx,
+                                           linalg::LuBackend backend = linalg::LuBackend::Auto);
 
 }  // namespace spinflate::integrators

@@ -1,7 +1,7 @@
 #include "modal/constrained/constrained_eigen.hpp"
 #include "modal/constrained/mode_normalization.hpp"
 
-#include "core/linalg/klu_lu.hpp"
+#include "core/linalg/sparse_lu.hpp"
 
 #include <Eigen/Dense>
 #include <Spectra/GenEigsRealShiftSolver.h>
@@ -222,8 +222,8 @@ SparseMatrix shifted_quadratic(const ConstrainedProblem& p, const Prepared& d, d
 class CompanionShiftInvert {
  public:
   using Scalar = double;
-  CompanionShiftInvert(const ConstrainedProblem& p, const Prepared& d)
-      : p_(p), d_(d), size_(2 * d.n + std::max(d.m, 2)), rhs_(d.n + d.m) {}
+  CompanionShiftInvert(const ConstrainedProblem& p, const Prepared& d, linalg::LuBackend lu)
+      : p_(p), d_(d), size_(2 * d.n + std::max(d.m, 2)), rhs_(d.n + d.m), lu_(lu) {}
   Eigen::Index rows() const { return size_; }
   Eigen::Index cols() const { return size_; }
   void set_shift(double alpha) {
@@ -256,7 +256,7 @@ class CompanionShiftInvert {
   const Prepared& d_;
   Eigen::Index size_;
   double alpha_ = 0.0;
-  linalg::KluLu lu_;
+  linalg::SparseLu lu_;
   mutable Eigen::VectorXd rhs_;
   mutable int applications_ = 0;
 };
@@ -269,7 +269,7 @@ void solve_krylov(const ConstrainedProblem& p, const ConstrainedEigenOptions& op
   if (!std::isfinite(res.alpha) || res.alpha == 0.0)
     throw std::invalid_argument("constrained_eigen: shift_alpha must be finite and non-zero");
 
-  CompanionShiftInvert op(p, d);
+  CompanionShiftInvert op(p, d, opt.sparse_lu);
   const int size = static_cast<int>(op.rows());
   const int finite = 2 * (d.n - d.m);  // finite roots when M is definite on null(Φ_q)
   const int nev = std::min(finite, 2 * (opt.modes + opt.max_zero_modes));

@@ -36,6 +36,8 @@
 #include <optional>
 #include <string>
 
+#include "core/linalg/lu_backend.hpp"
+
 namespace spinflate::modal {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -50,6 +52,8 @@ struct ConstrainedProblem {
 
 struct ConstrainedEigenOptions {
   int modes = 10;  ///< non-zero roots wanted (one per conjugate pair; each real root counts as one)
+  /// The sparse LU of P(α) (core/linalg/sparse_lu.hpp; the model's `solver.sparse_lu`).
+  linalg::LuBackend sparse_lu = linalg::LuBackend::Auto;
   /// Real shift α (rad/s). nullopt: α = 1e-3 · ω_ref, ω_ref = √(mean|diag K| / mean|diag M|); this
   /// is the shift free_vibration uses (σ = −1e-6 ω_ref² in ω² terms). For undamped modes
   /// |r − α|² = α² + ω², so any real α returns the lowest frequencies first; a small α keeps

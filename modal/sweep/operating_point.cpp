@@ -50,7 +50,9 @@ OperatingPoint analyse_operating_point(const integrators::StaticSolver& solver, 
   }
   out.problem = linearize(sys, out.equilibrium.q, out.equilibrium.lambda, load, options.linearization);
   try {
-    out.eigen = constrained_eigen(out.problem, options.eigen);
+    ConstrainedEigenOptions eo = options.eigen;
+    eo.sparse_lu = sys.solver_choices().sparse_lu;
+    out.eigen = constrained_eigen(out.problem, eo);
   } catch (const std::runtime_error& e) {
     out.message = std::string("eigensolve failed: ") + e.what();
     return out;

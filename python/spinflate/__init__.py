@@ -9,7 +9,7 @@
 Everything is in SI units (m, kg, s, Pa; rad, rad/s). docs/python.md has more.
 """
 from ._core import (ScenarioError, Scenario, SolverStopped, __version__, load_scenario,  # noqa: F401
-                    load_scenario_string, run)
+                    keep_freed_memory, load_scenario_string, run)
 
 
 def read_transient(path):

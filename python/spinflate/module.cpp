@@ -14,6 +14,7 @@
 #include <sstream>
 #include <variant>
 
+#include "core/linalg/allocator_tuning.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "study/run_scenario.hpp"
@@ -247,4 +248,9 @@ PYBIND11_MODULE(_core, m) {
         "numpy arrays, or None), and the printed text as out and log (quiet=True; else it goes to the terminal). "
         "Raises ScenarioError for bad input, SolverStopped for a transient the integrator could not continue "
         "(frames kept), KeyboardInterrupt on Ctrl-C during a run in time (frames kept).");
+  m.def("keep_freed_memory", &linalg::keep_freed_memory,
+        "Process-wide: glibc keeps freed large blocks for reuse instead of returning them to the system, so that "
+        "repeated sparse factorizations of fine meshes do not page-fault their factors in again (about 2x faster "
+        "transients at 60x24; the spinflate command does this itself). The process keeps its peak memory. Returns "
+        "False where the C library has no such setting.");
 }

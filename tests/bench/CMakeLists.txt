@@ -5,7 +5,7 @@ target_link_libraries(spinflate_bench_matrices PUBLIC spinflate_multibody_dae sp
 target_include_directories(spinflate_bench_matrices PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(spinflate_bench_matrices PRIVATE SPINFLATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(bench_spinflate bench_shell.cpp bench_constrained.cpp bench_spin.cpp bench_dae.cpp bench_linear_solvers.cpp)
+add_executable(bench_spinflate bench_shell.cpp bench_constrained.cpp bench_spin.cpp bench_dae.cpp bench_linear_solvers.cpp bench_pencil_cholesky.cpp)
 target_link_libraries(bench_spinflate PRIVATE spinflate_modal spinflate_sweep spinflate_multibody_dae spinflate_study benchmark::benchmark spinflate_warnings)
 target_include_directories(bench_spinflate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_spinflate PRIVATE SPINFLATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

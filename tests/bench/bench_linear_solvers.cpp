@@ -90,13 +90,19 @@ void BM_Klu(benchmark::State& state) {
   klu_free_symbolic(&sym, &common);
 }
 
-// what 0: numeric factorization; 2: solve.
+// what 0: numeric factorization; 2: solve. mode 0: UMFPACK's defaults (up to two steps of
+// iterative refinement per solve); 1: no refinement; mode + 10: the reduced system (index 3).
 void BM_Umfpack(benchmark::State& state) {
-  const NewtonMatrix& m = newton_matrix(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) == 3);
+  const NewtonMatrix& nm = newton_matrix(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) == 3);
   const int what = static_cast<int>(state.range(4));
+  struct View {
+    const in::SparseMatrix& A;
+    const Eigen::VectorXd b;
+  } m{state.range(3) >= 10 ? nm.reduced : nm.A, Eigen::VectorXd::Ones(state.range(3) >= 10 ? nm.reduced.rows() : nm.A.rows())};
   const int n = static_cast<int>(m.A.rows());
   double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
   umfpack_di_defaults(control);
+  if (state.range(3) % 10 == 1) control[UMFPACK_IRSTEP] = 0;
   void *sym = nullptr, *num = nullptr;
   const auto t0 = Clock::now();
   if (umfpack_di_symbolic(n, n, m.A.outerIndexPtr(), m.A.innerIndexPtr(), m.A.valuePtr(), &sym, control, info) != UMFPACK_OK)
@@ -124,7 +130,7 @@ void BM_Umfpack(benchmark::State& state) {
 void meshes(benchmark::internal::Benchmark* b, bool klu) {
   for (auto mesh : {std::make_pair(60, 6), std::make_pair(60, 16), std::make_pair(60, 24), std::make_pair(120, 24)})
     for (int index : {3, 2})
-      for (int mode : klu ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{0})
+      for (int mode : klu ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{0, 1})
         for (int what : klu ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 2})
           b->Args({mesh.first, mesh.second, index, mode, what});
   b->ArgNames({"axial", "circ", "index", "mode", "what"})->Unit(benchmark::kMillisecond);
@@ -137,5 +143,10 @@ BENCHMARK(BM_Klu)->Apply([](benchmark::internal::Benchmark* b) {
   b->ArgNames({"axial", "circ", "index", "mode", "what"})->Unit(benchmark::kMillisecond);
 });
 BENCHMARK(BM_Umfpack)->Apply([](benchmark::internal::Benchmark* b) { meshes(b, false); });
+BENCHMARK(BM_Umfpack)->Apply([](benchmark::internal::Benchmark* b) {
+  for (auto mesh : {std::make_pair(60, 6), std::make_pair(60, 16), std::make_pair(60, 24), std::make_pair(120, 24)})
+    for (int what : {0, 2}) b->Args({mesh.first, mesh.second, 3, 11, what});
+  b->ArgNames({"axial", "circ", "index", "mode", "what"})->Unit(benchmark::kMillisecond);
+});
 
 }  // namespace

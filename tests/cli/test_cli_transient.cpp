@@ -199,6 +199,58 @@ TEST(CliTransient, ThrusterAtFullForceFromTheStartIntegrates) {
   for (size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(h[k], force * arm * t[k], 1e-3 * force * arm * t[k]) << t[k];
 }
 
+// The scenario's `solver.sparse_lu` (core/linalg/sparse_lu.hpp): KLU and UMFPACK solve the same
+// Newton systems (the reduced index-3 matrix, the statics and the consistent initialization) and
+// the same shifted quadratic. The modal roots agree to the Krylov tolerance; the transients to the
+// integrator's: two runs whose linear solves differ only in round-off take the same steps, and
+// their states differ by far less than the local error test allows (rtol 1e-5 of the state).
+TEST(CliTransient, KluAndUmfpackGiveTheSameRunsAndSayWhichRan) {
+  const fs::path dir = temp_dir("sparse_lu");
+  std::vector<double> q[2], f[2];
+  std::string attr[2], root[2];
+  const char* names[2] = {"klu", "umfpack"};
+  for (int b = 0; b < 2; ++b) {
+    const std::string h5 = std::string(names[b]) + ".h5";
+    const auto r = run("run '" + kSpinup + "' -o " + h5 + kCoarse + " --set 'solver={sparse_lu: " + names[b] + "}'" +
+                           " --set analyses.0.duration=1.0 --set analyses.0.output_interval=0.5"
+                           " --set 'analyses.0.cross_check={points: 0}'"
+                           " --set 'analyses.0.modal_snapshots={every: 0}'"
+                           " --set 'analyses.0.thrusters.0.force={from: 0.0, to: 2.0, start: 0.0, duration: 1.0}'",
+                       dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const hid_t file = H5Fopen((dir / h5).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    q[b] = read_vector(file, "/transient/q");
+    attr[b] = read_string_attr(file, "/transient", "linear_solver");
+    root[b] = read_string_attr(file, "/", "linear_algebra");
+    H5Fclose(file);
+    const std::string modal = std::string(names[b]) + "_modal.h5";
+    const auto m = run("run '" + kSource + "/scenarios/coupled_tube.yaml' -o " + modal + kCoarse +
+                           " --set 'solver={sparse_lu: " + names[b] + "}'",
+                       dir);
+    ASSERT_EQ(m.status, 0) << m.err;
+    const hid_t mf = H5Fopen((dir / modal).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(mf, 0);
+    f[b] = read_vector(mf, "/modal/frequency_hz");
+    H5Fclose(mf);
+  }
+  EXPECT_NE(attr[0].find("KLU"), std::string::npos) << attr[0];
+  EXPECT_NE(attr[1].find("UMFPACK"), std::string::npos) << attr[1];
+  EXPECT_NE(root[0].find("sparse_lu klu"), std::string::npos) << root[0];
+  EXPECT_NE(root[1].find("sparse_lu umfpack"), std::string::npos) << root[1];
+  ASSERT_EQ(q[0].size(), q[1].size());
+  ASSERT_FALSE(q[0].empty());
+  double scale = 0.0, diff = 0.0;
+  for (size_t k = 0; k < q[0].size(); ++k) {
+    scale = std::max(scale, std::abs(q[0][k]));
+    diff = std::max(diff, std::abs(q[0][k] - q[1][k]));
+  }
+  EXPECT_LT(diff, 1e-6 * scale);
+  ASSERT_EQ(f[0].size(), f[1].size());
+  ASSERT_FALSE(f[0].empty());
+  for (size_t k = 0; k < f[0].size(); ++k) EXPECT_NEAR(f[1][k], f[0][k], 1e-9 * f[0][k]) << "mode " << k + 1;
+}
+
 // An initial state with velocities (issue #15 item 4): the structure already spinning at 2 rad/s
 // in the inertial frame (`frame: co_rotating, spin: 2`, from its spinning equilibrium), nothing
 // driving it. A relative equilibrium is a steady rigid rotation, so the spin stays 2 rad/s, the

@@ -1,6 +1,8 @@
 // The free-free tube of seed §2.1 against closed-form theory and against itself (solvers).
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <cmath>
 #include <cstdio>
 
@@ -24,7 +26,9 @@ struct Solved {
 
 Solved solve(int axial, int circ, int order, int modes, md::FreeVibrationOptions::Solver solver = md::FreeVibrationOptions::Solver::Krylov,
              ms::TangentScaling scaling = ms::TangentScaling::Tangent4, ms::AxialGrading grading = {},
-             int coordinates_per_node = 1) {
+             int coordinates_per_node = 1,
+             spinflate::linalg::CholeskyBackend factorization = spinflate::linalg::CholeskyBackend::Auto,
+             std::optional<double> shift = std::nullopt) {
   ms::TubeGeometry g;
   g.length = kL;
   g.radius = kR;
@@ -41,6 +45,8 @@ Solved solve(int axial, int circ, int order, int modes, md::FreeVibrationOptions
   opt.modes = modes;
   opt.solver = solver;
   opt.coordinates_per_node = coordinates_per_node;
+  opt.factorization = factorization;
+  opt.shift = shift;
   Solved s{md::free_vibration(K, M, opt), model.mesh()};
   // Residual and M-orthonormality of what came back.
   for (int i = 0; i < s.result.shapes.cols(); ++i) {
@@ -79,6 +85,33 @@ TEST(FreeTube, NodeGraphOrderingGivesTheSameModes) {
   for (int i = 0; i < node.result.omega2.size(); ++i)
     EXPECT_NEAR(node.result.omega2(i), scalar.result.omega2(i), 1e-9 * scalar.result.omega2(i)) << "mode " << i + 1;
   EXPECT_EQ(node.result.rigid_omega2.size(), 6);
+}
+
+// CHOLMOD's supernodal LLᵀ (core/linalg/supernodal_cholesky.hpp) and Eigen's simplicial LDLᵀ on
+// the same ordering factor the same K − σM: the same eigenpairs to the Lanczos tolerance.
+TEST(FreeTube, SupernodalAndSimplicialFactorizationsGiveTheSameModes) {
+  using C = spinflate::linalg::CholeskyBackend;
+  const auto simplicial = solve(20, 8, 3, 10, md::FreeVibrationOptions::Solver::Krylov, ms::TangentScaling::Tangent4, {}, 9,
+                                C::Simplicial);
+  const auto supernodal = solve(20, 8, 3, 10, md::FreeVibrationOptions::Solver::Krylov, ms::TangentScaling::Tangent4, {}, 9,
+                                C::Supernodal);
+  EXPECT_EQ(simplicial.result.factorization, "simplicial LDLT");
+  EXPECT_EQ(supernodal.result.factorization.rfind("supernodal LLT", 0), 0u) << supernodal.result.factorization;
+  ASSERT_EQ(simplicial.result.omega2.size(), supernodal.result.omega2.size());
+  for (int i = 0; i < simplicial.result.omega2.size(); ++i)
+    EXPECT_NEAR(supernodal.result.omega2(i), simplicial.result.omega2(i), 1e-9 * simplicial.result.omega2(i))
+        << "mode " << i + 1;
+}
+
+// A shift above the lowest elastic eigenvalue makes K − σM indefinite: no Cholesky exists, and the
+// supernodal request falls back to LDLᵀ, which still returns the modes nearest the shift.
+TEST(FreeTube, IndefiniteShiftFallsBackToLdlt) {
+  using C = spinflate::linalg::CholeskyBackend;
+  const auto low = solve(20, 8, 3, 4, md::FreeVibrationOptions::Solver::Krylov, ms::TangentScaling::Tangent4, {}, 9);
+  const double sigma = 1.5 * low.result.omega2(0);
+  const auto shifted = solve(20, 8, 3, 4, md::FreeVibrationOptions::Solver::Krylov, ms::TangentScaling::Tangent4, {}, 9,
+                             C::Supernodal, sigma);
+  EXPECT_EQ(shifted.result.factorization, "simplicial LDLT");
 }
 
 // Bending pairs against a free-free Timoshenko beam of the thin-walled tube: A = 2πRc, I = πR³c,

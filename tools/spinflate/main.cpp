@@ -18,6 +18,7 @@
 #include <iostream>
 #include <variant>
 
+#include "core/linalg/allocator_tuning.hpp"
 #include "core/output/h5_file.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "study/run_scenario.hpp"
@@ -45,6 +46,7 @@ void catch_stop_signals() {
 
 int main(int argc, char** argv) {
   spinflate::output::h5::skip_library_cleanup_at_exit();  // before any HDF5 call: a failed flush must not crash at exit
+  spinflate::linalg::keep_freed_memory();  // factorizations reuse freed blocks (core/linalg/allocator_tuning.hpp)
   CLI::App app{"spinflate " SPINFLATE_VERSION " — inflatable spinning structures: ANCF shell tubes, modal analysis"};
   app.set_version_flag("--version", SPINFLATE_VERSION);
   app.require_subcommand(1);

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/scenario/scenario_error.hpp"
+#include "core/linalg/allocator_tuning.hpp"
 #include "core/output/h5_file.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "modal/sweep/sweep_mpi.hpp"
@@ -19,6 +20,7 @@
 
 int main(int argc, char** argv) {
   spinflate::output::h5::skip_library_cleanup_at_exit();  // before any HDF5 call: a failed flush must not crash at exit
+  spinflate::linalg::keep_freed_memory();  // factorizations reuse freed blocks (core/linalg/allocator_tuning.hpp)
   MPI_Init(&argc, &argv);
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

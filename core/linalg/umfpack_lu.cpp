@@ -1,0 +1,104 @@
+#include "core/linalg/umfpack_lu.hpp"
+
+#include <umfpack.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/linalg/blas_info.hpp"
+
+namespace spinflate::linalg {
+
+UmfpackLu::UmfpackLu() : control_(UMFPACK_CONTROL) {
+  umfpack_di_defaults(control_.data());
+  control_[UMFPACK_IRSTEP] = 0;  // no iterative refinement (see the header)
+  control_[UMFPACK_PRL] = 0;
+}
+
+UmfpackLu::~UmfpackLu() { release(); }
+
+void UmfpackLu::release_numeric() {
+  if (numeric_) umfpack_di_free_numeric(&numeric_);
+  numeric_ = nullptr;
+  rcond_ = 0.0;
+}
+
+void UmfpackLu::release() {
+  release_numeric();
+  if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+  symbolic_ = nullptr;
+}
+
+bool UmfpackLu::same_pattern(const SparseMatrix& A) const {
+  if (!symbolic_ || A.rows() != n_ || A.nonZeros() != static_cast<Eigen::Index>(inner_.size())) return false;
+  return std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
+         std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
+}
+
+bool UmfpackLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
+  if (A.rows() != A.cols()) throw std::invalid_argument("UmfpackLu::factor: the matrix is not square");
+  if (!A.isCompressed()) throw std::invalid_argument("UmfpackLu::factor: the matrix must be compressed");
+  use_one_blas_thread();
+  double info[UMFPACK_INFO];
+  release_numeric();
+  if (!same_pattern(A)) {
+    release();
+    n_ = static_cast<int>(A.rows());
+    outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
+    inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+    const int status = umfpack_di_symbolic(n_, n_, outer_.data(), inner_.data(), A.valuePtr(), &symbolic_,
+                                           control_.data(), info);
+    ++analyses_;
+    if (status != UMFPACK_OK) {
+      why = "umfpack_di_symbolic failed (status " + std::to_string(status) + ")";
+      release();
+      return false;
+    }
+  } else {
+    ++refactorizations_;
+  }
+  int status = 0;
+  {
+    BlasCallGuard guard;
+    status = umfpack_di_numeric(outer_.data(), inner_.data(), A.valuePtr(), symbolic_, &numeric_, control_.data(), info);
+  }
+  if (status == UMFPACK_WARNING_singular_matrix) {
+    why = "the matrix is singular (UMFPACK found a zero pivot)";
+    release_numeric();
+    return false;
+  }
+  if (status != UMFPACK_OK) {
+    why = "umfpack_di_numeric failed (status " + std::to_string(status) + ")";
+    release_numeric();
+    return false;
+  }
+  const double rc = info[UMFPACK_RCOND];
+  if (!(rc > min_rcond)) {
+    why = "the matrix is numerically singular (UMFPACK rcond " + std::to_string(rc) + ")";
+    release_numeric();
+    rcond_ = rc;
+    return false;
+  }
+  rcond_ = rc;
+  return true;
+}
+
+void UmfpackLu::solve_in_place(Eigen::VectorXd& b) const {
+  if (!numeric_) throw std::runtime_error("UmfpackLu::solve_in_place: no factorization");
+  if (b.size() != n_) throw std::invalid_argument("UmfpackLu::solve_in_place: wrong right-hand side size");
+  x_.resize(static_cast<size_t>(n_));
+  work_.resize(static_cast<size_t>(n_));  // wsolve needs n doubles without refinement
+  iwork_.resize(static_cast<size_t>(n_));
+  double info[UMFPACK_INFO];
+  int status = 0;
+  {
+    BlasCallGuard guard;
+    status = umfpack_di_wsolve(UMFPACK_A, outer_.data(), inner_.data(), nullptr, x_.data(), b.data(), numeric_,
+                               control_.data(), info, iwork_.data(), work_.data());
+  }
+  if (status != UMFPACK_OK && status != UMFPACK_WARNING_singular_matrix)
+    throw std::runtime_error("UmfpackLu::solve_in_place: umfpack_di_wsolve failed (status " + std::to_string(status) + ")");
+  std::copy(x_.begin(), x_.end(), b.data());
+}
+
+}  // namespace spinflate::linalg

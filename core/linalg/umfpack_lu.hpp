@@ -1,0 +1,53 @@
+// Sparse LU with SuiteSparse UMFPACK (multifrontal: dense frontal matrices factored by the BLAS),
+// with the interface of KluLu. The symbolic analysis is kept while successive matrices have the
+// same pattern; every factorization is a numeric one with fresh pivoting (UMFPACK has no
+// refactorization that keeps the pivot order). Solves skip UMFPACK's iterative refinement: the
+// Newton iterations and the Krylov solver that call this already correct their own residuals,
+// and the refinement costs 5–6× the solve (docs/performance.md).
+#pragma once
+
+#include <Eigen/Sparse>
+#include <string>
+#include <vector>
+
+namespace spinflate::linalg {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class UmfpackLu {
+ public:
+  UmfpackLu();
+  UmfpackLu(const UmfpackLu&) = delete;
+  UmfpackLu& operator=(const UmfpackLu&) = delete;
+  ~UmfpackLu();
+
+  /// Factors A (square, compressed). Returns false and says why (singular, numerically singular:
+  /// rcond below `min_rcond`, or an UMFPACK failure) instead of throwing.
+  bool factor(const SparseMatrix& A, std::string& why, double min_rcond = 1e3 * 2.220446049250313e-16);
+  /// b ← A⁻¹ b for the last successful factor(). Throws std::runtime_error if there is none.
+  void solve_in_place(Eigen::VectorXd& b) const;
+  /// UMFPACK's reciprocal condition estimate (min |U_ii| / max |U_ii|) of the last factorization.
+  double rcond() const { return rcond_; }
+  /// Symbolic analyses done so far (1 while the pattern stays the same).
+  int analyses() const { return analyses_; }
+  /// Numeric factorizations that reused the symbolic analysis.
+  int refactorizations() const { return refactorizations_; }
+
+ private:
+  void release_numeric();
+  void release();
+  bool same_pattern(const SparseMatrix& A) const;
+
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
+  std::vector<double> control_;
+  std::vector<int> outer_, inner_;
+  mutable std::vector<double> x_, work_;  // the solution and umfpack_di_wsolve's workspace
+  mutable std::vector<int> iwork_;
+  int n_ = 0;
+  double rcond_ = 0.0;
+  int analyses_ = 0;
+  int refactorizations_ = 0;
+};
+
+}  // namespace spinflate::linalg
