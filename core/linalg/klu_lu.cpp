@@ -1,5 +1,7 @@
 #include "core/linalg/klu_lu.hpp"
 
+#include "core/linalg/rcond_check.hpp"
+
 #include <klu.h>
 
 #include <algorithm>
@@ -82,8 +84,7 @@ bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
     return false;
   }
   const double rc = c.rcond;
-  if (!(rc > min_rcond)) {
-    why = "the matrix is numerically singular (KLU rcond " + std::to_string(rc) + ")";
+  if (!rcond_acceptable(rc, min_rcond, "KLU", why)) {
     release_numeric();
     rcond_ = rc;
     return false;

@@ -1,5 +1,7 @@
 #include "core/linalg/umfpack_lu.hpp"
 
+#include "core/linalg/rcond_check.hpp"
+
 #include <umfpack.h>
 
 #include <algorithm>
@@ -73,8 +75,7 @@ bool UmfpackLu::factor(const SparseMatrix& A, std::string& why, double min_rcond
     return false;
   }
   const double rc = info[UMFPACK_RCOND];
-  if (!(rc > min_rcond)) {
-    why = "the matrix is numerically singular (UMFPACK rcond " + std::to_string(rc) + ")";
+  if (!rcond_acceptable(rc, min_rcond, "UMFPACK", why)) {
     release_numeric();
     rcond_ = rc;
     return false;

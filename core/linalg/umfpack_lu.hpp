@@ -21,16 +21,12 @@ class UmfpackLu {
   UmfpackLu& operator=(const UmfpackLu&) = delete;
   ~UmfpackLu();
 
-  /// Factors A (square, compressed). Returns false and says why (singular, numerically singular:
-  /// rcond below `min_rcond`, or an UMFPACK failure) instead of throwing.
+  /// The contract of KluLu::factor (core/linalg/klu_lu.hpp).
   bool factor(const SparseMatrix& A, std::string& why, double min_rcond = 1e3 * 2.220446049250313e-16);
-  /// b ← A⁻¹ b for the last successful factor(). Throws std::runtime_error if there is none.
   void solve_in_place(Eigen::VectorXd& b) const;
-  /// UMFPACK's reciprocal condition estimate (min |U_ii| / max |U_ii|) of the last factorization.
   double rcond() const { return rcond_; }
-  /// Symbolic analyses done so far (1 while the pattern stays the same).
   int analyses() const { return analyses_; }
-  /// Numeric factorizations that reused the symbolic analysis.
+  /// Numeric factorizations that reused the symbolic analysis (UMFPACK keeps no pivot order).
   int refactorizations() const { return refactorizations_; }
 
  private:
