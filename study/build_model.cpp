@@ -121,6 +121,19 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
       cs.add(constraints::BodySpherical(m.offset, body::body_point_coefficients(m.frame, b.support.point), b.support.point),
              "bodies." + b.name + " spherical");
   }
+  auto body_index = [&](const std::string& name) {
+    size_t k = 0;
+    while (k < bodies.size() && bodies[k].name != name) ++k;
+    if (k == bodies.size()) throw std::invalid_argument("joints: unknown body '" + name + "'");
+    return k;
+  };
+  for (const auto& j : spec.joints) {
+    const auto& a = bodies[body_index(j.body_a)];
+    const auto& b = bodies[body_index(j.body_b)];
+    cs.add(constraints::BodyToBodySpherical(a.offset, body::body_point_coefficients(a.frame, j.point), b.offset,
+                                            body::body_point_coefficients(b.frame, j.point)),
+           "joints " + j.body_a + "-" + j.body_b + " spherical");
+  }
 
   const auto& mesh = tube.mesh();
   auto join = [&](const std::string& body_name, int ring, const std::string& end) {

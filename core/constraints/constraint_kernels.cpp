@@ -67,6 +67,16 @@ BodySpherical::BodySpherical(int body_offset, const Eigen::Vector3d& c_point, co
   g = point;
 }
 
+BodyToBodySpherical::BodyToBodySpherical(int body_a_offset, const Eigen::Vector3d& c_a, int body_b_offset,
+                                         const Eigen::Vector3d& c_b) {
+  if (body_a_offset == body_b_offset) throw std::invalid_argument("BodyToBodySpherical: a body joined to itself");
+  fill_range(coords, 0, body_a_offset, 12);
+  fill_range(coords, 12, body_b_offset, 12);
+  G.leftCols<12>() = body::body_point_map(c_a);
+  G.rightCols<12>() = -body::body_point_map(c_b);
+  g.setZero();
+}
+
 BodyRigidity::BodyRigidity(int body_offset, const body::NcfBodyFrame& ref) : reference(ref) {
   fill_range(coords, 0, body_offset, 12);
 }

@@ -72,6 +72,13 @@ struct BodySpherical : AffineKernel<3, 12> {
   BodySpherical(int body_offset, const Eigen::Vector3d& c_point, const Eigen::Vector3d& point);
 };
 
+/// Two bodies joined by a spherical joint (issue #15 item 4): the point of body A with
+/// coefficients c_a and the point of body B with coefficients c_b coincide, Φ = C(c_a) e_a − C(c_b) e_b
+/// (3 equations; local x = [e_a (12), e_b (12)]); each body turns freely about it.
+struct BodyToBodySpherical : AffineKernel<3, 24> {
+  BodyToBodySpherical(int body_a_offset, const Eigen::Vector3d& c_a, int body_b_offset, const Eigen::Vector3d& c_b);
+};
+
 /// The six rigidity conditions of an NCF body against its reference placement (docs/theory/ncf_bodies_and_constraints.md §3,
 /// equations (N5)–(N6) of core/body/ncf_body.hpp, whose functions this kernel wraps).
 struct BodyRigidity {

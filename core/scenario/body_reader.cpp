@@ -132,6 +132,36 @@ std::vector<BodySpec> read_bodies(const ValueReader& list) {
   return bodies;
 }
 
+std::vector<JointSpec> read_joints(const ValueReader& list, const std::vector<BodySpec>& bodies) {
+  std::string names;
+  for (const auto& b : bodies) names += (names.empty() ? "" : ", ") + b.name;
+  const std::string allowed = "{type: spherical, bodies: [A, B], point: [x, y, z]} with A, B two of: " +
+                              (names.empty() ? std::string("(no bodies)") : names);
+  std::vector<JointSpec> joints;
+  for (const ValueReader& item : list.as_sequence()) {
+    MapReader map = item.as_map();
+    map.expect_keys({"type", "bodies", "point"});
+    JointSpec j;
+    j.type = map.required("type").as_choice<JointSpec::Type>({{"spherical", JointSpec::Type::Spherical}},
+                                                              "unknown joint type", "spherical");
+    const ValueReader pair = map.required("bodies");
+    const std::vector<ValueReader> two = pair.as_sequence();
+    if (two.size() != 2) pair.fail("a joint joins exactly two bodies", allowed);
+    j.body_a = two[0].as_string();
+    j.body_b = two[1].as_string();
+    for (size_t k = 0; k < 2; ++k) {
+      bool known = false;
+      for (const auto& b : bodies) known = known || b.name == two[k].as_string();
+      if (!known) two[k].fail("no body of that name", allowed);
+    }
+    if (j.body_a == j.body_b) two[1].fail("a body joined to itself", "two different bodies");
+    j.point = map.required("point").as_vector3();
+    map.finish();
+    joints.push_back(j);
+  }
+  return joints;
+}
+
 TubeEndsSpec read_tube_ends(const ValueReader& value, const std::vector<BodySpec>& bodies) {
   MapReader map = value.as_map();
   map.expect_keys({"root", "tip", "ring"});

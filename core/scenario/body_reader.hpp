@@ -11,6 +11,10 @@ namespace spinflate::scenario {
 /// `bodies:` — a sequence of body maps; names must be unique.
 std::vector<BodySpec> read_bodies(const ValueReader& list);
 
+/// `joints:` — a sequence of {type: spherical, bodies: [A, B], point: [x, y, z]}, A and B two
+/// different names of `bodies`.
+std::vector<JointSpec> read_joints(const ValueReader& list, const std::vector<BodySpec>& bodies);
+
 /// `tube.ends:` — {root: NAME, tip: NAME}, each naming one of `bodies` (or `free`).
 TubeEndsSpec read_tube_ends(const ValueReader& value, const std::vector<BodySpec>& bodies);
 

@@ -701,11 +701,12 @@ OutputSpec read_output(MapReader& map, const std::string& scenario_name) {
 
 ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
   MapReader map(ctx, root, "", root.Mark());
-  map.expect_keys({"scenario", "description", "tube", "bodies", "element", "solver", "analyses", "output"});
+  map.expect_keys({"scenario", "description", "tube", "bodies", "joints", "element", "solver", "analyses", "output"});
   ScenarioSpec spec;
   spec.name = read_scenario_name(map);
   if (const auto description = map.optional("description")) spec.description = description->as_string();
   if (const auto bodies = map.optional("bodies")) spec.bodies = read_bodies(*bodies);
+  if (const auto joints = map.optional("joints")) spec.joints = read_joints(*joints, spec.bodies);
   MapReader tube = map.required("tube").as_map();
   spec.tube = read_tube(tube, spec.bodies);
   if (const auto element = map.optional("element")) {
@@ -782,7 +783,7 @@ ScenarioSpec load_scenario_string(const std::string& yaml_text, const std::strin
                               : root.IsSequence()                ? "a sequence"
                                                                  : "a scalar";
     throw ScenarioError(display_name, "", "the scenario must be a map of keys at the top level, found " + found,
-                        std::nullopt, "scenario, description, tube, bodies, element, solver, analyses, output");
+                        std::nullopt, "scenario, description, tube, bodies, joints, element, solver, analyses, output");
   }
 
   std::map<std::string, std::string> override_locations = apply_overrides(root, overrides);

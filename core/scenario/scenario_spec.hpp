@@ -93,6 +93,14 @@ struct BodySpec {
 };
 
 /// Element formulation knobs.
+/// `joints:` — a joint between two bodies (issue #15 item 4). Spherical: the two bodies' points at
+/// `point` (in the reference placement) stay together; each body turns freely about it.
+struct JointSpec {
+  enum class Type { Spherical } type = Type::Spherical;
+  std::string body_a, body_b;                        ///< names of two different `bodies`
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< m, the joint's centre in the reference placement
+};
+
 struct ElementSpec {
   int quadrature = 3;  ///< Gauss points per direction, in [3, 8] (2 is rank-deficient: hourglass modes)
 };
@@ -325,6 +333,7 @@ struct ScenarioSpec {
   std::string source_path;  ///< file it was read from (load_scenario_string: the display name)
   TubeSpec tube;
   std::vector<BodySpec> bodies;
+  std::vector<JointSpec> joints;  ///< `joints:` between bodies
   ElementSpec element;
   model::SolverChoices solver;  ///< `solver:` section (sparse_lu, cholesky)
   std::vector<AnalysisSpec> analyses;

@@ -6,6 +6,8 @@
 // frames before it kept.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -347,6 +349,89 @@ TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
   EXPECT_NEAR(period, expected, 2e-4 * expected);
   for (size_t k = 0; k < t.size(); ++k)  // on the sphere of radius d about the pivot
     EXPECT_NEAR(std::hypot(y[k], z[k]), d, 1e-6) << t[k];
+}
+
+// A body-to-body spherical joint (`joints:`, issue #15 item 4): a double physical pendulum of two
+// cubes, the first on a spherical support, the second hung from a point of the first. Started
+// along one of its small-oscillation modes it swings at that mode's frequency alone. The modes
+// come from the 2×2 pencil of the linearized Lagrangian, written here (angles θ1 of the first
+// cube about the pivot, θ2 of the second about the joint; cubes have isotropic inertia m a²/6):
+//   M = [I1 + m1 d1² + m2 l1², m2 l1 d2; m2 l1 d2, I2 + m2 d2²],  K = g diag(m1 d1 + m2 l1, m2 d2).
+TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
+  const fs::path dir = temp_dir("double_pendulum");
+  const double m1 = 1.0, m2 = 0.6, a = 0.1, d1 = 0.25, l1 = 0.5, d2 = 0.3, g = 9.81, pi = std::acos(-1.0);
+  Eigen::Matrix2d M, K;
+  const double I1 = m1 * a * a / 6.0, I2 = m2 * a * a / 6.0;
+  M << I1 + m1 * d1 * d1 + m2 * l1 * l1, m2 * l1 * d2, m2 * l1 * d2, I2 + m2 * d2 * d2;
+  K << g * (m1 * d1 + m2 * l1), 0.0, 0.0, g * m2 * d2;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> modes(K, M);
+  for (int mode = 0; mode < 2; ++mode) {
+    const Eigen::Vector2d phi = modes.eigenvectors().col(mode) / modes.eigenvectors().col(mode).cwiseAbs().maxCoeff();
+    const double eps = 0.005, th1 = eps * phi(0), th2 = eps * phi(1);
+    const double period_expected = 2.0 * pi / std::sqrt(modes.eigenvalues()(mode));
+    const Eigen::Vector3d P(3.0, 0.0, 0.0);
+    auto hang = [](double th) { return Eigen::Vector3d(0.0, std::sin(th), -std::cos(th)); };
+    const Eigen::Vector3d c1 = P + d1 * hang(th1), J = P + l1 * hang(th1), c2 = J + d2 * hang(th2);
+    std::ostringstream yaml;
+    yaml.precision(17);
+    auto v3 = [&](const Eigen::Vector3d& v) {
+      std::ostringstream o;
+      o.precision(17);
+      o << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+      return o.str();
+    };
+    yaml << "scenario: double_pendulum\n"
+            "bodies:\n"
+            "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0], support: fixed}\n"
+            "  - {name: tip, shape: box, mass: 1.0, edges: [0.2, 0.2, 0.2], centroid: [1.203109, 0, 0], support: fixed}\n"
+            "  - {name: upper, shape: box, mass: " << m1 << ", edges: [" << a << ", " << a << ", " << a << "], centroid: "
+         << v3(c1) << ", support: {type: spherical, point: " << v3(P) << "}}\n"
+            "  - {name: lower, shape: box, mass: " << m2 << ", edges: [" << a << ", " << a << ", " << a << "], centroid: "
+         << v3(c2) << "}\n"
+            "joints:\n"
+            "  - {type: spherical, bodies: [upper, lower], point: " << v3(J) << "}\n"
+            "tube:\n"
+            "  length: 0.8\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0.0, 0.0]\n  axis: [1.0, 0.0, 0.0]\n"
+            "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
+            "  mesh: {axial: 4, circumferential: 6}\n"
+            "  ends: {root: hub, tip: tip, ring: rigid}\n"
+            "analyses:\n"
+            "  - {type: transient, duration: " << 3.2 * period_expected << ", output_interval: " << period_expected / 100.0
+         << ", gravity: [0, 0, " << -g << "], rtol: 1.0e-7, formulation: index3}\n"
+            "output: {file: dp.h5, xdmf: false}\n";
+    std::ofstream(dir / "dp.yaml") << yaml.str();
+    const auto r = run("run dp.yaml", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const hid_t f = H5Fopen((dir / "dp.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const std::vector<double> t = read_vector(f, "/transient/time");
+    const hid_t ds = H5Dopen2(f, "/transient/q", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(ds);
+    hsize_t dims[2];
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    std::vector<double> q(dims[0] * dims[1]);
+    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, q.data());
+    H5Sclose(space);
+    H5Dclose(ds);
+    H5Fclose(f);
+    ASSERT_EQ(t.size(), dims[0]);
+    // The lower cube is the last body: its r_i (the centroid) leads its 12 coordinates.
+    ASSERT_GE(dims[1], 12u);
+    std::vector<double> y;
+    for (size_t k = 0; k < t.size(); ++k) y.push_back(q.at(k * dims[1] + dims[1] - 11));
+    std::vector<double> crossings;
+    for (size_t k = 1; k < t.size(); ++k)
+      if ((y[k - 1] > 0) != (y[k] > 0)) crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]));
+    ASSERT_GE(crossings.size(), 5u) << "mode " << mode;
+    const double period = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    std::printf("[double pendulum] mode %d: period %.6f s, linearized %.6f s (%zu crossings)\n", mode + 1, period,
+                period_expected, crossings.size());
+    // Amplitude ε = 0.005 rad: the period's nonlinear correction is c ε² with c of order 1 (a
+    // simple pendulum's 1/16; measured here: at ε = 0.02 mode 2 ran 5.6e-4 long, at 0.005 4e-5,
+    // the ε² ratio). The crossings' linear interpolation between frames 1/100 of a period apart
+    // errs by less than 1e-5 over the averaged half-periods; rtol 1e-9 moves neither period.
+    EXPECT_NEAR(period, period_expected, 1e-4 * period_expected) << "mode " << mode + 1;
+  }
 }
 
 // (b) Bad transient input: exit 2, one line on stderr naming the key, no file.

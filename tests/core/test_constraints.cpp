@@ -153,6 +153,39 @@ TEST(Constraints, SphericalAllowsEveryRotationAboutItsCentre) {
   check_derivatives(set, moved(f, tilt, centre, Eigen::Vector3d(0.01, -0.02, 0)), 1e-7);
 }
 
+// Two bodies on a spherical joint at `joint`: each may turn about the joint on its own, and the
+// pair may move as one rigid whole; separating the joint's two points is seen at its size.
+TEST(Constraints, BodyToBodySphericalLetsEachBodyTurnAboutTheJoint) {
+  bd::NcfBodyFrame a = frame(), b = frame();
+  for (Eigen::Vector3d* x : {&b.ri, &b.rj}) *x += Eigen::Vector3d(0.9, -0.3, 0.2);
+  b.u = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * b.u;
+  b.v = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * b.v;
+  const Eigen::Vector3d joint(1.6, 0.3, 0.1);
+  cs::ConstraintSet set(24);
+  set.add(cs::BodyToBodySpherical(0, bd::body_point_coefficients(a, joint), 12, bd::body_point_coefficients(b, joint)),
+          "joint");
+  set.add(cs::BodyRigidity(0, a), "rigidity a");
+  set.add(cs::BodyRigidity(12, b), "rigidity b");
+  EXPECT_EQ(set.n_equations(), 15);
+  auto both = [&](const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb, const Eigen::Vector3d& ta, const Eigen::Vector3d& tb) {
+    Eigen::VectorXd q(24);
+    q << moved(a, Ra, joint, ta), moved(b, Rb, joint, tb);
+    return q;
+  };
+  const Eigen::Matrix3d Ra = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 1.0, -0.4).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d Rb = Eigen::AngleAxisd(-1.1, Eigen::Vector3d(1.0, 0.1, 0.3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.05, -0.02, 0.3);
+  EXPECT_LT(set.residual(both(Ra, Rb, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())).norm(), 1e-13);
+  EXPECT_LT(set.residual(both(Ra, Rb, t, t)).norm(), 1e-13);  // the joint carried along
+  EXPECT_NEAR(set.residual(both(Ra, Rb, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0.01, 0))).norm(), 0.01, 1e-12);
+  cs::SparseMatrix J;
+  set.jacobian(both(Ra, Rb, t, t), J);
+  // 12 + 12 coordinates, 6 + 6 rigid motions, 3 of them removed by the joint: rank 15.
+  EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(J)).rank(), 15);
+  check_derivatives(set, both(Ra, Rb, t, Eigen::Vector3d(0.01, 0.0, -0.02)), 1e-7);
+  EXPECT_THROW(cs::BodyToBodySpherical(0, Eigen::Vector3d::Zero(), 0, Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
 TEST(Constraints, FixedBodyAndNodeToGround) {
   const auto f = frame();
   cs::ConstraintSet set(15);

@@ -95,6 +95,31 @@ TEST(ScenarioBodies, FreeEndAndNoBodies) {
   EXPECT_EQ(s.tube.ends.tip, "");
 }
 
+// `joints:` (issue #15 item 4): values, and one error per mistake, each naming the key and line.
+TEST(ScenarioBodies, JointsBetweenBodies) {
+  const std::string base = kTube + kBodies;
+  const ScenarioSpec sp =
+      load_scenario_string(base + "joints:\n  - {type: spherical, bodies: [hub, sub], point: [1.0, 0, 0.5]}\n", "b.yaml");
+  ASSERT_EQ(sp.joints.size(), 1u);
+  EXPECT_EQ(sp.joints[0].body_a, "hub");
+  EXPECT_EQ(sp.joints[0].body_b, "sub");
+  EXPECT_EQ(sp.joints[0].point, Eigen::Vector3d(1.0, 0, 0.5));
+  EXPECT_TRUE(load_scenario_string(base, "b.yaml").joints.empty());
+  const std::string moon = error_of(base + "joints:\n  - {type: spherical, bodies: [hub, moon], point: [0, 0, 0]}\n");
+  EXPECT_TRUE(Contains(moon, "b.yaml:26:"));
+  EXPECT_TRUE(Contains(moon, "joints[0].bodies[1]: no body of that name; got 'moon'; allowed: {type: spherical, "
+                             "bodies: [A, B], point: [x, y, z]} with A, B two of: hub, sub"));
+  EXPECT_TRUE(Contains(error_of(base + "joints:\n  - {type: spherical, bodies: [hub, hub], point: [0, 0, 0]}\n"),
+                       "joints[0].bodies[1]: a body joined to itself"));
+  EXPECT_TRUE(Contains(error_of(base + "joints:\n  - {type: spherical, bodies: [hub], point: [0, 0, 0]}\n"),
+                       "joints[0].bodies: a joint joins exactly two bodies"));
+  EXPECT_TRUE(Contains(error_of(base + "joints:\n  - {type: hinge, bodies: [hub, sub], point: [0, 0, 0]}\n"),
+                       "joints[0].type: unknown joint type; got 'hinge'; allowed: spherical"));
+  EXPECT_TRUE(Contains(error_of(base + "joints:\n  - {type: spherical, bodies: [hub, sub]}\n"), "joints[0].point"));
+  EXPECT_TRUE(Contains(error_of(base + "joints:\n  - {type: spherical, bodies: [hub, sub], point: [0, 0, 0], axis: [1, 0, 0]}\n"),
+                       "joints[0].axis: unknown key"));
+}
+
 TEST(ScenarioBodies, Errors) {
   EXPECT_TRUE(Contains(error_of(replaced("tip: sub}", "tip: cube}")),
                        "b.yaml:9:26: tube.ends.tip: no body of that name; got 'cube'; allowed: free, hub, sub"));
