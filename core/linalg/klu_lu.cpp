@@ -37,11 +37,7 @@ void KluLu::release() {
   s_->symbolic = nullptr;
 }
 
-bool KluLu::same_pattern(const SparseMatrix& A) const {
-  if (!s_->symbolic || A.rows() != n_ || A.nonZeros() != static_cast<Eigen::Index>(inner_.size())) return false;
-  return std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
-         std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
-}
+bool KluLu::same_pattern(const SparseMatrix& A) const { return s_->symbolic && pattern_.matches(A); }
 
 bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
   if (A.rows() != A.cols()) throw std::invalid_argument("KluLu::factor: the matrix is not square");
@@ -51,7 +47,8 @@ bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
   // redoes the arithmetic (several times faster). If that order has gone bad for the new values
   // (a tiny pivot, a poor condition estimate) the full factorization below pivots afresh.
   if (s_->numeric && same_pattern(A)) {
-    if (klu_refactor(outer_.data(), inner_.data(), const_cast<double*>(A.valuePtr()), s_->symbolic, s_->numeric, &c) &&
+    if (klu_refactor(pattern_.outer.data(), pattern_.inner.data(), const_cast<double*>(A.valuePtr()), s_->symbolic,
+                     s_->numeric, &c) &&
         c.status == KLU_OK && klu_rcond(s_->symbolic, s_->numeric, &c) && c.rcond > min_rcond) {
       rcond_ = c.rcond;
       ++refactorizations_;
@@ -61,17 +58,16 @@ bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
   release_numeric();
   if (!same_pattern(A)) {
     release();
-    n_ = static_cast<int>(A.rows());
-    outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
-    inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
-    s_->symbolic = klu_analyze(n_, outer_.data(), inner_.data(), &c);
+    pattern_.store(A);
+    s_->symbolic = klu_analyze(pattern_.n, pattern_.outer.data(), pattern_.inner.data(), &c);
     ++analyses_;
     if (!s_->symbolic) {
       why = "klu_analyze failed (status " + std::to_string(c.status) + ")";
       return false;
     }
   }
-  s_->numeric = klu_factor(outer_.data(), inner_.data(), const_cast<double*>(A.valuePtr()), s_->symbolic, &c);
+  s_->numeric =
+      klu_factor(pattern_.outer.data(), pattern_.inner.data(), const_cast<double*>(A.valuePtr()), s_->symbolic, &c);
   if (!s_->numeric || c.status != KLU_OK) {
     why = c.status == KLU_SINGULAR ? "the matrix is singular (KLU found a zero pivot)"
                                    : "klu_factor failed (status " + std::to_string(c.status) + ")";
@@ -95,8 +91,8 @@ bool KluLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
 
 void KluLu::solve_in_place(Eigen::VectorXd& b) const {
   if (!s_->numeric) throw std::runtime_error("KluLu::solve_in_place: no factorization");
-  if (b.size() != n_) throw std::invalid_argument("KluLu::solve_in_place: wrong right-hand side size");
-  if (!klu_solve(s_->symbolic, s_->numeric, n_, 1, b.data(), &s_->common))
+  if (b.size() != pattern_.n) throw std::invalid_argument("KluLu::solve_in_place: wrong right-hand side size");
+  if (!klu_solve(s_->symbolic, s_->numeric, pattern_.n, 1, b.data(), &s_->common))
     throw std::runtime_error("KluLu::solve_in_place: klu_solve failed (status " + std::to_string(s_->common.status) + ")");
 }
 

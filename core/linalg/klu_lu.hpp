@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/linalg/stored_pattern.hpp"
+
 namespace spinflate::linalg {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -42,8 +44,7 @@ class KluLu {
   // KLU's types are anonymous typedefs (no forward declaration): held opaque, in klu_lu.cpp.
   struct State;
   State* s_;
-  std::vector<int> outer_, inner_;  // pattern of the analysed matrix
-  int n_ = 0;
+  StoredPattern pattern_;  // of the analysed matrix
   double rcond_ = 0.0;
   int analyses_ = 0;
   int refactorizations_ = 0;

@@ -106,6 +106,4 @@ void SupernodalCholesky::solve(const double* b, double* x) const {
   std::copy(xs, xs + n_, x);
 }
 
-double SupernodalCholesky::nnz_l() const { return impl_->cc.lnz; }
-
 }  // namespace spinflate::linalg

@@ -29,8 +29,6 @@ class SupernodalCholesky {
   bool factor(const SparseMatrix& A, const std::vector<int>& perm, std::string& why);
   /// x = A⁻¹ b for the last successful factor().
   void solve(const double* b, double* x) const;
-  /// Entries of L (the supernodes' dense blocks included).
-  double nnz_l() const;
   Eigen::Index rows() const { return n_; }
 
  private:

@@ -31,11 +31,7 @@ void UmfpackLu::release() {
   symbolic_ = nullptr;
 }
 
-bool UmfpackLu::same_pattern(const SparseMatrix& A) const {
-  if (!symbolic_ || A.rows() != n_ || A.nonZeros() != static_cast<Eigen::Index>(inner_.size())) return false;
-  return std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
-         std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
-}
+bool UmfpackLu::same_pattern(const SparseMatrix& A) const { return symbolic_ && pattern_.matches(A); }
 
 bool UmfpackLu::factor(const SparseMatrix& A, std::string& why, double min_rcond) {
   if (A.rows() != A.cols()) throw std::invalid_argument("UmfpackLu::factor: the matrix is not square");
@@ -45,11 +41,9 @@ bool UmfpackLu::factor(const SparseMatrix& A, std::string& why, double min_rcond
   release_numeric();
   if (!same_pattern(A)) {
     release();
-    n_ = static_cast<int>(A.rows());
-    outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
-    inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
-    const int status = umfpack_di_symbolic(n_, n_, outer_.data(), inner_.data(), A.valuePtr(), &symbolic_,
-                                           control_.data(), info);
+    pattern_.store(A);
+    const int status = umfpack_di_symbolic(pattern_.n, pattern_.n, pattern_.outer.data(), pattern_.inner.data(),
+                                           A.valuePtr(), &symbolic_, control_.data(), info);
     ++analyses_;
     if (status != UMFPACK_OK) {
       why = "umfpack_di_symbolic failed (status " + std::to_string(status) + ")";
@@ -62,7 +56,8 @@ bool UmfpackLu::factor(const SparseMatrix& A, std::string& why, double min_rcond
   int status = 0;
   {
     BlasCallGuard guard;
-    status = umfpack_di_numeric(outer_.data(), inner_.data(), A.valuePtr(), symbolic_, &numeric_, control_.data(), info);
+    status = umfpack_di_numeric(pattern_.outer.data(), pattern_.inner.data(), A.valuePtr(), symbolic_, &numeric_,
+                                control_.data(), info);
   }
   if (status == UMFPACK_WARNING_singular_matrix) {
     why = "the matrix is singular (UMFPACK found a zero pivot)";
@@ -86,15 +81,15 @@ bool UmfpackLu::factor(const SparseMatrix& A, std::string& why, double min_rcond
 
 void UmfpackLu::solve_in_place(Eigen::VectorXd& b) const {
   if (!numeric_) throw std::runtime_error("UmfpackLu::solve_in_place: no factorization");
-  if (b.size() != n_) throw std::invalid_argument("UmfpackLu::solve_in_place: wrong right-hand side size");
-  x_.resize(static_cast<size_t>(n_));
-  work_.resize(static_cast<size_t>(n_));  // wsolve needs n doubles without refinement
-  iwork_.resize(static_cast<size_t>(n_));
+  if (b.size() != pattern_.n) throw std::invalid_argument("UmfpackLu::solve_in_place: wrong right-hand side size");
+  x_.resize(static_cast<size_t>(pattern_.n));
+  work_.resize(static_cast<size_t>(pattern_.n));  // wsolve needs n doubles without refinement
+  iwork_.resize(static_cast<size_t>(pattern_.n));
   double info[UMFPACK_INFO];
   int status = 0;
   {
     BlasCallGuard guard;
-    status = umfpack_di_wsolve(UMFPACK_A, outer_.data(), inner_.data(), nullptr, x_.data(), b.data(), numeric_,
+    status = umfpack_di_wsolve(UMFPACK_A, pattern_.outer.data(), pattern_.inner.data(), nullptr, x_.data(), b.data(), numeric_,
                                control_.data(), info, iwork_.data(), work_.data());
   }
   if (status != UMFPACK_OK && status != UMFPACK_WARNING_singular_matrix)

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/linalg/stored_pattern.hpp"
+
 namespace spinflate::linalg {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -37,10 +39,9 @@ class UmfpackLu {
   void* symbolic_ = nullptr;
   void* numeric_ = nullptr;
   std::vector<double> control_;
-  std::vector<int> outer_, inner_;
+  StoredPattern pattern_;  // of the analysed matrix
   mutable std::vector<double> x_, work_;  // the solution and umfpack_di_wsolve's workspace
   mutable std::vector<int> iwork_;
-  int n_ = 0;
   double rcond_ = 0.0;
   int analyses_ = 0;
   int refactorizations_ = 0;

@@ -102,6 +102,18 @@ std::vector<double> read_vector(hid_t f, const char* name) {
   return v;
 }
 
+// A 2-D dataset, row-major, and its dimensions.
+std::vector<double> read_matrix(hid_t f, const char* name, hsize_t dims[2]) {
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  const hid_t sp = H5Dget_space(d);
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  std::vector<double> v(static_cast<size_t>(dims[0] * dims[1]));
+  if (!v.empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  return v;
+}
+
 // Times of the events named `name` in /transient/events.
 std::vector<double> read_events(const fs::path& file, const std::string& name) {
   std::vector<double> out;
@@ -321,14 +333,8 @@ TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
   const hid_t f = H5Fopen((dir / "pendulum.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   const std::vector<double> t = read_vector(f, "/transient/time");
-  const hid_t ds = H5Dopen2(f, "/transient/q", H5P_DEFAULT);
-  const hid_t space = H5Dget_space(ds);
   hsize_t dims[2];
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  std::vector<double> q(dims[0] * dims[1]);
-  H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, q.data());
-  H5Sclose(space);
-  H5Dclose(ds);
+  const std::vector<double> q = read_matrix(f, "/transient/q", dims);
   H5Fclose(f);
   ASSERT_EQ(t.size(), dims[0]);
   // The bob is the last body: its r_i (the centroid) is the first 3 of the last 12 coordinates.
@@ -405,14 +411,8 @@ TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
     const hid_t f = H5Fopen((dir / "dp.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_GE(f, 0);
     const std::vector<double> t = read_vector(f, "/transient/time");
-    const hid_t ds = H5Dopen2(f, "/transient/q", H5P_DEFAULT);
-    const hid_t space = H5Dget_space(ds);
     hsize_t dims[2];
-    H5Sget_simple_extent_dims(space, dims, nullptr);
-    std::vector<double> q(dims[0] * dims[1]);
-    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, q.data());
-    H5Sclose(space);
-    H5Dclose(ds);
+    const std::vector<double> q = read_matrix(f, "/transient/q", dims);
     H5Fclose(f);
     ASSERT_EQ(t.size(), dims[0]);
     // The lower cube is the last body: its r_i (the centroid) leads its 12 coordinates.

@@ -83,7 +83,7 @@ TEST_P(EachBackend, SingularIsReportedNotThrown) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SparseLu, EachBackend, ::testing::Values(LuBackend::Klu, LuBackend::Umfpack),
-                         [](const auto& info) { return std::string(spinflate::linalg::lu_backend_name(info.param)); });
+                         [](const auto& p) { return std::string(spinflate::linalg::lu_backend_name(p.param)); });
 
 TEST(SparseLu, BothBackendsGiveTheSameSolution) {
   const SparseMatrix A = kkt(2500, 30, 0.3);
