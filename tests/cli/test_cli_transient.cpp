@@ -467,6 +467,26 @@ TEST(CliTransient, ThrusterOnUnknownBodyIsAnInputError) {
 // Starts a 30 s inflation writing `name` in `dir` with frames every 0.01 s (flushed every 10),
 // and returns its pid once the file holds at least two frames (their count in `frames_seen`;
 // 0 if none came within 25 s).
+// The frames a running writer has flushed, or 0 while none can be read. The file is read in a
+// child that leaves with _exit: a read racing the writer's metadata flush can fail inside HDF5
+// on a path that does not free what it allocated (56 bytes, seen once in CI under
+// LeakSanitizer), and that must not be charged to this process. Frame counts above 250 read 250.
+int frames_in_running_file(const std::string& h5) {
+  const pid_t reader = ::fork();
+  if (reader == 0) {
+    int frames = 0;
+    try {
+      frames = std::min(spinflate::output::read_last_frame(h5).frames, 250);
+    } catch (const std::exception&) {
+      // no frames flushed yet, or the read met a half-written flush
+    }
+    ::_exit(frames);
+  }
+  int st = 0;
+  if (reader < 0 || ::waitpid(reader, &st, 0) != reader || !WIFEXITED(st)) return 0;
+  return WEXITSTATUS(st);
+}
+
 pid_t start_inflation_until_frames(const fs::path& dir, const std::string& name, int& frames_seen) {
   const std::string h5 = (dir / name).string();
   const pid_t pid = ::fork();
@@ -492,14 +512,10 @@ pid_t start_inflation_until_frames(const fs::path& dir, const std::string& name,
       return -1;
     }
     if (!fs::exists(h5)) continue;
-    try {
-      const auto s = spinflate::output::read_last_frame(h5);
-      if (s.frames >= 2) {
-        frames_seen = s.frames;
-        break;
-      }
-    } catch (const std::exception&) {
-      // no frames flushed yet
+    const int frames = frames_in_running_file(h5);
+    if (frames >= 2) {
+      frames_seen = frames;
+      break;
     }
   }
   return pid;
