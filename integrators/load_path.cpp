@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/linalg/sparse_lu.hpp"
+#include "core/model/external_loads.hpp"
 #include "integrators/static_kkt.hpp"
 
 namespace spinflate::integrators {
@@ -18,22 +19,36 @@ body::NcfVector body_coordinates(const model::SystemModel& sys, int b, const Eig
   return q.segment<body::kNcfCoords>(sys.bodies()[static_cast<size_t>(b)].offset);
 }
 
-// Calls f(o, J) with each torque's ∂Q/∂e (12×12, Eq. N9) and its body's first coordinate o.
+// A follower force as the thruster kernel sees it (its magnitude given at each call).
+model::Thruster follower_thruster(const BodyLoad& l) {
+  model::Thruster t;
+  t.body = l.body;
+  t.point_coefficients = l.point_coefficients;
+  t.direction_coefficients = l.direction_coefficients;
+  return t;
+}
+
+// Calls f(o, J) with each load's ∂Q/∂e (12×12) and its body's first coordinate o: a torque's
+// (Eq. N9) and a follower force's (constant, −thruster_load_stiffness); a force fixed in space
+// has none.
 template <class F>
-void for_each_torque_jacobian(const model::SystemModel& sys, const std::vector<BodyLoad>& loads,
-                              const Eigen::VectorXd& q, F&& f) {
+void for_each_load_jacobian(const model::SystemModel& sys, const std::vector<BodyLoad>& loads,
+                            const Eigen::VectorXd& q, F&& f) {
   for (const BodyLoad& l : loads) {
-    if (l.torque.isZero(0.0)) continue;
-    f(sys.bodies()[static_cast<size_t>(l.body)].offset,
-      body::torque_generalized_jacobian(body_coordinates(sys, l.body, q), l.torque));
+    const bool torque = !l.torque.isZero(0.0), follower = l.follower && !l.force.isZero(0.0);
+    if (!torque && !follower) continue;
+    body::NcfMatrix J = body::NcfMatrix::Zero();
+    if (torque) J += body::torque_generalized_jacobian(body_coordinates(sys, l.body, q), l.torque);
+    if (follower) J -= model::thruster_load_stiffness(follower_thruster(l), l.force.norm());
+    f(sys.bodies()[static_cast<size_t>(l.body)].offset, J);
   }
 }
 
-// −μ ∂Q_b/∂q of the torques, entry by entry into the KKT pattern. Every entry of each loaded
+// −μ ∂Q_b/∂q of the loads, entry by entry into the KKT pattern. Every entry of each loaded
 // body's 12×12 block is added, zeros too, so the pattern fixed at the first assembly holds them.
 void add_load_stiffness(const model::SystemModel& sys, const std::vector<BodyLoad>& loads, const Eigen::VectorXd& q,
                         double factor, assembly::FixedPatternAssembler& a) {
-  for_each_torque_jacobian(sys, loads, q, [&](int o, const body::NcfMatrix& J) {
+  for_each_load_jacobian(sys, loads, q, [&](int o, const body::NcfMatrix& J) {
     for (int j = 0; j < body::kNcfCoords; ++j)
       for (int i = 0; i < body::kNcfCoords; ++i) a.add(o + i, o + j, -factor * J(i, j));
   });
@@ -58,8 +73,10 @@ Eigen::VectorXd body_loads(const model::SystemModel& sys, const std::vector<Body
   Eigen::VectorXd Q = Eigen::VectorXd::Zero(sys.n_coordinates());
   for (const BodyLoad& l : loads) {
     const int o = sys.bodies()[static_cast<size_t>(l.body)].offset;
-    body::NcfVector f = body::point_force_generalized(l.point_coefficients, l.force);
-    if (!l.torque.isZero(0.0)) f += body::torque_generalized(body_coordinates(sys, l.body, q), l.torque);
+    const body::NcfVector e = body_coordinates(sys, l.body, q);
+    body::NcfVector f = l.follower ? model::thruster_load(follower_thruster(l), e, l.force.norm())
+                                   : body::point_force_generalized(l.point_coefficients, l.force);
+    if (!l.torque.isZero(0.0)) f += body::torque_generalized(e, l.torque);
     Q.segment<body::kNcfCoords>(o) += factor * f;
   }
   return Q;
@@ -68,7 +85,7 @@ Eigen::VectorXd body_loads(const model::SystemModel& sys, const std::vector<Body
 Sparse body_load_jacobian(const model::SystemModel& sys, const std::vector<BodyLoad>& loads, const Eigen::VectorXd& q,
                           double factor) {
   std::vector<Eigen::Triplet<double>> t;
-  for_each_torque_jacobian(sys, loads, q, [&](int o, const body::NcfMatrix& J) {
+  for_each_load_jacobian(sys, loads, q, [&](int o, const body::NcfMatrix& J) {
     for (int j = 0; j < body::kNcfCoords; ++j)
       for (int i = 0; i < body::kNcfCoords; ++i)
         if (J(i, j) != 0.0) t.emplace_back(o + i, o + j, factor * J(i, j));

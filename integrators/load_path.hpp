@@ -2,7 +2,8 @@
 // arc-length continuation through limit points (docs/theory/load_path_continuation.md):
 //   G(q, λ, μ) = [F(q) − Q(q; P) − Ω² Pc q + Φ_qᵀ λ − μ Q_b(q);  sΦ(q)] = 0,
 // Q_b the generalized forces of the reference body loads (torques fixed in space, Eq. N8, and
-// forces fixed in space at body points, Eq. N7), at a held spin Ω and pressure P. Each step
+// forces at body points, Eq. N7, fixed in space or following the body as a thruster's,
+// core/model/external_loads.hpp), at a held spin Ω and pressure P. Each step
 // predicts along the secant of the last two points (the tangent dq/dμ = K⁻¹Q_b at the start) and
 // corrects on the plane normal to it in q (Riks' normal plane, in the coordinates only, so the
 // step passes a maximum of μ where the load-controlled statics of static_equilibrium.hpp stops):
@@ -22,13 +23,18 @@
 
 namespace spinflate::integrators {
 
-/// The reference (μ = 1) load on one body: a torque (N·m) and a force (N) at a body point, both
-/// with fixed global components.
+/// The reference (μ = 1) load on one body: a torque (N·m) with fixed global components and a
+/// force (N) at a body point, fixed in space or (`follower`) turning with the body.
 struct BodyLoad {
   int body = 0;                                               ///< index into SystemModel::bodies()
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();           ///< N·m
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();            ///< N
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();            ///< N, in the reference placement
   Eigen::Vector3d point_coefficients = Eigen::Vector3d::Zero();  ///< c of the force's point (ncf_body.hpp)
+  /// The force follows the body, as a thruster does: |force| along the body-fixed direction that
+  /// is the force's in the reference, α its coefficients (model::body_direction_coefficients);
+  /// its Jacobian is constant and unsymmetric.
+  bool follower = false;
+  Eigen::Vector3d direction_coefficients = Eigen::Vector3d::Zero();
 };
 
 struct LoadPathPoint {

@@ -17,6 +17,11 @@
 
 namespace spinflate::study {
 
+/// "pressure", "spin", "thrust"; their SI units "Pa", "rad/s", "N"; the criterion's word.
+const char* onset_parameter_name(scenario::OnsetAnalysisSpec::Parameter parameter);
+const char* onset_parameter_unit(scenario::OnsetAnalysisSpec::Parameter parameter);
+const char* onset_criterion_name(scenario::OnsetAnalysisSpec::Criterion criterion);
+
 /// The transient of run `k` (0-based) of an onset study: the study's run keys, the ramp over
 /// ramp_durations[k] from t = 0, and that duration.
 scenario::TransientAnalysisSpec onset_run_spec(const scenario::OnsetAnalysisSpec& onset, size_t k);

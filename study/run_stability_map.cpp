@@ -91,7 +91,7 @@ scenario::OnsetAnalysisSpec map_point_spec(const scenario::StabilityMapSpec& map
   if (!map.held_key.empty()) {
     // A structure key: the point's model carries the value (map_point_scenario); spin and
     // pressure stay as the transient's keys say.
-  } else if (o.parameter == Parameter::Spin) {
+  } else if (o.parameter != Parameter::Pressure) {  // a spin or thrust ramp at each held pressure
     o.transient.pressure = constant;
   } else {
     o.transient.spin = constant;
@@ -119,12 +119,13 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
                                            const output::MeshData& mesh, const std::string& h5_path, bool xdmf,
                                            std::ostream& out, const std::atomic<int>* interrupt,
                                            const MapPointRunner& runner, bool writer) {
-  const bool spin = map.onset.parameter == Parameter::Spin;
+  const bool held_pressure = map.onset.parameter != Parameter::Pressure;
+  const bool thrust = map.onset.parameter == Parameter::Thrust;  // critical points from static paths
   output::StabilityMapData d;
-  d.parameter = spin ? "spin" : "pressure";
-  d.unit = spin ? "rad/s" : "Pa";
-  d.held = !map.held_key.empty() ? map.held_key : spin ? "pressure" : "spin";
-  d.held_unit = !map.held_key.empty() ? key_unit(map.held_key) : spin ? "Pa" : "rad/s";
+  d.parameter = onset_parameter_name(map.onset.parameter);
+  d.unit = onset_parameter_unit(map.onset.parameter);
+  d.held = !map.held_key.empty() ? map.held_key : held_pressure ? "pressure" : "spin";
+  d.held_unit = !map.held_key.empty() ? key_unit(map.held_key) : held_pressure ? "Pa" : "rad/s";
   // A structure key: each point is its own model, rebuilt from the scenario with the key set.
   // The first and last are built here, before any point runs, so that a key the scenario does
   // not have (or a value it refuses) stops the map at once with the loader's message.
@@ -133,7 +134,8 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
     point_specs.front() = map_point_scenario(spec, map, 0);
     point_specs.back() = map_point_scenario(spec, map, map.held.size() - 1);
   }
-  d.criterion = map.onset.criterion == scenario::OnsetAnalysisSpec::Criterion::Southwell ? "southwell" : "deflection";
+  d.criterion = onset_criterion_name(map.onset.criterion);
+  if (map.onset.parameter == Parameter::Thrust) d.critical_from = "static load path";
   d.held_value = map.held;
   d.reference = map.references;
   const size_t n = map.held.size();
@@ -182,7 +184,8 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
     out << "stability map: point " << j + 1 << " of " << n << " (" << d.held << " "
         << value_text(map.held[j], d.held_unit.c_str()) << ") " << p.status << " in " << std::fixed
         << std::setprecision(1) << p.seconds << " s" << std::defaultfloat << ": onset "
-        << value_text(p.dynamic_onset, d.unit.c_str()) << ", modal " << value_text(p.modal_critical, d.unit.c_str())
+        << value_text(p.dynamic_onset, d.unit.c_str()) << (thrust ? ", static " : ", modal ")
+        << value_text(p.modal_critical, d.unit.c_str())
         << "\n" << std::flush;
     return p;
   };
@@ -202,7 +205,7 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
   if (!writer) return d;
   out << "stability map (" << d.parameter << " onset over " << d.held << ", criterion " << d.criterion << "):\n";
   out << "  " << std::setw(14) << d.held + " (" + d.held_unit + ")" << std::setw(16) << "dynamic" << std::setw(16)
-      << "modal" << std::setw(16) << "modal (seed)" << std::setw(9) << "ratio";
+      << (thrust ? "static" : "modal") << std::setw(16) << (thrust ? "" : "modal (seed)") << std::setw(9) << "ratio";
   if (!d.reference.empty()) out << std::setw(16) << "reference" << std::setw(9) << "ratio";
   out << "\n";
   for (size_t j = 0; j < n; ++j) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/model/external_loads.hpp"
 #include "core/model/membrane_stress.hpp"
 #include "integrators/static_equilibrium.hpp"
 #include "modal/sweep/operating_point.hpp"
@@ -44,6 +45,8 @@ integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpe
     l.torque = ls.torque;
     l.force = ls.force;
     l.point_coefficients = body::body_point_coefficients(body.frame, ls.point.value_or(body.inertia.centroid));
+    l.follower = ls.follower;
+    if (l.follower) l.direction_coefficients = model::body_direction_coefficients(body.frame, ls.force.normalized());
     o.loads.push_back(l);
   }
   if (st.spin != 0.0 || st.pressure != 0.0) {
@@ -87,6 +90,16 @@ double modal_limit_factor(const std::vector<double>& factor, const std::vector<d
       }
     }
     prev = k;
+  }
+  return kNaN;
+}
+
+double first_rising_crossing(const std::vector<double>& factor, const std::function<double(size_t)>& value) {
+  for (size_t k = 1; k < factor.size(); ++k) {
+    if (factor[k] < factor[k - 1]) break;  // the rising part only
+    const double a = value(k - 1), b = value(k);
+    if (a < 0.0 && b >= 0.0) return factor[k - 1] + (factor[k] - factor[k - 1]) * (-a) / (b - a);
+    if (k == 1 && a >= 0.0) return factor[0];
   }
   return kNaN;
 }
@@ -178,18 +191,9 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
   d.limit_arc_length = path.limit_found ? path.limit_arc_length : kNaN;
   // Where along the rising path the wall first goes slack (σ_min ≤ 0: a membrane wrinkles) and
   // first reaches the classical local buckling stress (ratio ≥ 1), interpolated between points.
-  auto first_crossing = [&](auto value) {
-    for (size_t k = 1; k < d.load_factor.size(); ++k) {
-      if (d.load_factor[k] < d.load_factor[k - 1]) break;  // the rising part only
-      const double a = value(k - 1), b = value(k);
-      if (a < 0.0 && b >= 0.0) return d.load_factor[k - 1] + (d.load_factor[k] - d.load_factor[k - 1]) * (-a) / (b - a);
-      if (k == 1 && a >= 0.0) return d.load_factor[0];
-    }
-    return kNaN;
-  };
-  d.wrinkle_factor = first_crossing([&](size_t k) { return -d.min_membrane_stress[k]; });
-  d.buckling_factor = first_crossing([&](size_t k) { return d.buckling_ratio[k] - 1.0; });
-  d.span_wrinkle_factor = first_crossing([&](size_t k) { return -d.span_min_membrane_stress[k]; });
+  d.wrinkle_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return -d.min_membrane_stress[k]; });
+  d.buckling_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return d.buckling_ratio[k] - 1.0; });
+  d.span_wrinkle_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return -d.span_min_membrane_stress[k]; });
   d.status = path.limit_found ? "limit point" : path.reached ? "complete" : path.message;
 
   const double ref_size = opt.loads[0].torque.isZero(0.0) ? opt.loads[0].force.norm() : opt.loads[0].torque.norm();

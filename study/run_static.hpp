@@ -6,8 +6,10 @@
 // docs/scenario_reference.md "type: static".
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/model/system_model.hpp"
 #include "core/output/results.hpp"
@@ -32,6 +34,11 @@ integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpe
 /// before it a bifurcation.
 double modal_limit_factor(const std::vector<double>& factor, const std::vector<double>& arc_length,
                           const std::vector<double>& lowest_hz, double* arc_at_zero = nullptr);
+
+/// The first load factor on the rising part of a path (up to its first decrease) where value(k)
+/// (per path point k) reaches 0 from below, interpolated linearly between the points; factor[0]
+/// when it starts at or above 0; NaN when it never does.
+double first_rising_crossing(const std::vector<double>& factor, const std::function<double(size_t)>& value);
 
 /// Traces the path, computes the frequencies, prints a summary to `out` and progress to `log`,
 /// writes `h5_path` (/static, docs/output_format.md).

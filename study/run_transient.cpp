@@ -109,12 +109,10 @@ integrators::MultibodyDaeOptions dae_options(const scenario::TransientAnalysisSp
     const int k = body_index(sys, th.body);
     if (k < 0) throw std::invalid_argument("thruster on unknown body '" + th.body + "'");
     const auto& f = sys.bodies()[static_cast<size_t>(k)].frame;
-    Eigen::Matrix3d X;
-    X << f.rj - f.ri, f.u, f.v;
     integrators::Thruster tr;
     tr.body = k;
     tr.point_coefficients = body::body_point_coefficients(f, th.point);
-    tr.direction_coefficients = X.fullPivLu().solve(th.direction);
+    tr.direction_coefficients = model::body_direction_coefficients(f, th.direction);
     const scenario::ProfileSpec force = th.force;
     tr.magnitude = [force](double time) { return force.at(time); };
     o.thrusters.push_back(tr);

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Draw an onset study (type: onset): each run's axis deflection over the ramped parameter (its
 peak marked where the run passed one), and Southwell's plot (w/p against w, p = spin² for a spin
-study) with the fitted lines, the modal critical point and the reference.
+study) with the fitted lines, the modal critical point and the reference; for the wall's level
+criteria (slack, buckling, wrinkle) the watched quantity over the parameter instead, with its
+threshold and each run's crossing.
 
 Sample runs:
     /usr/bin/python3 tools/plot_onset.py pressure_divergence.h5
@@ -68,15 +70,33 @@ def main(argv):
     peak_p = o["peak_parameter"][()] if "peak_parameter" in o else nan
     peak_w = o["peak_deflection"][()] if "peak_deflection" in o else nan
 
+    criterion = text(o.attrs["criterion"])
+    # The wall's level criteria: what each frame holds, its threshold, how it is drawn.
+    levels = {"slack": ("min_membrane_stress_pa", 0.0, 1e-3, "most compressive membrane stress (kPa)"),
+              "buckling": ("buckling_ratio", 1.0, 1.0, "buckling ratio (1: local buckling stress)"),
+              "wrinkle": ("wrinkle_indicator", 1.0, 1.0, "wrinkle indicator (1: wrinkled)")}
+    level = levels.get(criterion)
+    static = "critical_from" in o.attrs and text(o.attrs["critical_from"]) == "static load path"
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 5))
     key = "pressure_pa" if name == "pressure" else "spin_rate_rad_s"
     for k, path in enumerate(files):
         with open_result(TOOL, run_path(a.h5, path)) as r:
-            p = r["transient/" + key][()]
+            if name == "thrust":  # not in the frames: the ramp itself, from + (to − from)(3s² − 2s³)
+                s = np.clip(r["transient/time"][()] / durations[k], 0.0, 1.0)
+                p0, p1 = float(o["ramp_from"][()]), float(o["ramp_to"][()])
+                p = p0 + (p1 - p0) * s * s * (3.0 - 2.0 * s)
+            else:
+                p = r["transient/" + key][()]
             w = r["transient/axis_deflection"][()]
+            watched = r["transient/" + level[0]][()] if level else None
         w = w - w[0]
         line, = ax1.plot(p, w * 1e3, lw=1.4, label=f"ramp {durations[k]:g} s")
         c = line.get_color()
+        if level:
+            ax2.plot(p, watched * level[2], lw=1.4, color=c, label=f"ramp {durations[k]:g} s: {onsets[k]:.5g} {unit}")
+            if np.isfinite(onsets[k]):
+                ax2.plot([onsets[k]], [level[1] * level[2]], "o", color=c, ms=6, mfc="none")
+            continue
         lo, hi = (a.window[0] * scale, a.window[1] * scale) if scale else (a.window[0] * p.max(), a.window[1] * p.max())
         sel = (p > 0) & (p >= lo) & (p <= hi)
         load = p * p if name == "spin" else p  # a spin's load is centrifugal, ∝ Ω² (as the study fits)
@@ -88,7 +108,7 @@ def main(argv):
             slope, icpt = np.polyfit(w[sel], w[sel] / load[sel], 1)
             x = np.linspace(0, w[sel].max(), 20)
             ax2.plot(x * 1e3, (icpt + slope * x) * 1e3, "-", lw=0.8, color=c)
-    for value, style, label in ((modal, "k--", "modal (correct)"), (seed, "k:", "modal (seed)"),
+    for value, style, label in ((modal, "k--", "static path" if static else "modal (correct)"), (seed, "k:", "modal (seed)"),
                                 (ref, "m-.", "reference"), (dyn, "r-", "dynamic onset")):
         if np.isfinite(value):
             ax1.axvline(value, color=style[0], ls=style[1:], lw=1.0, label=f"{label}: {value:.5g} {unit}")
@@ -98,7 +118,15 @@ def main(argv):
     ax1.legend(fontsize=8)
     ax1.grid(alpha=0.3)
     ax2.set_xlabel("w (mm)")
-    if name == "spin":
+    if level:
+        ax2.axhline(level[1] * level[2], color="k", lw=0.8)
+        for value, style in ((modal, "k--"), (dyn, "r-")):
+            if np.isfinite(value):
+                ax2.axvline(value, color=style[0], ls=style[1:], lw=1.0)
+        ax2.set_xlabel(f"{name} ({unit})")
+        ax2.set_ylabel(level[3])
+        ax2.set_title(f"criterion {criterion}: first crossing per ramp")
+    elif name == "spin":
         ax2.set_ylabel(f"w / spin² (mm / ({unit})²)")
         ax2.set_title("Southwell plot in spin²: slope 1 / Ω_cr²")
     else:

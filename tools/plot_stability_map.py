@@ -46,6 +46,9 @@ def main(argv):
     modal = g["modal_critical"][()]
     seed = g["modal_critical_seed"][()]
     ref = g["reference"][()] if "reference" in g else None
+    # A thrust's critical points come from a static load path, not from eigenvalues.
+    static = "critical_from" in g.attrs and text(g.attrs["critical_from"]) == "static load path"
+    critical = "static critical (load path)" if static else "modal critical (correct linearization)"
     status = [text(s) for s in g["point_status"][()]]
     if not (np.isfinite(dyn).any() or np.isfinite(modal).any()):
         fail(TOOL, f"{a.h5}: no point has an onset or a modal critical point (statuses: {', '.join(status)})")
@@ -63,7 +66,7 @@ def main(argv):
     if ok.any():
         top = np.nanmax(np.concatenate([modal, dyn, ref if ref is not None else modal])) * 1.1 / yscale
         ax1.fill_between(xs[ok], modal[ok] / yscale, top, color="tab:red", alpha=0.08, lw=0)
-        ax1.plot(xs[ok], modal[ok] / yscale, "k-", marker=".", lw=1.4, label="modal critical (correct linearization)")
+        ax1.plot(xs[ok], modal[ok] / yscale, "k-", marker=".", lw=1.4, label=critical)
         ax1.text(xs[ok][0], top * 0.97, "  past the critical point", va="top", fontsize=9, color="tab:red")
         ax1.text(xs[ok][-1], 0.03 * top, "below: stable  ", ha="right", va="bottom", fontsize=9,
                  color="tab:green")
@@ -81,7 +84,7 @@ def main(argv):
                          ha="center", color="gray")
     ax1.set_xlabel(f"{held} ({xunit}), held")
     ax1.set_ylabel(f"{name} ({yunit}), ramped")
-    ax1.set_title("onset of each point over the modal critical curve")
+    ax1.set_title("onset of each point over the " + ("static" if static else "modal") + " critical curve")
     ax1.legend(fontsize=8, loc="lower left")
     ax1.grid(alpha=0.3)
 
@@ -89,10 +92,10 @@ def main(argv):
         with np.errstate(invalid="ignore", divide="ignore"):
             return 100.0 * (p - q) / q
     ax2.axhline(0.0, color="k", lw=0.8)
-    ax2.plot(xs, percent(dyn, modal), "o-", color="tab:red", label="dynamic vs modal")
+    ax2.plot(xs, percent(dyn, modal), "o-", color="tab:red", label="dynamic vs " + ("static" if static else "modal"))
     if ref is not None:
         ax2.plot(xs, percent(dyn, ref), "s--", color="tab:purple", label="dynamic vs closed form")
-        ax2.plot(xs, percent(modal, ref), "^:", color="k", label="modal vs closed form")
+        ax2.plot(xs, percent(modal, ref), "^:", color="k", label=("static" if static else "modal") + " vs closed form")
     ax2.set_xlabel(f"{held} ({xunit})")
     ax2.set_ylabel("difference (%)")
     ax2.set_title("how far apart")

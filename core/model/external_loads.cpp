@@ -2,7 +2,15 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 namespace spinflate::model {
+
+Eigen::Vector3d body_direction_coefficients(const body::NcfBodyFrame& f, const Eigen::Vector3d& direction) {
+  Eigen::Matrix3d X;
+  X << f.rj - f.ri, f.u, f.v;
+  return X.fullPivLu().solve(direction);
+}
 
 body::NcfPointMap body_direction_map(const Eigen::Vector3d& a) {
   body::NcfPointMap D;

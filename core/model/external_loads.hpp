@@ -32,6 +32,10 @@ struct Thruster {
   std::function<double(double t)> magnitude; ///< N
 };
 
+/// α of a body-fixed direction given by its reference components `direction` (global axes):
+/// the solution of [r_j − r_i, u, v]_ref α = direction.
+Eigen::Vector3d body_direction_coefficients(const body::NcfBodyFrame& reference, const Eigen::Vector3d& direction);
+
 /// D(α) (3×12): the body direction α1 (r_j − r_i) + α2 u + α3 v as a map of e.
 body::NcfPointMap body_direction_map(const Eigen::Vector3d& alpha);
 

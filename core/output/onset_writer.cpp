@@ -1,6 +1,7 @@
 #include "core/output/onset_writer.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "core/output/atomic_file.hpp"
 #include "core/output/h5_arrays.hpp"
@@ -21,12 +22,21 @@ void write_onset_h5(const std::string& path, const RunInfo& run, const MeshData&
     h5::write_attribute(g, "parameter", o.parameter);
     h5::write_attribute(g, "unit", o.unit);
     h5::write_attribute(g, "criterion", o.criterion);
-    const std::string& u = o.unit;  // of the ramped parameter: rad/s or Pa
+    h5::write_attribute(g, "critical_from", o.critical_from);
+    if (!o.static_file.empty()) h5::write_attribute(g, "static_file", o.static_file);
+    const std::string& u = o.unit;  // of the ramped parameter: rad/s, Pa or N
     const std::string rate = u == "rad/s" ? "rad/s^2" : u + "/s";
     h5::write_doubles(g, "dynamic_onset", {}, &o.dynamic_onset, u);
     h5::write_doubles(g, "modal_critical", {}, &o.modal_critical, u);
     h5::write_doubles(g, "modal_critical_seed", {}, &o.modal_critical_seed, u);
     if (o.reference) h5::write_doubles(g, "reference", {}, &*o.reference, u);
+    const std::pair<const char*, const std::optional<double>*> on_path[] = {
+        {"static_limit", &o.static_limit}, {"static_slack", &o.static_slack},
+        {"static_buckling", &o.static_buckling}, {"static_wrinkle", &o.static_wrinkle}};
+    for (const auto& [name, value] : on_path)
+      if (*value) h5::write_doubles(g, name, {}, &**value, u);
+    h5::write_doubles(g, "ramp_from", {}, &o.ramp_from, u);
+    h5::write_doubles(g, "ramp_to", {}, &o.ramp_to, u);
     const std::vector<hsize_t> dims{static_cast<hsize_t>(r)};
     h5::write_doubles(g, "ramp_duration", dims, o.ramp_duration.data(), "s");
     h5::write_doubles(g, "ramp_rate", dims, o.ramp_rate.data(), rate);

@@ -26,6 +26,7 @@ void write_stability_map_h5(const std::string& path, const RunInfo& run, const M
     h5::write_attribute(g, "held", m.held);
     h5::write_attribute(g, "held_unit", m.held_unit);
     h5::write_attribute(g, "criterion", m.criterion);
+    h5::write_attribute(g, "critical_from", m.critical_from);
     const std::vector<hsize_t> dims{static_cast<hsize_t>(n)};
     h5::write_doubles(g, "held_value", dims, m.held_value.data(), m.held_unit);
     h5::write_doubles(g, "dynamic_onset", dims, m.dynamic_onset.data(), m.unit);

@@ -4,9 +4,10 @@
 //
 // | path                                   | shape | type   | unit            | meaning |
 // |----------------------------------------|-------|--------|-----------------|---------|
-// | `/stability_map@parameter`, `@unit`    | –     | string | –               | the ramped parameter: `pressure` (Pa) or `spin` (rad/s) |
+// | `/stability_map@parameter`, `@unit`    | –     | string | –               | the ramped parameter: `pressure` (Pa), `spin` (rad/s) or `thrust` (N) |
+// | `/stability_map@critical_from`         | –     | string | –               | `modal sweep`, or `static load path` (thrust: modal_critical is that path's point of the criterion) |
 // | `/stability_map@held`, `@held_unit`    | –     | string | –               | the parameter held at each point: the other one, or the structure key of `held_key` (its unit from its name: `m`, `Pa`, `kg`, …, or `SI`) |
-// | `/stability_map@criterion`             | –     | string | –               | `southwell` or `deflection` |
+// | `/stability_map@criterion`             | –     | string | –               | as `/onset@criterion` |
 // | `/stability_map/held_value`            | [N]   | f64    | held unit       | the held parameter at each point |
 // | `/stability_map/dynamic_onset`         | [N]   | f64    | parameter's unit| the point's quasi-static onset (NaN: none, or the point failed) |
 // | `/stability_map/modal_critical`        | [N]   | f64    | parameter's unit| first critical point, correct linearization, perfect structure |
@@ -26,7 +27,7 @@
 namespace spinflate::output {
 
 struct StabilityMapData {
-  std::string parameter, unit, held, held_unit, criterion;
+  std::string parameter, unit, held, held_unit, criterion, critical_from = "modal sweep";
   std::vector<double> held_value, dynamic_onset, modal_critical, modal_critical_seed, peak_quasi_static, seconds;
   std::vector<double> reference;  ///< empty: none given
   std::vector<std::string> point_file, point_status;

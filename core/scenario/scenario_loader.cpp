@@ -176,6 +176,7 @@ struct Range {
 };
 constexpr Range kSpin{"a spin speed in [0, 1e4] (rad/s) about Z", 1e4};
 constexpr Range kPressure{"a gauge pressure in [0, 1e10] (Pa)", 1e10};
+constexpr Range kThrust{"a thruster force in [0, 1e9] (N)", 1e9};
 
 double read_non_negative(const ValueReader& v, Range range) {
   const double x = v.as_double();
@@ -340,7 +341,9 @@ std::vector<std::string> transient_keys(const std::vector<std::string>& onset_ke
   return keys;
 }
 
-TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {}) {
+// `ramped_thrust`: the runs of an onset over thrust, whose ramp is every thruster's force.
+TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {},
+                                     bool ramped_thrust = false) {
   const bool onset = !onset_keys.empty();
   map.expect_keys(transient_keys(onset_keys));
   TransientAnalysisSpec t;
@@ -381,7 +384,12 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
       th.direction = dir.as_vector3();
       if (!(th.direction.norm() > 1e-12)) dir.fail("the direction has zero length", "3 numbers, not all zero");
       th.direction.normalize();
-      th.force = read_profile(m.required("force"), "N", false);
+      if (!ramped_thrust) {
+        th.force = read_profile(m.required("force"), "N", false);
+      } else if (const auto f = m.optional("force")) {
+        f->fail("not a key of a thruster in an onset over thrust: the ramp is every thruster's force",
+                "body, point and direction; the force is `from`/`to`/`ramp_durations` (N)");
+      }
       m.finish();
       t.thrusters.push_back(th);
     }
@@ -496,11 +504,11 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
   map.expect_keys(known);
   OnsetAnalysisSpec o;
   using Parameter = OnsetAnalysisSpec::Parameter;
-  o.parameter = map.required("parameter").as_choice<Parameter>({{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}},
-                                                               "unknown onset parameter",
-                                                               "pressure (Pa), spin (rad/s, a frame turning about Z)");
-  const bool spin = o.parameter == Parameter::Spin;
-  const Range range = spin ? kSpin : kPressure;
+  o.parameter = map.required("parameter").as_choice<Parameter>(
+      {{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}, {"thrust", Parameter::Thrust}},
+      "unknown onset parameter", "pressure (Pa), spin (rad/s, a frame turning about Z), thrust (N, every thruster's force)");
+  const bool spin = o.parameter == Parameter::Spin, thrust = o.parameter == Parameter::Thrust;
+  const Range range = spin ? kSpin : thrust ? kThrust : kPressure;
   if (const auto f = map.optional("from")) o.from = read_non_negative(*f, range);
   const ValueReader to = map.required("to");
   o.to = read_non_negative(to, range);
@@ -512,9 +520,16 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
   if (o.ramp_durations.size() > 10) durations.fail("too many ramps", "1 ... 10 durations (each is a transient run)");
   using Criterion = OnsetAnalysisSpec::Criterion;
   if (const auto c = map.optional("criterion"))
-    o.criterion = c->as_choice<Criterion>({{"southwell", Criterion::Southwell}, {"deflection", Criterion::Deflection}},
-                                          "unknown onset criterion",
-                                          "southwell (Southwell's plot of the axis deflection), deflection (it grows by `deflection` m)");
+    o.criterion = c->as_choice<Criterion>(
+        {{"southwell", Criterion::Southwell},
+         {"deflection", Criterion::Deflection},
+         {"slack", Criterion::Slack},
+         {"buckling", Criterion::Buckling},
+         {"wrinkle", Criterion::Wrinkle}},
+        "unknown onset criterion",
+        "southwell (Southwell's plot of the axis deflection), deflection (it grows by `deflection` m), slack (the wall's "
+        "most compressive membrane stress reaches 0: a membrane wrinkles), buckling (it reaches the wall's local "
+        "buckling stress), wrinkle (the ring-harmonic wrinkle indicator reaches 1)");
   if (const auto w = map.optional("window")) {
     const std::vector<ValueReader> ends = w->as_sequence();
     const char* allowed = "[low, high], 0 <= low < high <= 1: fractions of the modal critical value";
@@ -538,8 +553,8 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
       st->fail("out of range", "0 (each run ramps to `to`) or a factor in [1, 10] on the modal critical value");
   }
   // The run's own keys; the ramp and what only a single transient means are not among them.
-  const char* ramped = spin ? "spin" : "pressure";
-  const char* held = spin ? "pressure" : "spin";
+  const char* ramped = spin ? "spin" : thrust ? "thrust" : "pressure";
+  const char* held = spin || thrust ? "pressure" : "spin";
   std::vector<const char*> not_here{ramped, "cross_check", "stop_spin", "stop_rotation", "duration"};
   if (in_map) {
     not_here.push_back("reference");
@@ -557,7 +572,13 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
               "the keys of `type: transient` except duration, cross_check, stop_spin, stop_rotation and the ramped parameter");
     }
   if (read_map_keys) read_map_keys(o);  // before the runs' keys, whose reader checks that all were read
-  o.transient = read_transient(map, own);
+  const bool initial_given = map.optional("initial").has_value();
+  o.transient = read_transient(map, own, thrust);
+  if (thrust && o.transient.thrusters.empty())
+    map.required("parameter").fail("an onset over thrust without thrusters",
+                                   "thrusters: [{body, point, direction}, ...]: each one's force is the ramp");
+  // A thrust is ramped from the equilibrium at the runs' pressure and spin unless they say otherwise.
+  if (thrust && !initial_given) o.transient.initial = TransientAnalysisSpec::Initial::Equilibrium;
   for (const double d : o.ramp_durations) check_frame_count(map.required("output_interval"), d, o.transient.output_interval);
   if (spin && o.transient.frame != TransientAnalysisSpec::Frame::Inertial &&
       o.transient.frame != TransientAnalysisSpec::Frame::Rotating)
@@ -569,7 +590,9 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
 StabilityMapSpec read_stability_map(MapReader& map) {
   StabilityMapSpec s;
   s.onset = read_onset(map, {"held", "held_key", "references", "threads"}, [&](const OnsetAnalysisSpec& o) {
-    const bool spin = o.parameter == OnsetAnalysisSpec::Parameter::Spin;
+    using Parameter = OnsetAnalysisSpec::Parameter;
+    const bool held_pressure = o.parameter != Parameter::Pressure;  // a spin or thrust ramp holds the pressure
+    const Range ramped = o.parameter == Parameter::Spin ? kSpin : o.parameter == Parameter::Thrust ? kThrust : kPressure;
     const ValueReader held = map.required("held");
     if (const auto k = map.optional("held_key")) {
       s.held_key = k->as_string();
@@ -584,7 +607,7 @@ StabilityMapSpec read_stability_map(MapReader& map) {
         k->fail("'" + head + "' is not part of the structure", allowed);
       s.held = read_value_list(held, Range{"finite numbers >= 0 in the key's SI unit"});
     } else {
-      s.held = read_value_list(held, spin ? kPressure : kSpin);  // the parameter that is not ramped
+      s.held = read_value_list(held, held_pressure ? kPressure : kSpin);  // the parameter that is not ramped
     }
     if (s.held.size() > StabilityMapSpec::kMaxMapPoints)
       held.fail("too many points (" + std::to_string(s.held.size()) + ")",
@@ -592,7 +615,7 @@ StabilityMapSpec read_stability_map(MapReader& map) {
     for (size_t k = 1; k < s.held.size(); ++k)
       if (!(s.held[k] > s.held[k - 1])) held.fail("the values do not increase", "increasing values");
     if (const auto r = map.optional("references")) {
-      s.references = read_value_list(*r, spin ? kSpin : kPressure);
+      s.references = read_value_list(*r, ramped);
       if (s.references.size() != s.held.size())
         r->fail(std::to_string(s.references.size()) + " references for " + std::to_string(s.held.size()) + " points",
                 "one closed-form critical value per `held` value, in the ramped parameter's unit");
@@ -622,12 +645,18 @@ StaticAnalysisSpec read_static(MapReader& map) {
   const ValueReader list = map.required("loads");
   for (const ValueReader& item : list.as_sequence()) {
     MapReader m = item.as_map();
-    m.expect_keys({"body", "torque", "force", "point"});
+    m.expect_keys({"body", "torque", "force", "point", "follows"});
     BodyLoadSpec l;
     l.body = m.required("body").as_string();
     if (const auto t = m.optional("torque")) l.torque = t->as_vector3();
     if (const auto f = m.optional("force")) l.force = f->as_vector3();
     if (const auto pt = m.optional("point")) l.point = pt->as_vector3();
+    if (const auto fo = m.optional("follows")) {
+      l.follower = fo->as_choice<bool>({{"space", false}, {"body", true}}, "unknown load frame",
+                                       "space (fixed global components), body (the force turns with the body, as a thruster's)");
+      if (l.follower && l.force.isZero(0.0))
+        fo->fail("a body-fixed load without a force", "follows: body with force: [x, y, z] (N); a torque stays fixed in space");
+    }
     if (l.torque.isZero(0.0) && l.force.isZero(0.0))
       item.fail("a load with neither torque nor force", "torque: [x, y, z] (N m) and/or force: [x, y, z] (N)");
     if (!l.torque.allFinite() || !l.force.allFinite())

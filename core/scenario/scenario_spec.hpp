@@ -242,14 +242,18 @@ struct TransientAnalysisSpec {
 /// response, extrapolated over the ramp rate to the quasi-static onset, printed beside the modal
 /// critical point of the perfect structure (both linearizations) and a closed-form reference.
 struct OnsetAnalysisSpec {
-  using Parameter = model::SweepParameter;
-  Parameter parameter = Parameter::Pressure;  ///< pressure (Pa) or spin (rad/s, a rotating frame about Z)
+  /// pressure (Pa), spin (rad/s, a rotating frame about Z) or thrust (N: every thruster's force;
+  /// its critical point from a static load path with the thrusters as follower loads).
+  enum class Parameter { Pressure, Spin, Thrust };
+  Parameter parameter = Parameter::Pressure;
   double from = 0.0, to = 0.0;                ///< the ramp, in the parameter's unit
   std::vector<double> ramp_durations;         ///< s, one transient each, > 0
   /// southwell: Southwell's plot of the axis deflection (w/p against w, slope 1/p_cr; p = Ω² for
   /// spin, the centrifugal load) over the frames in `window` × the modal critical value; deflection: the first parameter value where
-  /// the axis deflection has grown by `deflection` (m).
-  enum class Criterion { Southwell, Deflection };
+  /// the axis deflection has grown by `deflection` (m); slack, buckling, wrinkle: the first value
+  /// where the wall's most compressive membrane stress reaches 0 (a membrane wrinkles), where it
+  /// reaches the local buckling stress (buckling ratio 1), where the wrinkle indicator reaches 1.
+  enum class Criterion { Southwell, Deflection, Slack, Buckling, Wrinkle };
   Criterion criterion = Criterion::Southwell;
   double window_low = 0.3, window_high = 0.9;  ///< fractions of the modal critical value (of `to` without one)
   double deflection = 0.0;                     ///< m, criterion deflection
@@ -281,13 +285,15 @@ struct StabilityMapSpec {
   static constexpr size_t kMaxMapPoints = 100;
 };
 
-/// A reference load on a body for `type: static`: a torque and a force at a body point, both with
-/// fixed global components (N·m, N), scaled together by the path's load factor.
+/// A reference load on a body for `type: static`: a torque with fixed global components (N·m) and
+/// a force at a body point (N), fixed in space or (`follows: body`) turning with the body as a
+/// thruster's; scaled together by the path's load factor.
 struct BodyLoadSpec {
   std::string body;
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< N·m
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N, its reference components
   std::optional<Eigen::Vector3d> point;              ///< m, reference position of the force's point (default: the body's centroid)
+  bool follower = false;                             ///< the force follows the body
 };
 
 /// `type: static` — the load–deflection path of the structure under body loads scaled by a factor

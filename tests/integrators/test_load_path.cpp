@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/scenario/scenario_loader.hpp"
+#include "core/model/external_loads.hpp"
 #include "integrators/load_path.hpp"
 #include "modal/sweep/operating_point.hpp"
 #include "study/build_model.hpp"
@@ -75,6 +76,53 @@ TEST(LoadPath, BodyLoadJacobianMatchesFiniteDifferences) {
   EXPECT_LT(worst, 1e-7 * scale);
   // Outside the loaded body's block nothing.
   EXPECT_EQ(J.leftCols(o).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// A force that follows its body (`follows: body`, a thruster's): on the body turned rigidly by R
+// (each 3-block of e = [r_i, r_j, u, v] times R) its generalized force is that of the force R f
+// fixed in space at the same body point; its Jacobian (constant, unsymmetric) matches central
+// differences of μQ_b (exact for a load linear in e: round-off only, ~1e-10 relative).
+TEST(LoadPath, FollowerForceTurnsWithItsBody) {
+  const auto spec = coarse_spec(8, 4);
+  const auto sys = spinflate::study::build_system(spec);
+  const auto& tip = sys.bodies()[1];
+  integ::BodyLoad follower;
+  follower.body = 1;
+  follower.force = Eigen::Vector3d(1.0, -2.0, 0.5);
+  follower.point_coefficients = spinflate::body::body_point_coefficients(tip.frame, Eigen::Vector3d(1.55, 0.03, -0.02));
+  follower.follower = true;
+  follower.direction_coefficients = spinflate::model::body_direction_coefficients(tip.frame, follower.force.normalized());
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 1.0, -0.4).normalized()).toRotationMatrix();
+  Eigen::VectorXd q = sys.reference_coordinates();
+  const int o = tip.offset;
+  for (int b = 0; b < 4; ++b) q.segment<3>(o + 3 * b) = R * q.segment<3>(o + 3 * b).eval();
+  integ::BodyLoad fixed = follower;
+  fixed.follower = false;
+  fixed.force = R * follower.force;
+  const double mu = 1.3;
+  const Eigen::VectorXd Qf = integ::body_loads(sys, {follower}, q, mu), Qs = integ::body_loads(sys, {fixed}, q, mu);
+  EXPECT_LT((Qf - Qs).norm(), 1e-13 * Qs.norm());
+  // At the reference the two coincide.
+  fixed.force = follower.force;
+  const Eigen::VectorXd q0 = sys.reference_coordinates();
+  EXPECT_LT((integ::body_loads(sys, {follower}, q0, mu) - integ::body_loads(sys, {fixed}, q0, mu)).norm(), 1e-13 * Qs.norm());
+  // The Jacobian.
+  const Eigen::MatrixXd J = Eigen::MatrixXd(integ::body_load_jacobian(sys, {follower}, q, mu));
+  const double h = 1e-6, scale = J.cwiseAbs().maxCoeff();
+  double worst = 0.0;
+  for (int j = 0; j < 12; ++j) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp(o + j) += h;
+    qm(o + j) -= h;
+    const Eigen::VectorXd fd = (integ::body_loads(sys, {follower}, qp, mu) - integ::body_loads(sys, {follower}, qm, mu)) / (2 * h);
+    worst = std::max(worst, (fd - J.col(o + j)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(scale, 0.5);
+  EXPECT_LT(worst, 1e-8 * scale);
+  EXPECT_GT((J - J.transpose()).cwiseAbs().maxCoeff(), 0.1 * scale);  // a follower load is not conservative
+  // A force fixed in space has none.
+  fixed.follower = false;
+  EXPECT_EQ(integ::body_load_jacobian(sys, {fixed}, q, mu).nonZeros(), 0);
 }
 
 // A small end moment (2 % of Brazier's) rotates the tip as beam theory says: θ = M L/(E I). The
@@ -155,8 +203,9 @@ TEST(LoadPath, PassesTheLimitPointOfACoarseTube) {
 // membrane wrinkling moment M_w = π p R³/2 (R. L. Comer & S. Levy, AIAA J. 1 (1963) 1652–1655).
 // Tolerance 3 %: the caps' load acts on the inflated radius (+2ε_θ = +0.85 % at 20 kPa), the
 // stress is sampled at Gauss points (cos 3.4° at 12 around: +0.2 %), the section has begun to
-// flatten; measured +1.5 %. The whole-tube minimum comes first, at the clamped root ring, whose
-// restraint of the hoop expansion lowers the hoop stress there.
+// flatten; measured +1.5 %. The whole-tube minimum comes first, at the clamped root ring, at a
+// moment that falls as the rows there are refined (a stress concentration, docs/validation.md §7):
+// only the span's value is checked against the closed form.
 TEST(LoadPath, InflatedTubeWrinklesAtTheComerLevyMoment) {
   const double p = 20000.0;
   const auto spec = spinflate::scenario::load_scenario_file(

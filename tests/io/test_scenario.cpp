@@ -557,6 +557,43 @@ TEST(ScenarioErrors, OnsetKeys) {
   EXPECT_EQ(std::get<OnsetAnalysisSpec>(load_scenario_string(kOnset + "    stop_at: 1.2\n", kName).analyses[0]).stop_at, 1.2);
 }
 
+// An onset over thrust: every thruster's force is the ramp (a thruster's own `force` is an error
+// naming the key), at least one thruster, from the equilibrium unless `initial` says otherwise;
+// the level criteria by name.
+TEST(ScenarioLoad, OnsetOverThrust) {
+  const std::string base = with("  - type: modal\n",
+                                "  - type: onset\n"
+                                "    parameter: thrust\n"
+                                "    to: 0.5\n"
+                                "    ramp_durations: [30]\n"
+                                "    output_interval: 0.5\n");
+  const std::string thruster = "    thrusters: [{body: hub, point: [1, 0, 0], direction: [0, 2, 0]}]\n";
+  const auto spec = load_scenario_string(base + thruster + "    criterion: slack\n", kName);
+  const auto& o = std::get<OnsetAnalysisSpec>(spec.analyses[0]);
+  EXPECT_EQ(o.parameter, OnsetAnalysisSpec::Parameter::Thrust);
+  EXPECT_EQ(o.criterion, OnsetAnalysisSpec::Criterion::Slack);
+  EXPECT_EQ(o.transient.initial, TransientAnalysisSpec::Initial::Equilibrium);
+  ASSERT_EQ(o.transient.thrusters.size(), 1u);
+  EXPECT_EQ(o.transient.thrusters[0].direction, Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(o.transient.frame, TransientAnalysisSpec::Frame::Inertial);
+  const auto rest = load_scenario_string(base + thruster + "    initial: rest\n", kName);
+  EXPECT_EQ(std::get<OnsetAnalysisSpec>(rest.analyses[0]).transient.initial, TransientAnalysisSpec::Initial::Rest);
+  for (const auto& [word, c] : {std::pair{"buckling", OnsetAnalysisSpec::Criterion::Buckling},
+                                std::pair{"wrinkle", OnsetAnalysisSpec::Criterion::Wrinkle}})
+    EXPECT_EQ(std::get<OnsetAnalysisSpec>(
+                  load_scenario_string(base + thruster + "    criterion: " + word + "\n", kName).analyses[0])
+                  .criterion,
+              c);
+  const std::string own = error_of(base + "    thrusters: [{body: hub, point: [1, 0, 0], direction: [0, 1, 0], force: 2.0}]\n");
+  EXPECT_TRUE(Contains(own, "force: not a key of a thruster in an onset over thrust")) << own;
+  const std::string none = error_of(base);
+  EXPECT_TRUE(Contains(none, "an onset over thrust without thrusters")) << none;
+  const std::string unknown = error_of(base + thruster + "    criterion: slak\n");
+  EXPECT_TRUE(Contains(unknown, "slack")) << unknown;
+  const std::string negative = error_of(base + thruster, {"analyses.0.to=-1"});
+  EXPECT_TRUE(Contains(negative, "a thruster force")) << negative;
+}
+
 // type: stability_map: the onset keys, `held` values of the other parameter, one reference per
 // point; every point starts from its equilibrium, a held spin turns the frame.
 const std::string kMap = with("  - type: modal\n",

@@ -34,3 +34,34 @@ TEST(OnsetMessages, ACriterionThatNeverFiresSaysHowCloseItCame) {
   EXPECT_TRUE(fs::exists(dir / "study.ramp1.h5"));
   fs::remove_all(dir);
 }
+
+// An onset over thrust on a structure free to turn: the hub on a revolute bearing about Z, so the
+// thruster spins it up and there is no static path — the study says so and goes on with the runs;
+// a level criterion that does not fire (the slack, ramped to a third of it on a coarse tube) says
+// how close the wall came. The seed's structure, 10×8.
+TEST(OnsetMessages, ThrustOnAFreeStructureHasNoStaticPath) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("spinflate_onset_thrust_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto spec = spinflate::scenario::load_scenario_file(
+      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/seed_thrust_slack.yaml",
+      {"tube.mesh={axial: 10, circumferential: 8}", "bodies.0.support={type: revolute, axis: [0, 0, 1], point: [0, 0, 0]}",
+       "analyses.0.to=0.04", "analyses.0.ramp_durations=[4.0]", "analyses.0.stop_at=0", "output.xdmf=false"});
+  spinflate::study::RunOptions ro;
+  ro.output_path = (dir / "study.h5").string();
+  std::ostringstream out, log;
+  const auto s = spinflate::study::run_scenario(spec, ro, out, log);
+  const std::string text = out.str();
+  ASSERT_TRUE(s.onset.has_value());
+  EXPECT_EQ(s.onset->parameter, "thrust");
+  EXPECT_EQ(s.onset->unit, "N");
+  EXPECT_TRUE(std::isnan(s.onset->modal_critical));
+  EXPECT_NE(text.find("onset: no static critical point: load path: the structure may turn freely about Z"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("the runs' onset stands alone"), std::string::npos) << text;
+  EXPECT_NE(text.find("onset: run 1: the wall never went slack"), std::string::npos) << text;
+  EXPECT_NE(text.find("(closest: most compressive membrane stress "), std::string::npos) << text;
+  EXPECT_NE(text.find("no run saw an onset up to 0.04 N"), std::string::npos) << text;
+  EXPECT_TRUE(fs::exists(dir / "study.h5"));
+  fs::remove_all(dir);
+}

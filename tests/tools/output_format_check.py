@@ -26,6 +26,9 @@ RUNS = [  # small: about 10 s together on 2 cores
                                                  "analyses.0.modal_every=8"]),
     ("onset/pressure_divergence.yaml", "onset.h5", ["analyses.0.ramp_durations=[2.0]", "analyses.0.to=5000",
                                                     "analyses.0.modal_points=2", "tube.mesh={axial: 8, circumferential: 6}"]),
+    # an onset over thrust: /onset/static_* and the static path's own file
+    ("onset/seed_thrust_slack.yaml", "thrust.h5", ["tube.mesh={axial: 10, circumferential: 8}", "analyses.0.to=0.2",
+                                                   "analyses.0.ramp_durations=[10.0]", "analyses.0.stop_at=0"]),
 ]
 files = []
 for scenario, out, overrides in RUNS:
@@ -38,6 +41,7 @@ for scenario, out, overrides in RUNS:
         sys.exit(1)
     files.append(os.path.join(WORK, out))
 files.append(os.path.join(WORK, "onset.ramp1.h5"))  # the onset study's run: a transient journal
+files.append(os.path.join(WORK, "thrust.static.h5"))  # the thrust study's static path
 check = [sys.executable, os.path.join(SOURCE, "tools", "h5_layout.py"), "--check",
          os.path.join(SOURCE, "docs", "output_format.md")] + files
 sys.exit(subprocess.run(check).returncode)
