@@ -117,6 +117,19 @@ integrators::MultibodyDaeOptions dae_options(const scenario::TransientAnalysisSp
     tr.magnitude = [force](double time) { return force.at(time); };
     o.thrusters.push_back(tr);
   }
+  for (const auto& ls : t.loads) {
+    const int k = body_index(sys, ls.body);
+    if (k < 0) throw std::invalid_argument("load on unknown body '" + ls.body + "'");
+    const model::BodyModel& b = sys.bodies()[static_cast<size_t>(k)];
+    model::SpaceLoad l;
+    l.body = k;
+    l.force = ls.force;
+    l.torque = ls.torque;
+    l.point_coefficients = body::body_point_coefficients(b.frame, ls.point.value_or(b.inertia.centroid));
+    const scenario::ProfileSpec scale = ls.scale;
+    l.scale = [scale](double time) { return scale.at(time); };
+    o.space_loads.push_back(l);
+  }
   o.rayleigh_mass = t.rayleigh_mass;
   o.rayleigh_stiffness = t.rayleigh_stiffness;
   const double threshold = t.wrinkle_threshold;

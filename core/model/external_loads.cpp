@@ -28,6 +28,17 @@ body::NcfMatrix thruster_load_stiffness(const Thruster& th, double force) {
   return -force * body::body_point_map(th.point_coefficients).transpose() * body_direction_map(th.direction_coefficients);
 }
 
+body::NcfVector space_load(const SpaceLoad& l, const body::NcfVector& e, double scale, double theta) {
+  body::NcfVector Q = body::point_force_generalized(l.point_coefficients, scale * field_in_rotated_frame(l.force, theta));
+  if (!l.torque.isZero(0.0)) Q += body::torque_generalized(e, scale * field_in_rotated_frame(l.torque, theta));
+  return Q;
+}
+
+body::NcfMatrix space_load_stiffness(const SpaceLoad& l, const body::NcfVector& e, double scale, double theta) {
+  if (l.torque.isZero(0.0)) return body::NcfMatrix::Zero();
+  return -body::torque_generalized_jacobian(e, scale * field_in_rotated_frame(l.torque, theta));
+}
+
 Eigen::MatrixXd uniform_field_coordinates(const SystemModel& sys) {
   Eigen::MatrixXd T = Eigen::MatrixXd::Zero(sys.n_coordinates(), 3);
   for (int k = 0; k + 8 < sys.n_tube_coordinates(); k += 9) T.block<3, 3>(k, 0).setIdentity();

@@ -32,6 +32,23 @@ struct Thruster {
   std::function<double(double t)> magnitude; ///< N
 };
 
+/// A load fixed in space on a body: a force at a body point and a torque, both with constant
+/// inertial components (N, N·m), scaled by `scale(t)`. In a frame turning by θ about Z its
+/// components on the frame's axes are turned by −θ (as gravity's). Q = Cᵀ f + Q_τ(e) (Eq. N7, N8);
+/// only the torque's depends on e (Eq. N9).
+struct SpaceLoad {
+  int body = 0;                                                  ///< index into SystemModel::bodies()
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();               ///< N, inertial axes
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();              ///< N·m, inertial axes
+  Eigen::Vector3d point_coefficients = Eigen::Vector3d::Zero();  ///< c of the force's point (ncf_body.hpp)
+  std::function<double(double t)> scale;                         ///< dimensionless
+};
+
+/// Q of a space load on its body's coordinates e (12), at `scale`, seen in a frame turned by θ.
+body::NcfVector space_load(const SpaceLoad& load, const body::NcfVector& e, double scale, double theta);
+/// −∂Q/∂e of it (12×12; the torque's part, zero for a force alone).
+body::NcfMatrix space_load_stiffness(const SpaceLoad& load, const body::NcfVector& e, double scale, double theta);
+
 /// α of a body-fixed direction given by its reference components `direction` (global axes):
 /// the solution of [r_j − r_i, u, v]_ref α = direction.
 Eigen::Vector3d body_direction_coefficients(const body::NcfBodyFrame& reference, const Eigen::Vector3d& direction);

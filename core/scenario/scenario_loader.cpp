@@ -333,7 +333,7 @@ void check_frame_count(const ValueReader& interval, double duration, double outp
 // beside its own; their duration is set per run, so it is not read here).
 std::vector<std::string> transient_keys(const std::vector<std::string>& onset_keys) {
   std::vector<std::string> keys{"type", "output_interval", "formulation", "frame", "frame_tolerance", "spin", "pressure",
-                                "thrusters", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
+                                "thrusters", "loads", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
                                 "linear_solver", "jacobian_refresh", "max_newton_iterations", "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
                                 "stop_spin", "stop_rotation", "gravity", "growth_fit"};
   if (onset_keys.empty()) keys.push_back("duration");
@@ -392,6 +392,23 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
       }
       m.finish();
       t.thrusters.push_back(th);
+    }
+  }
+  if (const auto list = map.optional("loads")) {
+    for (const ValueReader& item : list->as_sequence()) {
+      MapReader m = item.as_map();
+      m.expect_keys({"body", "force", "torque", "point", "scale"});
+      SpaceLoadSpec l;
+      l.body = m.required("body").as_string();
+      if (const auto f = m.optional("force")) l.force = f->as_vector3();
+      if (const auto tq = m.optional("torque")) l.torque = tq->as_vector3();
+      if (const auto pt = m.optional("point")) l.point = pt->as_vector3();
+      if (l.force.isZero(0.0) && l.torque.isZero(0.0))
+        item.fail("a load with neither torque nor force", "torque: [x, y, z] (N m) and/or force: [x, y, z] (N)");
+      if (!l.force.allFinite() || !l.torque.allFinite()) item.fail("not finite", "finite torque and force components");
+      if (const auto sc = m.optional("scale")) l.scale = read_profile(*sc, "1", false);
+      m.finish();
+      t.loads.push_back(l);
     }
   }
   if (const auto d = map.optional("damping")) {

@@ -180,6 +180,16 @@ struct ThrusterSpec {
   ProfileSpec force;                                      ///< N
 };
 
+/// A load fixed in space on a body in a transient: a force at a body point and a torque, with
+/// constant inertial components, both scaled by a dimensionless profile.
+struct SpaceLoadSpec {
+  std::string body;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N, inertial axes
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< N·m, inertial axes
+  std::optional<Eigen::Vector3d> point;              ///< m, reference position of the force's point (default: the centroid)
+  ProfileSpec scale = ProfileSpec::constant(1.0);    ///< 1
+};
+
 /// `type: transient` — the nonlinear DAE integrated with IDAS + KLU (docs/theory/dae_formulations.md).
 struct TransientAnalysisSpec {
   double duration = 0.0;          ///< s, > 0
@@ -196,6 +206,7 @@ struct TransientAnalysisSpec {
   double frame_tolerance = 0.02;  ///< rad/s, co_rotating only
   ProfileSpec pressure;           ///< Pa
   std::vector<ThrusterSpec> thrusters;
+  std::vector<SpaceLoadSpec> loads;  ///< forces and torques fixed in space
   double rayleigh_mass = 0.0, rayleigh_stiffness = 0.0;  ///< 1/s, s
   double rtol = 1e-6;
   double atol_position = 1e-7;    ///< m

@@ -23,6 +23,9 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   for (const auto& th : opt_.thrusters)
     if (th.body < 0 || th.body >= static_cast<int>(sys.bodies().size()) || !th.magnitude)
       throw std::invalid_argument("MultibodyDae: a thruster names no body or has no magnitude");
+  for (const auto& l : opt_.space_loads)
+    if (l.body < 0 || l.body >= static_cast<int>(sys.bodies().size()) || !l.scale)
+      throw std::invalid_argument("MultibodyDae: a body load names no body or has no scale");
   s_ = sys.stiffness_scale();
   D_ = model::rayleigh_damping(sys, opt_.rayleigh_mass, opt_.rayleigh_stiffness);
   J0_ = sys.constraint_jacobian(Eigen::VectorXd::Zero(n_));
@@ -35,6 +38,7 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   const auto saved = opt_;
   opt_.pressure = [](double) { return 1.0; };
   for (auto& th : opt_.thrusters) th.magnitude = [](double) { return 1.0; };
+  for (auto& l : opt_.space_loads) l.scale = [](double) { return 1.0; };
   // Frame terms always in the pattern, so that a frame rate can be set later (set_frame_rate).
   opt_.spin_rate = [](double) { return 1.0; };
   opt_.spin_acceleration = [](double) { return 1.0; };
@@ -59,6 +63,12 @@ void MultibodyDae::add_thrust_load(double t, const Eigen::VectorXd& q, Eigen::Ve
   for (const auto& th : opt_.thrusters) {
     const int o = sys_.bodies()[static_cast<size_t>(th.body)].offset;
     Q.segment<body::kNcfCoords>(o) += model::thruster_load(th, q.segment<body::kNcfCoords>(o), th.magnitude(t));
+  }
+  if (opt_.space_loads.empty()) return;
+  const double theta = opt_.frame_angle ? opt_.frame_angle(t) : 0.0;
+  for (const auto& l : opt_.space_loads) {
+    const int o = sys_.bodies()[static_cast<size_t>(l.body)].offset;
+    Q.segment<body::kNcfCoords>(o) += model::space_load(l, q.segment<body::kNcfCoords>(o), l.scale(t), theta);
   }
 }
 
@@ -144,6 +154,16 @@ void MultibodyDae::jacobian(double t, double cj, const Eigen::VectorXd& y, const
     for (int j = 0; j < body::kNcfCoords; ++j)
       for (int i = 0; i < body::kNcfCoords; ++i)
         if (k(i, j) != 0.0) triplets_.emplace_back(o + i, o + j, k(i, j));
+  }
+  const double theta = opt_.frame_angle ? opt_.frame_angle(t) : 0.0;
+  for (const auto& l : opt_.space_loads) {
+    if (l.torque.isZero(0.0)) continue;  // a force fixed in space has no stiffness
+    const int o = sys_.bodies()[static_cast<size_t>(l.body)].offset;
+    const body::NcfMatrix k = model::space_load_stiffness(l, q_.segment<body::kNcfCoords>(o), l.scale(t), theta);
+    // The whole block, zeros too: an entry that vanishes at the state that fixed the pattern need
+    // not vanish later.
+    for (int j = 0; j < body::kNcfCoords; ++j)
+      for (int i = 0; i < body::kNcfCoords; ++i) triplets_.emplace_back(o + i, o + j, k(i, j));
   }
   a.add(triplets_, n_, 0);
   const double w = spin_at(t);

@@ -10,8 +10,8 @@
 // λ = s λ̂ with s = mean|diag K| at the reference (the scaling of the statics and the eigensolver,
 // docs/theory/rotating_frame_and_linearization.md §4.2), which keeps the constraint rows and columns of the Newton matrix the size of the
 // stiffness ones. Ω̇Gq is the Euler term of a frame that accelerates (docs/theory/rotating_frame_and_linearization.md §1.2: AᵀMÄ =
-// Ω̇ m̂⊗E − Ω² m̂⊗P). Q_p: follower pressure P(t) on the wall and caps; Q_t: thrusters, body-fixed
-// forces at body points; D = α_M M + β_K K_0 Rayleigh damping (K_0 the tangent at the reference).
+// Ω̇ m̂⊗E − Ω² m̂⊗P). Q_p: follower pressure P(t) on the wall and caps; Q_t: the body loads —
+// thrusters (body-fixed forces at body points) and forces and torques fixed in inertial space; D = α_M M + β_K K_0 Rayleigh damping (K_0 the tangent at the reference).
 // All our constraints are affine or quadratic in q, so ∂(Φ_q v)/∂q = Φ_q(v) − Φ_q(0) exactly.
 //
 // Jacobian ∂F/∂y + c_j ∂F/∂ẏ (blocks; H(w) = Σ w_k∇²Φ_k, K_T = F_q − ∂Q_p/∂q − ∂Q_t/∂q):
@@ -43,6 +43,7 @@ struct MultibodyDaeOptions {
   std::function<double(double t)> spin_acceleration;  ///< Ω̇(t) (rad/s²), the derivative of spin_rate; empty: 0
   std::function<double(double t)> pressure;   ///< P(t) (Pa); empty: 0
   std::vector<Thruster> thrusters;
+  std::vector<model::SpaceLoad> space_loads;  ///< forces and torques fixed in inertial space
   double rayleigh_mass = 0.0;                 ///< α_M (1/s)
   double rayleigh_stiffness = 0.0;            ///< β_K (s)
   /// Uniform gravity g (m/s², inertial axes); in a spinning frame it turns by −θ(t) about Z,
@@ -115,7 +116,7 @@ class MultibodyDae : public DaeSystem {
   double damping_power(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {
     return D_.nonZeros() > 0 ? w.dot(D_ * v) : 0.0;
   }
-  /// Generalized thruster force at (t, q) (n).
+  /// Generalized force of the body loads (thrusters and loads fixed in space) at (t, q) (n).
   Eigen::VectorXd thrust_load(double t, const Eigen::VectorXd& q) const;
   /// Generalized gravity force at t (n; zero without gravity).
   Eigen::VectorXd gravity_load(double t) const;

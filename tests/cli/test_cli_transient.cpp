@@ -213,6 +213,65 @@ TEST(CliTransient, ThrusterAtFullForceFromTheStartIntegrates) {
   for (size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(h[k], force * arm * t[k], 1e-3 * force * arm * t[k]) << t[k];
 }
 
+// Loads fixed in space (a transient's `loads:`). (a) A torque about Z on the seed's free hub,
+// ramped smoothly over 0.5 s: the structure's angular momentum is its impulse,
+// H_z(t) = τ ∫ s(t) dt, s = 3u² − 2u³ (u = t/0.5), ∫ = 0.5 (u³ − u⁴/2) for u ≤ 1. In the
+// inertial frame at index 2 (velocities in the error test): 1.4e-4 measured, 1e-3 allowed. (In
+// the scenario's co-rotating frame, spun up from rest through its re-bases, H_z comes out 0.14 %
+// short of the impulse, thrusters alike; not this load's: docs/validation.md §6.)
+TEST(CliTransient, ATorqueFixedInSpaceSpinsTheStructureUpByItsImpulse) {
+  const fs::path dir = temp_dir("space_torque");
+  const auto r = run("run '" + kSpinup + "' -o torque.h5" + kCoarse +
+                         " --set analyses.0.duration=1.0 --set analyses.0.output_interval=0.25"
+                         " --set analyses.0.frame=inertial --set analyses.0.formulation=index2"
+                         " --set 'analyses.0.thrusters=[]' --set 'analyses.0.cross_check={points: 0}'"
+                         " --set 'analyses.0.modal_snapshots={every: 0}'"
+                         " --set 'analyses.0.loads=[{body: hub, torque: [0, 0, 3.0], scale: {from: 0, to: 1, start: 0, duration: 0.5}}]'",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "torque.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  const std::vector<double> h = read_vector(f, "/transient/angular_momentum_z");
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), 5u);
+  for (size_t k = 1; k < t.size(); ++k) {
+    const double u = std::min(t[k] / 0.5, 1.0);
+    const double impulse = 3.0 * (0.5 * (u * u * u - 0.5 * u * u * u * u) + std::max(t[k] - 0.5, 0.0));
+    EXPECT_NEAR(h[k], impulse, 1e-3 * impulse) << t[k];
+  }
+}
+
+// (b) A force fixed in space, F along +Y at the sub-satellite's centre (arm a = 3.503 m from the
+// spin axis), on the structure already spinning at Ω = 2 rad/s: as the structure turns the
+// force's moment about Z is F a cos Ωt, so H_z − H_0 = F a sin(Ωt)/Ω — a body-fixed thruster's
+// would grow as F a t. F = 0.05 N changes the spin by ~1e-3 of itself, the angle by ~1e-3 rad
+// over the run (index 2: 0.2 % measured): 1 % of F a/Ω allowed. The run's own bookkeeping,
+// H_z − H_0 − ∫ (the loads' moment about Z) dt by the trapezoid rule over the steps, 1e-3 measured.
+TEST(CliTransient, AForceFixedInSpaceOnASpinningStructureTurnsAgainstIt) {
+  const fs::path dir = temp_dir("space_force");
+  const auto r = run("run '" + kSpinup + "' -o force.h5" + kCoarse +
+                         " --set analyses.0.duration=1.5 --set analyses.0.output_interval=0.25 --set analyses.0.spin=2.0"
+                         " --set analyses.0.formulation=index2"
+                         " --set 'analyses.0.thrusters=[]' --set 'analyses.0.cross_check={points: 0}'"
+                         " --set 'analyses.0.modal_snapshots={every: 0}'"
+                         " --set 'analyses.0.loads=[{body: sub_satellite, force: [0, 0.05, 0]}]'",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "force.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  const std::vector<double> h = read_vector(f, "/transient/angular_momentum_z");
+  const std::vector<double> err = read_vector(f, "/transient/angular_momentum_error");
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), 7u);
+  const double F = 0.05, a = 3.503109, w = 2.0;
+  for (size_t k = 1; k < t.size(); ++k) {
+    EXPECT_NEAR(h[k] - h[0], F * a * std::sin(w * t[k]) / w, 0.01 * F * a / w) << t[k];
+    EXPECT_LT(std::abs(err[k]), 5e-3 * F * a / w) << t[k];
+  }
+}
+
 // The scenario's `solver.sparse_lu` (core/linalg/sparse_lu.hpp): KLU and UMFPACK solve the same
 // Newton systems (the reduced index-3 matrix, the statics and the consistent initialization) and
 // the same shifted quadratic. The modal roots agree to the Krylov tolerance; the transients to the

@@ -721,6 +721,26 @@ TransientAnalysisSpec loaded_transient(const std::string& yaml) {
   return std::get<TransientAnalysisSpec>(load_scenario_string(yaml, kName).analyses.at(0));
 }
 
+// A transient's loads fixed in space: force, torque, point and a dimensionless scale profile
+// (default 1); a load with neither force nor torque, or an unknown key, is an error naming it.
+TEST(ScenarioLoad, TransientLoadsFixedInSpace) {
+  const auto t = loaded_transient(transient_scenario(
+      "    loads: [{body: hub, torque: [0, 0, 2.0], force: [1, 0, 0], point: [0.1, 0, 0], scale: {from: 0, to: 1, duration: 2}}]\n"));
+  ASSERT_EQ(t.loads.size(), 1u);
+  EXPECT_EQ(t.loads[0].body, "hub");
+  EXPECT_EQ(t.loads[0].torque, Eigen::Vector3d(0, 0, 2.0));
+  EXPECT_EQ(t.loads[0].force, Eigen::Vector3d(1, 0, 0));
+  ASSERT_TRUE(t.loads[0].point.has_value());
+  EXPECT_DOUBLE_EQ(t.loads[0].scale.at(2.0), 1.0);
+  EXPECT_DOUBLE_EQ(t.loads[0].scale.at(0.0), 0.0);
+  const auto plain = loaded_transient(transient_scenario("    loads: [{body: hub, force: [0, 1, 0]}]\n"));
+  EXPECT_DOUBLE_EQ(plain.loads.at(0).scale.at(5.0), 1.0);
+  const std::string empty = error_of(transient_scenario("    loads: [{body: hub}]\n"));
+  EXPECT_TRUE(Contains(empty, "a load with neither torque nor force")) << empty;
+  const std::string key = error_of(transient_scenario("    loads: [{body: hub, force: [0, 1, 0], follows: body}]\n"));
+  EXPECT_TRUE(Contains(key, "follows")) << key;
+}
+
 // The transient's linear solver (docs/scenario_reference.md): the four choices are read; the
 // reduced solver needs the index-3 form, whose first rows it eliminates.
 TEST(ScenarioErrors, LinearSolverChoices) {
