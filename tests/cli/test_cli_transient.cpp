@@ -217,8 +217,8 @@ TEST(CliTransient, ThrusterAtFullForceFromTheStartIntegrates) {
 // ramped smoothly over 0.5 s: the structure's angular momentum is its impulse,
 // H_z(t) = τ ∫ s(t) dt, s = 3u² − 2u³ (u = t/0.5), ∫ = 0.5 (u³ − u⁴/2) for u ≤ 1. In the
 // inertial frame at index 2 (velocities in the error test): 1.4e-4 measured, 1e-3 allowed. (In
-// the scenario's co-rotating frame, spun up from rest through its re-bases, H_z comes out 0.14 %
-// short of the impulse, thrusters alike; not this load's: docs/validation.md §6.)
+// the scenario's co-rotating frame the relative motion is small and its atol_position, 1e-6 m,
+// dominates the error test: H_z 0.14 % short; 3e-6 with atol 1e-10. docs/validation.md §6.)
 TEST(CliTransient, ATorqueFixedInSpaceSpinsTheStructureUpByItsImpulse) {
   const fs::path dir = temp_dir("space_torque");
   const auto r = run("run '" + kSpinup + "' -o torque.h5" + kCoarse +
