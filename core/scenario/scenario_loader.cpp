@@ -341,6 +341,19 @@ std::vector<std::string> transient_keys(const std::vector<std::string>& onset_ke
   return keys;
 }
 
+// The keys a load on a body shares, in `type: static` and a transient's `loads`: body, force,
+// torque and point; at least one of force and torque, finite.
+template <class Load>
+void read_body_load(const ValueReader& item, MapReader& m, Load& l) {
+  l.body = m.required("body").as_string();
+  if (const auto f = m.optional("force")) l.force = f->as_vector3();
+  if (const auto t = m.optional("torque")) l.torque = t->as_vector3();
+  if (const auto pt = m.optional("point")) l.point = pt->as_vector3();
+  if (l.force.isZero(0.0) && l.torque.isZero(0.0))
+    item.fail("a load with neither torque nor force", "torque: [x, y, z] (N m) and/or force: [x, y, z] (N)");
+  if (!l.force.allFinite() || !l.torque.allFinite()) item.fail("not finite", "finite torque and force components");
+}
+
 // `ramped_thrust`: the runs of an onset over thrust, whose ramp is every thruster's force.
 TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {},
                                      bool ramped_thrust = false) {
@@ -399,13 +412,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
       MapReader m = item.as_map();
       m.expect_keys({"body", "force", "torque", "point", "scale"});
       SpaceLoadSpec l;
-      l.body = m.required("body").as_string();
-      if (const auto f = m.optional("force")) l.force = f->as_vector3();
-      if (const auto tq = m.optional("torque")) l.torque = tq->as_vector3();
-      if (const auto pt = m.optional("point")) l.point = pt->as_vector3();
-      if (l.force.isZero(0.0) && l.torque.isZero(0.0))
-        item.fail("a load with neither torque nor force", "torque: [x, y, z] (N m) and/or force: [x, y, z] (N)");
-      if (!l.force.allFinite() || !l.torque.allFinite()) item.fail("not finite", "finite torque and force components");
+      read_body_load(item, m, l);
       if (const auto sc = m.optional("scale")) l.scale = read_profile(*sc, "1", false);
       m.finish();
       t.loads.push_back(l);
@@ -664,20 +671,13 @@ StaticAnalysisSpec read_static(MapReader& map) {
     MapReader m = item.as_map();
     m.expect_keys({"body", "torque", "force", "point", "follows"});
     BodyLoadSpec l;
-    l.body = m.required("body").as_string();
-    if (const auto t = m.optional("torque")) l.torque = t->as_vector3();
-    if (const auto f = m.optional("force")) l.force = f->as_vector3();
-    if (const auto pt = m.optional("point")) l.point = pt->as_vector3();
+    read_body_load(item, m, l);
     if (const auto fo = m.optional("follows")) {
       l.follower = fo->as_choice<bool>({{"space", false}, {"body", true}}, "unknown load frame",
                                        "space (fixed global components), body (the force turns with the body, as a thruster's)");
       if (l.follower && l.force.isZero(0.0))
         fo->fail("a body-fixed load without a force", "follows: body with force: [x, y, z] (N); a torque stays fixed in space");
     }
-    if (l.torque.isZero(0.0) && l.force.isZero(0.0))
-      item.fail("a load with neither torque nor force", "torque: [x, y, z] (N m) and/or force: [x, y, z] (N)");
-    if (!l.torque.allFinite() || !l.force.allFinite())
-      item.fail("not finite", "finite torque and force components");
     m.finish();
     st.loads.push_back(l);
   }

@@ -88,10 +88,10 @@ py::dict onset_dict(const output::OnsetData& o) {
   d["modal_critical"] = o.modal_critical;
   d["modal_critical_seed"] = o.modal_critical_seed;
   d["peak_quasi_static"] = o.peak_quasi_static;
-  d["reference"] = o.reference ? py::object(py::float_(*o.reference)) : py::object(py::none());
+  auto optional = [](const std::optional<double>& x) { return x ? py::object(py::float_(*x)) : py::object(py::none()); };
+  d["reference"] = optional(o.reference);
   d["critical_from"] = o.critical_from;
   // Thrust only: the static load path's points (None for pressure and spin).
-  auto optional = [](const std::optional<double>& x) { return x ? py::object(py::float_(*x)) : py::object(py::none()); };
   d["static_limit"] = optional(o.static_limit);
   d["static_slack"] = optional(o.static_slack);
   d["static_buckling"] = optional(o.static_buckling);

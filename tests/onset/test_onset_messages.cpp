@@ -8,31 +8,56 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "core/scenario/scenario_loader.hpp"
 #include "study/run_scenario.hpp"
 
-TEST(OnsetMessages, ACriterionThatNeverFiresSaysHowCloseItCame) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("spinflate_onset_msg_" + std::to_string(::getpid()));
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs scenarios/onset/NAME.yaml with `overrides` into a fresh folder as study.h5: the summary,
+// what it printed, and whether the study's and its first run's files were written.
+struct Study {
+  spinflate::study::RunSummary summary;
+  std::string text;
+  bool study_file = false, run_file = false;
+};
+
+Study run_study(const std::string& name, const std::string& tag, std::vector<std::string> overrides) {
+  const fs::path dir = fs::temp_directory_path() / ("spinflate_onset_" + tag + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  // The divergence case ramped to 2 kPa only (P_div = 39 kPa): the deflection grows by ~0.05 mm.
+  overrides.push_back("output.xdmf=false");
   const auto spec = spinflate::scenario::load_scenario_file(
-      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/pressure_divergence.yaml",
-      {"tube.mesh.axial=10", "analyses.0.to=2000", "analyses.0.ramp_durations=[2.0]", "analyses.0.criterion=deflection",
-       "analyses.0.deflection=0.01", "analyses.0.modal_points=2", "output.xdmf=false"});
+      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/" + name + ".yaml", overrides);
   spinflate::study::RunOptions ro;
   ro.output_path = (dir / "study.h5").string();
   std::ostringstream out, log;
-  const auto s = spinflate::study::run_scenario(spec, ro, out, log);
-  const std::string text = out.str();
+  Study s;
+  s.summary = spinflate::study::run_scenario(spec, ro, out, log);
+  s.text = out.str();
+  s.study_file = fs::exists(dir / "study.h5");
+  s.run_file = fs::exists(dir / "study.ramp1.h5");
+  fs::remove_all(dir);
+  return s;
+}
+
+}  // namespace
+
+TEST(OnsetMessages, ACriterionThatNeverFiresSaysHowCloseItCame) {
+  // The divergence case ramped to 2 kPa only (P_div = 39 kPa): the deflection grows by ~0.05 mm.
+  const Study st = run_study("pressure_divergence", "msg",
+                             {"tube.mesh.axial=10", "analyses.0.to=2000", "analyses.0.ramp_durations=[2.0]",
+                              "analyses.0.criterion=deflection", "analyses.0.deflection=0.01", "analyses.0.modal_points=2"});
+  const auto& s = st.summary;
+  const std::string& text = st.text;
   ASSERT_TRUE(s.onset.has_value());
   EXPECT_TRUE(std::isnan(s.onset->dynamic_onset));
   EXPECT_NE(text.find("onset: run 1: the axis deflection never grew by 0.01 m (at most "), std::string::npos) << text;
   EXPECT_NE(text.find("no run saw an onset up to 2000 Pa: ramp further (`to`)"), std::string::npos) << text;
-  EXPECT_TRUE(fs::exists(dir / "study.h5"));
-  EXPECT_TRUE(fs::exists(dir / "study.ramp1.h5"));
-  fs::remove_all(dir);
+  EXPECT_TRUE(st.study_file);
+  EXPECT_TRUE(st.run_file);
 }
 
 // An onset over thrust on a structure free to turn: the hub on a revolute bearing about Z, so the
@@ -40,18 +65,12 @@ TEST(OnsetMessages, ACriterionThatNeverFiresSaysHowCloseItCame) {
 // a level criterion that does not fire (the slack, ramped to a third of it on a coarse tube) says
 // how close the wall came. The seed's structure, 10×8.
 TEST(OnsetMessages, ThrustOnAFreeStructureHasNoStaticPath) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("spinflate_onset_thrust_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto spec = spinflate::scenario::load_scenario_file(
-      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/seed_thrust_slack.yaml",
-      {"tube.mesh={axial: 10, circumferential: 8}", "bodies.0.support={type: revolute, axis: [0, 0, 1], point: [0, 0, 0]}",
-       "analyses.0.to=0.04", "analyses.0.ramp_durations=[4.0]", "analyses.0.stop_at=0", "output.xdmf=false"});
-  spinflate::study::RunOptions ro;
-  ro.output_path = (dir / "study.h5").string();
-  std::ostringstream out, log;
-  const auto s = spinflate::study::run_scenario(spec, ro, out, log);
-  const std::string text = out.str();
+  const Study st = run_study("seed_thrust_slack", "thrust",
+                             {"tube.mesh={axial: 10, circumferential: 8}",
+                              "bodies.0.support={type: revolute, axis: [0, 0, 1], point: [0, 0, 0]}", "analyses.0.to=0.04",
+                              "analyses.0.ramp_durations=[4.0]", "analyses.0.stop_at=0"});
+  const auto& s = st.summary;
+  const std::string& text = st.text;
   ASSERT_TRUE(s.onset.has_value());
   EXPECT_EQ(s.onset->parameter, "thrust");
   EXPECT_EQ(s.onset->unit, "N");
@@ -62,6 +81,5 @@ TEST(OnsetMessages, ThrustOnAFreeStructureHasNoStaticPath) {
   EXPECT_NE(text.find("onset: run 1: the wall never went slack"), std::string::npos) << text;
   EXPECT_NE(text.find("(closest: most compressive membrane stress "), std::string::npos) << text;
   EXPECT_NE(text.find("no run saw an onset up to 0.04 N"), std::string::npos) << text;
-  EXPECT_TRUE(fs::exists(dir / "study.h5"));
-  fs::remove_all(dir);
+  EXPECT_TRUE(st.study_file);
 }

@@ -17,21 +17,34 @@
 #include "core/scenario/scenario_loader.hpp"
 #include "study/run_scenario.hpp"
 
-TEST(OnsetThrust, SeedStructureGoesSlackWhereTheStaticPathSays) {
+namespace {
+
+// Runs scenarios/onset/NAME.yaml as shipped (no XDMF) into a fresh folder, prints what it said;
+// `static_file`: whether the study's static path was written beside it.
+spinflate::study::RunSummary run_shipped(const std::string& name, bool* static_file = nullptr) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("spinflate_thrust_onset_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("spinflate_" + name + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const auto spec = spinflate::scenario::load_scenario_file(
-      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/seed_thrust_slack.yaml", {"output.xdmf=false"});
+      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/" + name + ".yaml", {"output.xdmf=false"});
   spinflate::study::RunOptions ro;
-  ro.output_path = (dir / "onset.h5").string();
+  ro.output_path = (dir / "study.h5").string();
   std::ostringstream out, log;
   const auto s = spinflate::study::run_scenario(spec, ro, out, log);
   std::printf("%s", out.str().c_str());
+  if (static_file) *static_file = fs::exists(dir / "study.static.h5");
+  fs::remove_all(dir);
+  return s;
+}
+
+}  // namespace
+
+TEST(OnsetThrust, SeedStructureGoesSlackWhereTheStaticPathSays) {
+  bool static_file = false;
+  const auto s = run_shipped("seed_thrust_slack", &static_file);
   ASSERT_TRUE(s.onset.has_value());
   const auto& o = *s.onset;
-  EXPECT_TRUE(fs::exists(dir / "onset.static.h5"));
-  fs::remove_all(dir);
+  EXPECT_TRUE(static_file);
   for (const auto& status : o.run_status) EXPECT_EQ(status, "complete");
   const double pi = std::acos(-1.0), p = 2000.0, R = 0.05, arm = 3.2;
   const double comer_levy = pi * p * R * R * R / 2.0 / arm;
@@ -61,17 +74,7 @@ TEST(OnsetThrust, SeedStructureGoesSlackWhereTheStaticPathSays) {
 // Measured: static +0.39 … +0.77 % of the closed form (its excess grows with the inflated radius
 // under the caps), dynamic −0.28 … +0.08 % of static; 2 % and 1 % allowed.
 TEST(OnsetThrust, SlackThrustOverPressureIsComerLevysLine) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("spinflate_thrust_map_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto spec = spinflate::scenario::load_scenario_file(
-      std::string(SPINFLATE_SOURCE_DIR) + "/scenarios/onset/seed_thrust_map.yaml", {"output.xdmf=false"});
-  spinflate::study::RunOptions ro;
-  ro.output_path = (dir / "map.h5").string();
-  std::ostringstream out, log;
-  const auto s = spinflate::study::run_scenario(spec, ro, out, log);
-  std::printf("%s", out.str().c_str());
-  fs::remove_all(dir);
+  const auto s = run_shipped("seed_thrust_map");
   ASSERT_TRUE(s.stability_map.has_value());
   const auto& m = *s.stability_map;
   ASSERT_EQ(m.held_value.size(), 3u);
