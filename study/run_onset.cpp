@@ -25,7 +25,8 @@ using Criterion = scenario::OnsetAnalysisSpec::Criterion;
 std::string value_text(double x, Parameter parameter) {
   if (!std::isfinite(x)) return "none";
   std::ostringstream s;
-  s << std::setprecision(parameter == Parameter::Spin ? 4 : 5) << x << " " << onset_parameter_unit(parameter);
+  s << std::setprecision(parameter == Parameter::Spin ? 4 : 5) << x;
+  if (parameter != Parameter::Load) s << " " << onset_parameter_unit(parameter);  // a load factor has none
   return s.str();
 }
 
@@ -66,23 +67,35 @@ const char* never_text(Criterion c) {
   }
 }
 
-// The critical points of an onset over thrust from a static load path of the same structure:
-// the thrusters as follower loads of 1 N (the load factor is the thrust, N), at the runs' pressure
-// and spin at t = 0, from their equilibrium, through the first limit point. The path is written
-// to `path` (`type: static` layout, for tools/plot_load_path.py).
-void static_thrust_critical(const model::SystemModel& sys, const scenario::TransientAnalysisSpec& t, double to,
+// The critical points of an onset over thrust or load from a static load path of the same
+// structure: the thrusters as follower loads of 1 N (the load factor is the thrust, N), or the
+// runs' loads fixed in space as given (the load factor is their scale), at the runs' pressure and
+// spin at t = 0, from their equilibrium, through the first limit point. The path is written to
+// `path` (`type: static` layout, for tools/plot_load_path.py).
+void static_critical(Parameter parameter, const model::SystemModel& sys, const scenario::TransientAnalysisSpec& t, double to,
                             const std::string& path, const output::RunInfo& info, const output::MeshData& mesh,
                             output::OnsetData& d, std::ostream& out, std::ostream& log) {
   scenario::StaticAnalysisSpec st;
   st.spin = t.frame == scenario::TransientAnalysisSpec::Frame::Rotating ? t.spin.at(0.0) : 0.0;
   st.pressure = t.pressure.at(0.0);
-  for (const scenario::ThrusterSpec& th : t.thrusters) {
-    scenario::BodyLoadSpec l;
-    l.body = th.body;
-    l.force = th.direction;  // unit: the load factor is the thrust
-    l.point = th.point;
-    l.follower = true;
-    st.loads.push_back(l);
+  if (parameter == Parameter::Thrust) {
+    for (const scenario::ThrusterSpec& th : t.thrusters) {
+      scenario::BodyLoadSpec l;
+      l.body = th.body;
+      l.force = th.direction;  // unit: the load factor is the thrust
+      l.point = th.point;
+      l.follower = true;
+      st.loads.push_back(l);
+    }
+  } else {
+    for (const scenario::SpaceLoadSpec& sl : t.loads) {
+      scenario::BodyLoadSpec l;
+      l.body = sl.body;
+      l.force = sl.force;
+      l.torque = sl.torque;
+      l.point = sl.point;
+      st.loads.push_back(l);
+    }
   }
   st.to = to;
   st.initial_step = to / 40.0;
@@ -101,7 +114,8 @@ void static_thrust_critical(const model::SystemModel& sys, const scenario::Trans
       const Eigen::Map<const Eigen::VectorXd> q(sd.q.data() + i * static_cast<size_t>(n), n);
       return model::wrinkle_indicator(sys, q, t.wrinkle_threshold) - 1.0;
     });
-    out << "onset: static load path of the thrusters as follower loads (" << sd.load_factor.size() - 1
+    out << "onset: static load path of the " << (parameter == Parameter::Thrust ? "thrusters as follower loads" : "loads")
+        << " (" << sd.load_factor.size() - 1
         << " steps, " << sd.status << ") -> " << path << "\n";
   } catch (const std::exception& e) {
     // A structure free to turn (a thrust that spins it up) has no static path: say so, go on.
@@ -112,10 +126,12 @@ void static_thrust_critical(const model::SystemModel& sys, const scenario::Trans
 }  // namespace
 
 const char* onset_parameter_name(Parameter p) {
-  return p == Parameter::Spin ? "spin" : p == Parameter::Thrust ? "thrust" : "pressure";
+  return p == Parameter::Spin ? "spin" : p == Parameter::Thrust ? "thrust" : p == Parameter::Load ? "load" : "pressure";
 }
 
-const char* onset_parameter_unit(Parameter p) { return p == Parameter::Spin ? "rad/s" : p == Parameter::Thrust ? "N" : "Pa"; }
+const char* onset_parameter_unit(Parameter p) {
+  return p == Parameter::Spin ? "rad/s" : p == Parameter::Thrust ? "N" : p == Parameter::Load ? "1" : "Pa";
+}
 
 const char* onset_criterion_name(Criterion c) {
   switch (c) {
@@ -141,6 +157,8 @@ scenario::TransientAnalysisSpec onset_run_spec(const scenario::OnsetAnalysisSpec
     t.pressure = ramp;
   } else if (o.parameter == Parameter::Thrust) {
     for (scenario::ThrusterSpec& th : t.thrusters) th.force = ramp;
+  } else if (o.parameter == Parameter::Load) {
+    for (scenario::SpaceLoadSpec& l : t.loads) l.scale = ramp;
   } else {
     t.spin = ramp;
     t.frame = scenario::TransientAnalysisSpec::Frame::Rotating;
@@ -157,7 +175,8 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
                                      const output::MeshData& mesh, const std::string& h5_path, bool xdmf,
                                      std::ostream& out, std::ostream& log, const std::atomic<int>* interrupt) {
   const Parameter parameter = onset.parameter;
-  const bool spin = parameter == Parameter::Spin, thrust = parameter == Parameter::Thrust;
+  const bool spin = parameter == Parameter::Spin;
+  const bool thrust = parameter == Parameter::Thrust || parameter == Parameter::Load;  // a static path's critical points
   output::OnsetData d;
   d.parameter = onset_parameter_name(parameter);
   d.unit = onset_parameter_unit(parameter);
@@ -167,7 +186,7 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
   if (thrust) {
     // The static side: a load path of the structure as it is (a thrust bends it from the start:
     // a limit point or a stress level, not a bifurcation of a perfect structure).
-    static_thrust_critical(sys, onset_run_spec(onset, 0), onset.to, replace_extension(h5_path, ".static.h5"), info, mesh, d,
+    static_critical(parameter, sys, onset_run_spec(onset, 0), onset.to, replace_extension(h5_path, ".static.h5"), info, mesh, d,
                            out, log);
     const std::optional<double>& c = onset.criterion == Criterion::Slack      ? d.static_slack
                                      : onset.criterion == Criterion::Buckling ? d.static_buckling
@@ -205,10 +224,12 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     std::string xmf;
     if (xdmf) xmf = replace_extension(path, ".xmf");
     out << "onset: run " << k + 1 << " of " << o.ramp_durations.size() << ", " << d.parameter << " " << o.from
-        << " -> " << o.to << " " << d.unit << " over " << t.duration << " s -> " << path << "\n" << std::flush;
+        << " -> " << value_text(o.to, parameter) << " over " << t.duration << " s -> " << path << "\n" << std::flush;
     std::vector<double> p, w, level;  // per frame: the parameter, the added axis deflection, the criterion's quantity
     double w0 = 0.0;
-    const scenario::ProfileSpec thrust_ramp = thrust ? t.thrusters.front().force : scenario::ProfileSpec{};
+    const scenario::ProfileSpec thrust_ramp = parameter == Parameter::Thrust ? t.thrusters.front().force
+                                              : parameter == Parameter::Load ? t.loads.front().scale
+                                                                             : scenario::ProfileSpec{};
     auto collect = [&](const output::TransientFrame& f) {
       if (p.empty()) w0 = f.axis_deflection;
       p.push_back(spin ? f.spin_rate : thrust ? thrust_ramp.at(f.time) : f.pressure);

@@ -120,7 +120,8 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
                                            std::ostream& out, const std::atomic<int>* interrupt,
                                            const MapPointRunner& runner, bool writer) {
   const bool held_pressure = map.onset.parameter != Parameter::Pressure;
-  const bool thrust = map.onset.parameter == Parameter::Thrust;  // critical points from static paths
+  // Critical points from static paths.
+  const bool thrust = map.onset.parameter == Parameter::Thrust || map.onset.parameter == Parameter::Load;
   output::StabilityMapData d;
   d.parameter = onset_parameter_name(map.onset.parameter);
   d.unit = onset_parameter_unit(map.onset.parameter);
@@ -135,7 +136,7 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
     point_specs.back() = map_point_scenario(spec, map, map.held.size() - 1);
   }
   d.criterion = onset_criterion_name(map.onset.criterion);
-  if (map.onset.parameter == Parameter::Thrust) d.critical_from = "static load path";
+  if (thrust) d.critical_from = "static load path";
   d.held_value = map.held;
   d.reference = map.references;
   const size_t n = map.held.size();

@@ -27,7 +27,7 @@ import h5py
 import numpy as np
 
 # A doc cell that stands for the unit of a swept or held parameter.
-PARAMETER_UNITS = {"rad/s", "Pa", "N"}
+PARAMETER_UNITS = {"rad/s", "Pa", "N", "1"}
 
 
 def fail(message, code=2):

@@ -81,7 +81,7 @@ def main(argv):
     key = "pressure_pa" if name == "pressure" else "spin_rate_rad_s"
     for k, path in enumerate(files):
         with open_result(TOOL, run_path(a.h5, path)) as r:
-            if name == "thrust":  # not in the frames: the ramp itself, from + (to − from)(3s² − 2s³)
+            if name in ("thrust", "load"):  # not in the frames: the ramp itself, from + (to − from)(3s² − 2s³)
                 s = np.clip(r["transient/time"][()] / durations[k], 0.0, 1.0)
                 p0, p1 = float(o["ramp_from"][()]), float(o["ramp_to"][()])
                 p = p0 + (p1 - p0) * s * s * (3.0 - 2.0 * s)

@@ -177,6 +177,7 @@ struct Range {
 constexpr Range kSpin{"a spin speed in [0, 1e4] (rad/s) about Z", 1e4};
 constexpr Range kPressure{"a gauge pressure in [0, 1e10] (Pa)", 1e10};
 constexpr Range kThrust{"a thruster force in [0, 1e9] (N)", 1e9};
+constexpr Range kLoadFactor{"a load factor in [0, 1e6] on the runs' `loads`", 1e6};
 
 double read_non_negative(const ValueReader& v, Range range) {
   const double x = v.as_double();
@@ -354,9 +355,10 @@ void read_body_load(const ValueReader& item, MapReader& m, Load& l) {
   if (!l.force.allFinite() || !l.torque.allFinite()) item.fail("not finite", "finite torque and force components");
 }
 
-// `ramped_thrust`: the runs of an onset over thrust, whose ramp is every thruster's force.
+// `ramped_thrust`: the runs of an onset over thrust, whose ramp is every thruster's force;
+// `ramped_loads`: of an onset over load, whose ramp is every load's scale.
 TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::string>& onset_keys = {},
-                                     bool ramped_thrust = false) {
+                                     bool ramped_thrust = false, bool ramped_loads = false) {
   const bool onset = !onset_keys.empty();
   map.expect_keys(transient_keys(onset_keys));
   TransientAnalysisSpec t;
@@ -413,7 +415,12 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
       m.expect_keys({"body", "force", "torque", "point", "scale"});
       SpaceLoadSpec l;
       read_body_load(item, m, l);
-      if (const auto sc = m.optional("scale")) l.scale = read_profile(*sc, "1", false);
+      if (const auto sc = m.optional("scale")) {
+        if (ramped_loads)
+          sc->fail("not a key of a load in an onset over load: the ramp is every load's scale",
+                   "body, force, torque and point; the scale is `from`/`to`/`ramp_durations`");
+        l.scale = read_profile(*sc, "1", false);
+      }
       m.finish();
       t.loads.push_back(l);
     }
@@ -529,10 +536,13 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
   OnsetAnalysisSpec o;
   using Parameter = OnsetAnalysisSpec::Parameter;
   o.parameter = map.required("parameter").as_choice<Parameter>(
-      {{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}, {"thrust", Parameter::Thrust}},
-      "unknown onset parameter", "pressure (Pa), spin (rad/s, a frame turning about Z), thrust (N, every thruster's force)");
-  const bool spin = o.parameter == Parameter::Spin, thrust = o.parameter == Parameter::Thrust;
-  const Range range = spin ? kSpin : thrust ? kThrust : kPressure;
+      {{"spin", Parameter::Spin}, {"pressure", Parameter::Pressure}, {"thrust", Parameter::Thrust}, {"load", Parameter::Load}},
+      "unknown onset parameter",
+      "pressure (Pa), spin (rad/s, a frame turning about Z), thrust (N, every thruster's force), load (a factor on "
+      "every one of the runs' `loads`, fixed in space)");
+  const bool spin = o.parameter == Parameter::Spin, thrust = o.parameter == Parameter::Thrust,
+             load = o.parameter == Parameter::Load;
+  const Range range = spin ? kSpin : thrust ? kThrust : load ? kLoadFactor : kPressure;
   if (const auto f = map.optional("from")) o.from = read_non_negative(*f, range);
   const ValueReader to = map.required("to");
   o.to = read_non_negative(to, range);
@@ -577,8 +587,8 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
       st->fail("out of range", "0 (each run ramps to `to`) or a factor in [1, 10] on the modal critical value");
   }
   // The run's own keys; the ramp and what only a single transient means are not among them.
-  const char* ramped = spin ? "spin" : thrust ? "thrust" : "pressure";
-  const char* held = spin || thrust ? "pressure" : "spin";
+  const char* ramped = spin ? "spin" : thrust ? "thrust" : load ? "load" : "pressure";
+  const char* held = spin || thrust || load ? "pressure" : "spin";
   std::vector<const char*> not_here{ramped, "cross_check", "stop_spin", "stop_rotation", "duration"};
   if (in_map) {
     not_here.push_back("reference");
@@ -597,12 +607,15 @@ OnsetAnalysisSpec read_onset(MapReader& map, const std::vector<std::string>& map
     }
   if (read_map_keys) read_map_keys(o);  // before the runs' keys, whose reader checks that all were read
   const bool initial_given = map.optional("initial").has_value();
-  o.transient = read_transient(map, own, thrust);
+  o.transient = read_transient(map, own, thrust, load);
   if (thrust && o.transient.thrusters.empty())
     map.required("parameter").fail("an onset over thrust without thrusters",
                                    "thrusters: [{body, point, direction}, ...]: each one's force is the ramp");
-  // A thrust is ramped from the equilibrium at the runs' pressure and spin unless they say otherwise.
-  if (thrust && !initial_given) o.transient.initial = TransientAnalysisSpec::Initial::Equilibrium;
+  if (load && o.transient.loads.empty())
+    map.required("parameter").fail("an onset over load without loads",
+                                   "loads: [{body, force, torque, point}, ...]: the ramp is the factor on each");
+  // A thrust or load is ramped from the equilibrium at the runs' pressure and spin unless they say otherwise.
+  if ((thrust || load) && !initial_given) o.transient.initial = TransientAnalysisSpec::Initial::Equilibrium;
   for (const double d : o.ramp_durations) check_frame_count(map.required("output_interval"), d, o.transient.output_interval);
   if (spin && o.transient.frame != TransientAnalysisSpec::Frame::Inertial &&
       o.transient.frame != TransientAnalysisSpec::Frame::Rotating)
@@ -615,8 +628,11 @@ StabilityMapSpec read_stability_map(MapReader& map) {
   StabilityMapSpec s;
   s.onset = read_onset(map, {"held", "held_key", "references", "threads"}, [&](const OnsetAnalysisSpec& o) {
     using Parameter = OnsetAnalysisSpec::Parameter;
-    const bool held_pressure = o.parameter != Parameter::Pressure;  // a spin or thrust ramp holds the pressure
-    const Range ramped = o.parameter == Parameter::Spin ? kSpin : o.parameter == Parameter::Thrust ? kThrust : kPressure;
+    const bool held_pressure = o.parameter != Parameter::Pressure;  // a spin, thrust or load ramp holds the pressure
+    const Range ramped = o.parameter == Parameter::Spin     ? kSpin
+                         : o.parameter == Parameter::Thrust ? kThrust
+                         : o.parameter == Parameter::Load   ? kLoadFactor
+                                                            : kPressure;
     const ValueReader held = map.required("held");
     if (const auto k = map.optional("held_key")) {
       s.held_key = k->as_string();

@@ -253,9 +253,10 @@ struct TransientAnalysisSpec {
 /// response, extrapolated over the ramp rate to the quasi-static onset, printed beside the modal
 /// critical point of the perfect structure (both linearizations) and a closed-form reference.
 struct OnsetAnalysisSpec {
-  /// pressure (Pa), spin (rad/s, a rotating frame about Z) or thrust (N: every thruster's force;
-  /// its critical point from a static load path with the thrusters as follower loads).
-  enum class Parameter { Pressure, Spin, Thrust };
+  /// pressure (Pa), spin (rad/s, a rotating frame about Z), thrust (N: every thruster's force)
+  /// or load (1: the factor on every load fixed in space of the runs' `loads`); the last two take
+  /// their critical points from a static load path of the same loads.
+  enum class Parameter { Pressure, Spin, Thrust, Load };
   Parameter parameter = Parameter::Pressure;
   double from = 0.0, to = 0.0;                ///< the ramp, in the parameter's unit
   std::vector<double> ramp_durations;         ///< s, one transient each, > 0

@@ -594,6 +594,26 @@ TEST(ScenarioLoad, OnsetOverThrust) {
   EXPECT_TRUE(Contains(negative, "a thruster force")) << negative;
 }
 
+// An onset over load: the factor on the runs' `loads` (a load's own `scale` is an error naming
+// the key), at least one load.
+TEST(ScenarioLoad, OnsetOverLoad) {
+  const std::string base = with("  - type: modal\n",
+                                "  - type: onset\n"
+                                "    parameter: load\n"
+                                "    to: 2.0\n"
+                                "    ramp_durations: [30]\n"
+                                "    output_interval: 0.5\n");
+  const auto spec = load_scenario_string(base + "    loads: [{body: hub, torque: [0, 1, 0]}]\n", kName);
+  const auto& o = std::get<OnsetAnalysisSpec>(spec.analyses[0]);
+  EXPECT_EQ(o.parameter, OnsetAnalysisSpec::Parameter::Load);
+  EXPECT_EQ(o.transient.initial, TransientAnalysisSpec::Initial::Equilibrium);
+  ASSERT_EQ(o.transient.loads.size(), 1u);
+  const std::string own = error_of(base + "    loads: [{body: hub, torque: [0, 1, 0], scale: 2.0}]\n");
+  EXPECT_TRUE(Contains(own, "scale: not a key of a load in an onset over load")) << own;
+  const std::string none = error_of(base);
+  EXPECT_TRUE(Contains(none, "an onset over load without loads")) << none;
+}
+
 // type: stability_map: the onset keys, `held` values of the other parameter, one reference per
 // point; every point starts from its equilibrium, a held spin turns the frame.
 const std::string kMap = with("  - type: modal\n",

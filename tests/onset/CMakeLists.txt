@@ -18,3 +18,5 @@ spinflate_test(test_onset_messages SOURCES test_onset_messages.cpp LIBS spinflat
 # thruster as a follower load says, alone and over pressure (scenarios/onset/seed_thrust_slack.yaml,
 # seed_thrust_map.yaml; ~35 s each).
 spinflate_test(test_thrust_onset SOURCES test_thrust_onset.cpp LIBS spinflate_study LABELS "validation")
+# An onset over a load fixed in space, on a coarse tube (~4 s).
+spinflate_test(test_load_onset SOURCES test_load_onset.cpp LIBS spinflate_study)
