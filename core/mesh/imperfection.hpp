@@ -5,7 +5,9 @@
 // response, docs/validation.md "Onset studies").
 //
 // Axial profile s(x) = sin(m π x / L), m ≥ 1 half-waves: zero at both end rings, so the rings the
-// bodies hold keep their reference positions and the joints need nothing new.
+// bodies hold keep their reference positions and the joints need nothing new. Or, with a `width`
+// w > 0, a local bump at x₀ = `center`: s(x) = cos²(π (x − x₀)/w) for |x − x₀| < w/2 and 0 outside
+// (C¹: value and slope vanish at its edges), the bump inside the tube (0 ≤ x₀ ± w/2 ≤ L).
 //   harmonic n = 1: the axis bows sideways, every ring shifted rigidly by A s(x) e(θ₀)
 //                   (e(θ₀) = cos θ₀ radial1 + sin θ₀ radial2): the sections stay circular;
 //   harmonic n = 0 or ≥ 2: the wall moves along its normal by w = A s(x) cos(n(θ − θ₀)) — a bulge
@@ -23,11 +25,14 @@ struct Imperfection {
   int harmonic = 1;          ///< ring harmonic n ≥ 0 (1: a bow of the axis)
   int axial_half_waves = 1;  ///< m ≥ 1
   double angle = 0.0;        ///< θ₀ (rad) of the crest, from the mesh's radial1 toward radial2
+  double width = 0.0;        ///< w (m) > 0: a local bump of that length instead of the half-waves
+  double center = 0.0;       ///< x₀ (m) from the root ring: the bump's middle
 };
 
 /// Adds the imperfection to the reference coordinates of a mesh made by mesh_tube (its ring
 /// angles and axial positions are read back from the nodes). Throws std::invalid_argument for a
-/// non-finite amplitude or angle, a negative harmonic or fewer than one half-wave.
+/// non-finite amplitude or angle, a negative harmonic, fewer than one half-wave, or a bump that
+/// does not lie inside the tube.
 void apply_imperfection(ShellMesh& mesh, const Imperfection& imperfection);
 
 }  // namespace spinflate::mesh

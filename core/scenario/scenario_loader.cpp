@@ -94,7 +94,7 @@ TubeMeshSpec read_tube_mesh(MapReader& map) {
 
 // tube.imperfection, after the mesh (its harmonic and half-waves are bounded by what the mesh resolves).
 mesh::Imperfection read_imperfection(MapReader& map, const TubeSpec& tube) {
-  map.expect_keys({"amplitude", "harmonic", "axial_half_waves", "angle"});
+  map.expect_keys({"amplitude", "harmonic", "axial_half_waves", "angle", "center", "width"});
   mesh::Imperfection imp;
   const ValueReader amplitude = map.required("amplitude");
   imp.amplitude = amplitude.as_double();
@@ -105,6 +105,21 @@ mesh::Imperfection read_imperfection(MapReader& map, const TubeSpec& tube) {
     amplitude.fail("out of range", "a finite offset (m) with |amplitude| <= " + number_text(limit) +
                                         (imp.harmonic == 1 ? " (a tenth of the length, for a bow)" : " (half the radius)"));
   imp.axial_half_waves = read_int_in(map, "axial_half_waves", 1, tube.mesh.axial, imp.axial_half_waves);
+  // A local bump instead of the half-waves: `width` and `center` (m from the root ring) together.
+  const auto width = map.optional("width"), center = map.optional("center");
+  if (width || center) {
+    const std::string allowed = "width > 0 and center (m from the root ring) with the bump inside the tube: 0 <= "
+                                "center - width/2 and center + width/2 <= length (" + number_text(tube.length) + ")";
+    if (!width) center->fail("a bump's center without its width", allowed);
+    if (!center) width->fail("a bump's width without its center", allowed);
+    if (map.optional("axial_half_waves"))
+      width->fail("a bump and axial half-waves together", "either {center, width} or axial_half_waves");
+    imp.width = width->as_double();
+    imp.center = center->as_double();
+    if (!(imp.width > 0.0) || !std::isfinite(imp.width)) width->fail("must be positive", allowed);
+    if (!std::isfinite(imp.center) || imp.center - 0.5 * imp.width < 0.0 || imp.center + 0.5 * imp.width > tube.length)
+      center->fail("the bump does not lie inside the tube", allowed);
+  }
   if (const auto angle = map.optional("angle")) {
     imp.angle = angle->as_double();
     if (!std::isfinite(imp.angle)) angle->fail("must be finite", "an angle (rad) from the mesh's first radial direction");

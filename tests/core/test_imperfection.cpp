@@ -29,7 +29,11 @@ spinflate::mesh::TubeGeometry geometry() {
 // the header defines it, written independently of the implementation.
 Eigen::Vector3d surface(const ShellMesh& m, const Imperfection& imp, double x, double theta) {
   const Eigen::Vector3d er = std::cos(theta) * m.radial1 + std::sin(theta) * m.radial2;
-  const double s = std::sin(imp.axial_half_waves * kPi * x / m.length);
+  double s = std::sin(imp.axial_half_waves * kPi * x / m.length);
+  if (imp.width > 0.0) {  // the local bump: cos² over |x − x₀| < w/2
+    const double u = (x - imp.center) / imp.width;
+    s = std::abs(u) < 0.5 ? 0.5 * (1.0 + std::cos(2.0 * kPi * u)) : 0.0;
+  }
   Eigen::Vector3d r = m.origin + x * m.axis + m.radius * er;
   if (imp.harmonic == 1)
     r += imp.amplitude * s * (std::cos(imp.angle) * m.radial1 + std::sin(imp.angle) * m.radial2);
@@ -84,3 +88,25 @@ TEST(Imperfection, ZeroAmplitudeChangesNothingAndBadInputIsRejected) {
 }
 
 }  // namespace
+
+// A local bump (`width`, `center`) at a third of the length, 0.5 m wide, as a ring harmonic and as
+// a bow: positions exactly, gradients against differences of the surface; nothing moves outside.
+// Its edges (0.45, 0.95 m) fall between the nodes (every 1/6 m), where the differences would see
+// the jump of s''; a bump reaching past the tip ring is refused.
+TEST(Imperfection, LocalBumpMatchesTheSurface) {
+  for (int n : {1, 2, 0}) {
+    Imperfection imp;
+    imp.amplitude = 2e-3;
+    imp.harmonic = n;
+    imp.width = 0.5;
+    imp.center = 0.7;
+    imp.angle = 0.4;
+    expect_matches_surface(imp);
+  }
+  Imperfection outside;
+  outside.amplitude = 1e-3;
+  outside.width = 0.8;
+  outside.center = 1.7;  // reaches 2.1 > L = 2
+  ShellMesh m = spinflate::mesh::mesh_tube(geometry());
+  EXPECT_THROW(spinflate::mesh::apply_imperfection(m, outside), std::invalid_argument);
+}

@@ -506,6 +506,16 @@ TEST(ScenarioErrors, ImperfectionOutOfRange) {
   EXPECT_TRUE(Contains(waves, "axial_half_waves: out of range")) << waves;
   const std::string missing = error_of(imperfection("{harmonic: 1}"));
   EXPECT_TRUE(Contains(missing, "amplitude")) << missing;
+  // A local bump: center and width together, inside the tube, not with half-waves.
+  const auto bump = load_scenario_string(imperfection("{amplitude: 1.0e-3, center: 1.0, width: 0.4}"), kName);
+  EXPECT_EQ(bump.tube.imperfection.width, 0.4);
+  EXPECT_EQ(bump.tube.imperfection.center, 1.0);
+  const std::string alone = error_of(imperfection("{amplitude: 1.0e-3, width: 0.4}"));
+  EXPECT_TRUE(Contains(alone, "a bump's width without its center")) << alone;
+  const std::string past = error_of(imperfection("{amplitude: 1.0e-3, center: 0.1, width: 0.4}"));
+  EXPECT_TRUE(Contains(past, "center: the bump does not lie inside the tube")) << past;
+  const std::string both = error_of(imperfection("{amplitude: 1.0e-3, center: 1.0, width: 0.4, axial_half_waves: 2}"));
+  EXPECT_TRUE(Contains(both, "a bump and axial half-waves together")) << both;
 }
 
 // type: onset: its own keys and those of its runs; the ramped parameter, a duration, a
