@@ -176,14 +176,15 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
                                      std::ostream& out, std::ostream& log, const std::atomic<int>* interrupt) {
   const Parameter parameter = onset.parameter;
   const bool spin = parameter == Parameter::Spin;
-  const bool thrust = parameter == Parameter::Thrust || parameter == Parameter::Load;  // a static path's critical points
+  // Thrust and load: the critical points of a static path, and the ramp read from the profile.
+  const bool from_static = parameter == Parameter::Thrust || parameter == Parameter::Load;
   output::OnsetData d;
   d.parameter = onset_parameter_name(parameter);
   d.unit = onset_parameter_unit(parameter);
   d.criterion = onset_criterion_name(onset.criterion);
   d.reference = onset.reference;
 
-  if (thrust) {
+  if (from_static) {
     // The static side: a load path of the structure as it is (a thrust bends it from the start:
     // a limit point or a stress level, not a bifurcation of a perfect structure).
     static_critical(parameter, sys, onset_run_spec(onset, 0), onset.to, replace_extension(h5_path, ".static.h5"), info, mesh, d,
@@ -211,7 +212,7 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
     const double to = std::max(o.from + 1e-9 * (o.to - o.from), o.stop_at * d.modal_critical);
     for (double& duration : o.ramp_durations) duration *= (to - o.from) / (o.to - o.from);
     out << "onset: the runs end at " << value_text(to, parameter) << " (" << o.stop_at << " x the "
-        << (thrust ? "static" : "modal") << " critical point)\n";
+        << (from_static ? "static" : "modal") << " critical point)\n";
     o.to = to;
   }
 
@@ -227,12 +228,13 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
         << " -> " << value_text(o.to, parameter) << " over " << t.duration << " s -> " << path << "\n" << std::flush;
     std::vector<double> p, w, level;  // per frame: the parameter, the added axis deflection, the criterion's quantity
     double w0 = 0.0;
-    const scenario::ProfileSpec thrust_ramp = parameter == Parameter::Thrust ? t.thrusters.front().force
-                                              : parameter == Parameter::Load ? t.loads.front().scale
-                                                                             : scenario::ProfileSpec{};
+    // Frames carry spin and pressure; a thrust or load factor is the run's ramp at the frame's time.
+    const scenario::ProfileSpec ramp = parameter == Parameter::Thrust ? t.thrusters.front().force
+                                       : parameter == Parameter::Load ? t.loads.front().scale
+                                                                      : scenario::ProfileSpec{};
     auto collect = [&](const output::TransientFrame& f) {
       if (p.empty()) w0 = f.axis_deflection;
-      p.push_back(spin ? f.spin_rate : thrust ? thrust_ramp.at(f.time) : f.pressure);
+      p.push_back(spin ? f.spin_rate : from_static ? ramp.at(f.time) : f.pressure);
       w.push_back(f.axis_deflection - w0);
       level.push_back(watched(o.criterion, f));
     };
@@ -271,38 +273,37 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
       } else {
         out << "onset: run " << k + 1 << ": no Southwell fit (" << fit.problem << ")\n";
       }
-    } else if (o.criterion != Criterion::Deflection) {
-      // A level the wall reaches: −σ_min ≥ 0, ratio ≥ 1, indicator ≥ 1.
-      const double threshold = o.criterion == Criterion::Slack ? 0.0 : 1.0;
-      const double c = threshold_crossing(p, level, threshold);
-      if (c >= 0.0) found = c;
-      if (std::isfinite(found)) {
-        out << "onset: run " << k + 1 << ": " << watched_text(o.criterion) << " at " << value_text(found, parameter)
-            << "\n";
-      } else {
-        size_t top = 0;
-        for (size_t i = 0; i < level.size(); ++i)
-          if (level[i] > level[top]) top = i;
-        const double closest = level.empty() ? kNaN : o.criterion == Criterion::Slack ? -level[top] : level[top];
-        out << "onset: run " << k + 1 << ": " << never_text(o.criterion) << " (closest: "
-            << (o.criterion == Criterion::Slack ? "most compressive membrane stress " : "")
-            << closest << (o.criterion == Criterion::Slack ? " Pa" : "") << " at "
-            << (p.empty() ? std::string("none") : value_text(p[top], parameter)) << ")\n";
-      }
     } else {
-      const double c = threshold_crossing(p, w, o.deflection);
+      // A level the response reaches: the added axis deflection grown by `deflection`, or the
+      // wall's −σ_min ≥ 0, buckling ratio ≥ 1, wrinkle indicator ≥ 1.
+      const bool deflection = o.criterion == Criterion::Deflection;
+      const std::vector<double>& series = deflection ? w : level;
+      const double threshold = deflection ? o.deflection : o.criterion == Criterion::Slack ? 0.0 : 1.0;
+      const double c = threshold_crossing(p, series, threshold);
       if (c >= 0.0) found = c;
       if (std::isfinite(found)) {
-        out << "onset: run " << k + 1 << ": axis deflection grown by " << o.deflection << " m at "
-            << value_text(found, parameter) << "\n";
+        out << "onset: run " << k + 1 << ": ";
+        if (deflection)
+          out << "axis deflection grown by " << o.deflection << " m";
+        else
+          out << watched_text(o.criterion);
+        out << " at " << value_text(found, parameter) << "\n";
       } else {
         // The criterion never fired: say how close the run came.
         size_t top = 0;
-        for (size_t i = 0; i < w.size(); ++i)
-          if (w[i] > w[top]) top = i;
-        out << "onset: run " << k + 1 << ": the axis deflection never grew by " << o.deflection << " m (at most "
-            << (w.empty() ? 0.0 : w[top]) << " m, at " << (p.empty() ? std::string("none") : value_text(p[top], parameter))
-            << ")\n";
+        for (size_t i = 0; i < series.size(); ++i)
+          if (series[i] > series[top]) top = i;
+        const std::string where = p.empty() ? std::string("none") : value_text(p[top], parameter);
+        if (deflection) {
+          out << "onset: run " << k + 1 << ": the axis deflection never grew by " << o.deflection << " m (at most "
+              << (w.empty() ? 0.0 : w[top]) << " m, at " << where << ")\n";
+        } else {
+          const bool slack = o.criterion == Criterion::Slack;
+          const double closest = level.empty() ? kNaN : slack ? -level[top] : level[top];
+          out << "onset: run " << k + 1 << ": " << never_text(o.criterion) << " (closest: "
+              << (slack ? "most compressive membrane stress " : "") << closest << (slack ? " Pa" : "") << " at " << where
+              << ")\n";
+        }
       }
     }
     const double rate = (o.to - o.from) / t.duration;
@@ -335,7 +336,7 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
   if (rates.empty())
     out << "  no run saw an onset up to " << value_text(o.to, parameter)
         << ": ramp further (`to`), loosen the criterion (`deflection`, `window`), or the structure is stable there"
-        << (std::isfinite(d.modal_critical) ? "" : thrust ? " (the static path does not reach it either)"
+        << (std::isfinite(d.modal_critical) ? "" : from_static ? " (the static path does not reach it either)"
                                                           : " (the modal sweeps find no critical point either)")
         << "\n";
   out << "  dynamic, extrapolated to a quasi-static ramp over " << rates.size() << " run(s): "
@@ -346,8 +347,8 @@ output::OnsetData run_onset_analysis(const scenario::ScenarioSpec& spec, const s
   if (peaks.size() > 1)
     out << "  the deflection's peaks (passage through the critical point, a + b sqrt(rate) over " << peaks.size()
         << " run(s)): " << value_text(d.peak_quasi_static, parameter) << ratio_text(d.peak_quasi_static, d.modal_critical)
-        << " against the " << (thrust ? "static" : "modal") << " value\n";
-  if (thrust) {
+        << " against the " << (from_static ? "static" : "modal") << " value\n";
+  if (from_static) {
     auto at = [&](const std::optional<double>& x) { return value_text(x ? *x : kNaN, parameter); };
     out << "  static load path, the same criterion: " << value_text(d.modal_critical, parameter)
         << ratio_text(d.dynamic_onset, d.modal_critical) << "\n";

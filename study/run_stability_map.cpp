@@ -91,7 +91,7 @@ scenario::OnsetAnalysisSpec map_point_spec(const scenario::StabilityMapSpec& map
   if (!map.held_key.empty()) {
     // A structure key: the point's model carries the value (map_point_scenario); spin and
     // pressure stay as the transient's keys say.
-  } else if (o.parameter != Parameter::Pressure) {  // a spin or thrust ramp at each held pressure
+  } else if (o.parameter != Parameter::Pressure) {  // a spin, thrust or load ramp at each held pressure
     o.transient.pressure = constant;
   } else {
     o.transient.spin = constant;
@@ -120,8 +120,8 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
                                            std::ostream& out, const std::atomic<int>* interrupt,
                                            const MapPointRunner& runner, bool writer) {
   const bool held_pressure = map.onset.parameter != Parameter::Pressure;
-  // Critical points from static paths.
-  const bool thrust = map.onset.parameter == Parameter::Thrust || map.onset.parameter == Parameter::Load;
+  // Thrust and load: critical points from static paths.
+  const bool from_static = map.onset.parameter == Parameter::Thrust || map.onset.parameter == Parameter::Load;
   output::StabilityMapData d;
   d.parameter = onset_parameter_name(map.onset.parameter);
   d.unit = onset_parameter_unit(map.onset.parameter);
@@ -136,7 +136,7 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
     point_specs.back() = map_point_scenario(spec, map, map.held.size() - 1);
   }
   d.criterion = onset_criterion_name(map.onset.criterion);
-  if (thrust) d.critical_from = "static load path";
+  if (from_static) d.critical_from = "static load path";
   d.held_value = map.held;
   d.reference = map.references;
   const size_t n = map.held.size();
@@ -185,7 +185,7 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
     out << "stability map: point " << j + 1 << " of " << n << " (" << d.held << " "
         << value_text(map.held[j], d.held_unit.c_str()) << ") " << p.status << " in " << std::fixed
         << std::setprecision(1) << p.seconds << " s" << std::defaultfloat << ": onset "
-        << value_text(p.dynamic_onset, d.unit.c_str()) << (thrust ? ", static " : ", modal ")
+        << value_text(p.dynamic_onset, d.unit.c_str()) << (from_static ? ", static " : ", modal ")
         << value_text(p.modal_critical, d.unit.c_str())
         << "\n" << std::flush;
     return p;
@@ -206,7 +206,7 @@ output::StabilityMapData run_stability_map(const scenario::ScenarioSpec& spec, c
   if (!writer) return d;
   out << "stability map (" << d.parameter << " onset over " << d.held << ", criterion " << d.criterion << "):\n";
   out << "  " << std::setw(14) << d.held + " (" + d.held_unit + ")" << std::setw(16) << "dynamic" << std::setw(16)
-      << (thrust ? "static" : "modal") << std::setw(16) << (thrust ? "" : "modal (seed)") << std::setw(9) << "ratio";
+      << (from_static ? "static" : "modal") << std::setw(16) << (from_static ? "" : "modal (seed)") << std::setw(9) << "ratio";
   if (!d.reference.empty()) out << std::setw(16) << "reference" << std::setw(9) << "ratio";
   out << "\n";
   for (size_t j = 0; j < n; ++j) {

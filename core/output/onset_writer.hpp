@@ -2,14 +2,14 @@
 //
 // | path                              | shape | type   | unit              | meaning |
 // |-----------------------------------|-------|--------|-------------------|---------|
-// | `/onset@parameter`, `@unit`       | –     | string | –                 | `pressure` (Pa), `spin` (rad/s) or `thrust` (N) |
+// | `/onset@parameter`, `@unit`       | –     | string | –                 | `pressure` (Pa), `spin` (rad/s), `thrust` (N) or `load` (1) |
 // | `/onset@criterion`                | –     | string | –                 | `southwell`, `deflection`, `slack`, `buckling` or `wrinkle` |
-// | `/onset@critical_from`            | –     | string | –                 | `modal sweep` (pressure, spin) or `static load path` (thrust) |
+// | `/onset@critical_from`            | –     | string | –                 | `modal sweep` (pressure, spin) or `static load path` (thrust, load) |
 // | `/onset/dynamic_onset`            | []    | f64    | parameter's unit  | quasi-static onset from the runs (NaN: none) |
-// | `/onset/modal_critical`           | []    | f64    | parameter's unit  | first critical point, correct linearization, perfect structure (NaN: none); for thrust the static path's point of the criterion |
-// | `/onset/modal_critical_seed`      | []    | f64    | parameter's unit  | the same with the seed's linearization (NaN for thrust) |
-// | `/onset/static_limit`, `static_slack`, `static_buckling`, `static_wrinkle` | [] | f64 | N | thrust only: along the static path (thrusters as follower loads) its limit point, where the wall goes slack, reaches the local buckling stress, the wrinkle indicator reaches 1 (NaN: not on the path) |
-// | `/onset@static_file`              | –     | string | –                 | thrust only: that path's own file (`type: static` layout) |
+// | `/onset/modal_critical`           | []    | f64    | parameter's unit  | first critical point, correct linearization, perfect structure (NaN: none); for thrust and load the static path's point of the criterion |
+// | `/onset/modal_critical_seed`      | []    | f64    | parameter's unit  | the same with the seed's linearization (NaN for thrust and load) |
+// | `/onset/static_limit`, `static_slack`, `static_buckling`, `static_wrinkle` | [] | f64 | parameter's unit | thrust and load only: along the static path (the thrusters as follower loads, or the loads) its limit point, where the wall goes slack, reaches the local buckling stress, the wrinkle indicator reaches 1 (NaN: not on the path) |
+// | `/onset@static_file`              | –     | string | –                 | thrust and load only: that path's own file (`type: static` layout) |
 // | `/onset/reference`                | []    | f64    | parameter's unit  | the scenario's closed-form value (only when given) |
 // | `/onset/ramp_from`, `ramp_to`     | []    | f64    | parameter's unit  | the runs' smooth ramp from → to over each ramp_duration (`to` shortened by stop_at) |
 // | `/onset/ramp_duration`            | [R]   | f64    | s                 | per run |
@@ -38,7 +38,7 @@ struct OnsetData {
   std::optional<double> reference;
   double ramp_from = 0.0, ramp_to = 0.0;  ///< the runs' ramp (`to` shortened by stop_at)
   std::string critical_from = "modal sweep";
-  /// Thrust only (the static load path's points; NaN: not on it) and the path's file.
+  /// Thrust and load only (the static load path's points; NaN: not on it) and the path's file.
   std::optional<double> static_limit, static_slack, static_buckling, static_wrinkle;
   std::string static_file;
   std::vector<double> ramp_duration, ramp_rate, run_onset, southwell_imperfection, peak_parameter, peak_deflection;

@@ -4,8 +4,8 @@
 //
 // | path                                   | shape | type   | unit            | meaning |
 // |----------------------------------------|-------|--------|-----------------|---------|
-// | `/stability_map@parameter`, `@unit`    | –     | string | –               | the ramped parameter: `pressure` (Pa), `spin` (rad/s) or `thrust` (N) |
-// | `/stability_map@critical_from`         | –     | string | –               | `modal sweep`, or `static load path` (thrust: modal_critical is that path's point of the criterion) |
+// | `/stability_map@parameter`, `@unit`    | –     | string | –               | the ramped parameter: `pressure` (Pa), `spin` (rad/s), `thrust` (N) or `load` (1) |
+// | `/stability_map@critical_from`         | –     | string | –               | `modal sweep`, or `static load path` (thrust, load: modal_critical is that path's point of the criterion) |
 // | `/stability_map@held`, `@held_unit`    | –     | string | –               | the parameter held at each point: the other one, or the structure key of `held_key` (its unit from its name: `m`, `Pa`, `kg`, …, or `SI`) |
 // | `/stability_map@criterion`             | –     | string | –               | as `/onset@criterion` |
 // | `/stability_map/held_value`            | [N]   | f64    | held unit       | the held parameter at each point |
