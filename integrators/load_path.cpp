@@ -68,6 +68,18 @@ double parabola_vertex(const double s[3], const double mu[3], double& at) {
 
 }  // namespace
 
+Eigen::VectorXd gravity_load(const model::SystemModel& sys, const Eigen::Vector3d& g) {
+  Eigen::VectorXd field = Eigen::VectorXd::Zero(sys.n_coordinates());
+  // Tube nodes [r, r_x, r_y]: the position moves with the field, the gradients do not.
+  for (int k = 0; k + 9 <= sys.n_tube_coordinates(); k += 9) field.segment<3>(k) = g;
+  // NCF bodies [r_i, r_j, u, v]: both points move with it, the unit vectors do not.
+  for (const model::BodyModel& b : sys.bodies()) {
+    field.segment<3>(b.offset) = g;
+    field.segment<3>(b.offset + 3) = g;
+  }
+  return sys.mass_matrix() * field;
+}
+
 Eigen::VectorXd body_loads(const model::SystemModel& sys, const std::vector<BodyLoad>& loads, const Eigen::VectorXd& q,
                            double factor) {
   Eigen::VectorXd Q = Eigen::VectorXd::Zero(sys.n_coordinates());
@@ -97,13 +109,18 @@ Sparse body_load_jacobian(const model::SystemModel& sys, const std::vector<BodyL
 
 LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOptions& opt) {
   const int n = sys.n_coordinates(), m = sys.constraints().n_equations();
-  if (opt.loads.empty() && opt.node_loads.empty()) throw std::invalid_argument("load path: no loads");
+  if (opt.loads.empty() && opt.node_loads.empty() && opt.dead_load.size() == 0)
+    throw std::invalid_argument("load path: no loads");
+  if (opt.dead_load.size() != 0 && opt.dead_load.size() != n)
+    throw std::invalid_argument("load path: the dead load has " + std::to_string(opt.dead_load.size()) +
+                                " entries, the structure " + std::to_string(n) + " coordinates");
   for (const NodeLoad& l : opt.node_loads)
     if (l.coordinate < 0 || l.coordinate + 3 > sys.n_tube_coordinates())
       throw std::invalid_argument("load path: a node load on a coordinate the tube does not have");
   // Body loads (configuration-dependent) and the nodes' dead loads, μ times their reference.
   Eigen::VectorXd node_q = Eigen::VectorXd::Zero(n);
   for (const NodeLoad& l : opt.node_loads) node_q.segment<3>(l.coordinate) += l.force;
+  if (opt.dead_load.size() == n) node_q += opt.dead_load;
   auto applied = [&](const Eigen::VectorXd& q, double mu) -> Eigen::VectorXd {
     return body_loads(sys, opt.loads, q, mu) + mu * node_q;
   };
@@ -180,6 +197,19 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
       return res;
     }
   }
+  if (opt.linear) {
+    // The linear response about the start: one solve with the tangent there, no correction
+    // (the linear shell benchmarks' answer; the geometric nonlinearity is what the path adds).
+    LoadPathPoint p1;
+    p1.factor = opt.max_factor;
+    p1.q = p0.q + opt.max_factor * dir.head(n);
+    p1.lambda = p0.lambda + opt.max_factor * s * dir.segment(n, m);
+    p1.arc_length = (p1.q - p0.q).norm();
+    res.points.push_back(p1);
+    if (opt.on_point) opt.on_point(p1);
+    res.reached = true;
+    return res;
+  }
   const double first_arc = opt.initial_step * dir.head(n).norm();
   double arc = first_arc;
   int halvings = 0;
@@ -250,6 +280,40 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
       continue;
     }
     halvings = 0;
+    // Past `to` on the rising path: land on μ = to exactly, with Newton at that load from the
+    // secant's point there (the arc-length step overshoots it); if that fails, keep the step.
+    if (mu > opt.max_factor && cur.factor < opt.max_factor && !res.limit_found) {
+      const double w = (opt.max_factor - cur.factor) / (mu - cur.factor);
+      Eigen::VectorXd ql = cur.q + w * (q - cur.q), ll = cur.lambda + w * (lambda - cur.lambda);
+      int k = 0;
+      bool landed = false;
+      for (; k <= opt.max_iterations; ++k) {
+        Eigen::VectorXd r = residual(ql, ll, opt.max_factor);
+        const double rel = r.norm() / force_scale;
+        if (!std::isfinite(rel)) break;
+        if (rel < opt.tolerance) {
+          landed = true;
+          break;
+        }
+        assemble(ql, ll, opt.max_factor, held);
+        if (!lu.factor(kkt.A, why)) break;
+        r = -r;
+        lu.solve_in_place(r);
+        if (!r.allFinite()) break;
+        ql += r.head(n);
+        ll += s * r.segment(n, m);
+        if (r.head(n).norm() <= 1e-13 * ql.norm() && rel < 1e-6) {  // at round-off, as the corrector
+          landed = true;
+          break;
+        }
+      }
+      if (landed) {
+        q = ql;
+        lambda = ll;
+        mu = opt.max_factor;
+        it = k;
+      }
+    }
     LoadPathPoint next;
     next.factor = mu;
     next.q = q;

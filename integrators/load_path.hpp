@@ -54,11 +54,14 @@ struct LoadPathPoint {
 struct LoadPathOptions {
   double spin = 0.0, pressure = 0.0;  ///< held Ω (rad/s) and P (Pa)
   std::vector<BodyLoad> loads;        ///< at μ = 1
-  std::vector<NodeLoad> node_loads;   ///< at μ = 1, with the body loads (either may be empty, not both)
+  std::vector<NodeLoad> node_loads;   ///< at μ = 1, with the body loads
+  /// Any other dead load at μ = 1 (n generalized forces, e.g. the own weight M ĝ of gravity_load);
+  /// empty: none. The body loads, node loads and this may not all be empty.
+  Eigen::VectorXd dead_load;
   /// The equilibrium at μ = 0 (at spin, pressure); empty: the reference, valid only without spin
   /// and pressure.
   Eigen::VectorXd start_q, start_lambda;
-  double max_factor = 1.0;     ///< the path ends once μ reaches it
+  double max_factor = 1.0;     ///< the path ends there: a step that passes it on the rising path is brought back onto it (Newton at that load)
   double initial_step = 0.05;  ///< Δμ of the first step
   double max_step_growth = 8.0;  ///< the arc-length step stays ≤ this × the first one
   int max_steps = 200;
@@ -67,6 +70,9 @@ struct LoadPathOptions {
   double tolerance = 1e-9;     ///< on ‖G‖ relative to the force scale (the loads at max_factor)
   /// Steps taken past the first limit point (the descending branch); < 0: go on to max_factor.
   int steps_past_limit = 3;
+  /// The linear response instead of the path: q = q0 + max_factor K⁻¹[Q; 0] with the tangent K at
+  /// the start, one point, no correction (the loads' configuration dependence is dropped too).
+  bool linear = false;
   std::function<void(const LoadPathPoint&)> on_point;  ///< progress, after each converged step
 };
 
@@ -83,6 +89,12 @@ struct LoadPathResult {
 /// Traces the path. Throws std::invalid_argument for bad options (unknown body, empty loads,
 /// a structure with a free rigid motion (free_rigid_motions), spin or pressure without a start state).
 LoadPathResult trace_load_path(const model::SystemModel& system, const LoadPathOptions& options);
+
+/// The generalized force of a uniform acceleration field g (m/s²) on the whole structure, its own
+/// weight: Q = M ĝ, ĝ the coordinates of the field (g on every position, zero on every gradient
+/// and direction coordinate). Exact for ANCF nodes and NCF bodies alike, because both interpolate
+/// a uniform field exactly with those coordinates (r(x) = S(x) ĝ = g), so ∫ρ Sᵀg dV = (∫ρ SᵀS dV) ĝ.
+Eigen::VectorXd gravity_load(const model::SystemModel& system, const Eigen::Vector3d& g);
 
 /// μ Q_b(q) (n).
 Eigen::VectorXd body_loads(const model::SystemModel& system, const std::vector<BodyLoad>& loads,

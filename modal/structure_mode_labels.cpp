@@ -25,7 +25,7 @@ std::array<double, 5> structure_mode_energies(const model::SystemModel& sys, con
   const Eigen::Vector3d o = a.cross(p);
 
   std::array<double, kCount> e{};
-  const int nc = mesh.circumferential;
+  const int nc = mesh.columns();
   const double mass_per_length = sys.tube().total_mass() / (nc * mesh.length);  // per node of a ring
   for (int i = 0; i <= mesh.axial; ++i) {
     const double w = mass_per_length * mesh.ring_length(i);  // graded meshes: the ring's share of the wall
@@ -91,7 +91,7 @@ StructureModeLabel label_structure_mode(const model::SystemModel& sys, const Eig
   }
   StructureModeLabel out;
   out.label = kNames[static_cast<size_t>(best)];
-  if (best == kShell) {
+  if (best == kShell && mesh.closed) {
     // Which ring harmonic n >= 2 deforms the sections (as the lone tube's shell_n<n> labels).
     const Eigen::MatrixXd harmonic = ring_harmonic_energy(mesh, phi);
     Eigen::Index n_best = 0;

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace spinflate::modal {
 
 Eigen::MatrixXd ring_harmonic_energy(const mesh::ShellMesh& m, const Eigen::VectorXd& shape) {
+  if (!m.closed) throw std::invalid_argument("ring_harmonic_energy: an open section has no ring harmonics");
   const int nc = m.circumferential;
   const int nmax = nc / 2;
   // energy[n][c]: c = 0 axial, 1 radial, 2 tangential.
@@ -47,6 +49,8 @@ Eigen::MatrixXd ring_harmonic_energy(const mesh::ShellMesh& m, const Eigen::Vect
 }
 
 TubeModeLabel label_tube_mode(const mesh::ShellMesh& m, const Eigen::VectorXd& shape) {
+  // An open section (a panel) has no ring harmonics to name its modes by: all are `shell`.
+  if (!m.closed) return {"shell", 0, 1.0};
   const int nmax = m.circumferential / 2;
   const Eigen::MatrixXd energy = ring_harmonic_energy(m, shape);
   std::map<std::string, double> by_label;

@@ -69,6 +69,7 @@ model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
   g.circumferential = spec.tube.mesh.circumferential;
   g.tangent_scaling = spec.tube.mesh.tangent_scaling;
   g.grading = spec.tube.mesh.grading;
+  g.arc = spec.tube.mesh.arc;
   const shell::ShellMaterial mat{spec.tube.material.youngs_modulus, spec.tube.material.poisson_ratio,
                                  spec.tube.material.density, spec.tube.thickness};
   mesh::ShellMesh m = mesh::mesh_tube(g);
@@ -156,7 +157,7 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
     size_t k = 0;
     while (k < bodies.size() && bodies[k].name != body_name) ++k;
     if (k == bodies.size()) throw std::invalid_argument("tube." + end + ": unknown body '" + body_name + "'");
-    for (int j = 0; j < mesh.circumferential; ++j) {
+    for (int j = 0; j < mesh.columns(); ++j) {
       const int node = mesh.node(ring, j);
       const Eigen::Vector3d p = mesh.node_coords[static_cast<size_t>(node)].head<3>();
       cs.add(constraints::NodeToBody(9 * node, bodies[k].offset, body::body_point_coefficients(bodies[k].frame, p)),
@@ -180,7 +181,7 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
   for (const scenario::RingSupportSpec& sup : spec.tube.supports) {
     using Hold = scenario::RingSupportSpec::Hold;
     const char* what = sup.hold == Hold::Diaphragm ? "diaphragm" : sup.hold == Hold::Axial ? "axial" : "position";
-    for (int j = 0; j < mesh.circumferential; ++j) {
+    for (int j = 0; j < mesh.columns(); ++j) {
       const int node = mesh.node(sup.ring, j);
       const Eigen::Matrix<double, 9, 1>& q0 = mesh.node_coords[static_cast<size_t>(node)];
       const Eigen::Vector3d d = q0.head<3>() - mesh.origin;

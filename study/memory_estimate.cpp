@@ -19,17 +19,18 @@ namespace {
 // Sizes of the model, from the mesh counts (as doubles: no count can overflow here).
 struct Sizes {
   double n = 0.0;         ///< coordinates: 9 per tube node, 12 per body
-  double nodes = 0.0;     ///< tube nodes, (axial + 1) · circumferential
+  double nodes = 0.0;     ///< tube nodes, (axial + 1) · columns
   double elements = 0.0;  ///< axial · circumferential
-  double ring = 0.0;      ///< coordinates of one ring of nodes, 9 · circumferential
+  double ring = 0.0;      ///< coordinates of one ring of nodes, 9 · columns
 };
 
 Sizes sizes_of(const scenario::ScenarioSpec& spec) {
   Sizes s;
   const double na = spec.tube.mesh.axial, nc = spec.tube.mesh.circumferential;
-  s.nodes = (na + 1.0) * nc;
+  const double columns = nc + (spec.tube.mesh.arc > 0.0 ? 1.0 : 0.0);  // an open section's extra edge column
+  s.nodes = (na + 1.0) * columns;
   s.elements = na * nc;
-  s.ring = 9.0 * nc;
+  s.ring = 9.0 * columns;
   s.n = 9.0 * s.nodes + 12.0 * static_cast<double>(spec.bodies.size());
   return s;
 }

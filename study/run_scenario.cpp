@@ -310,6 +310,11 @@ void check_analyses(const scenario::ScenarioSpec& spec, bool system) {
         throw scenario::ScenarioError(spec.source_path, "analyses[" + std::to_string(i) + "].loads (node)",
                                       "no ring " + std::to_string(nl.ring), std::nullopt,
                                       "a ring index 0 ... " + std::to_string(spec.tube.mesh.axial) + " (tube.mesh.axial)");
+    for (const scenario::NodeProbeSpec& pr : st->probes)
+      if (pr.ring > spec.tube.mesh.axial)
+        throw scenario::ScenarioError(spec.source_path, "analyses[" + std::to_string(i) + "].probes",
+                                      "no ring " + std::to_string(pr.ring), std::nullopt,
+                                      "a ring index 0 ... " + std::to_string(spec.tube.mesh.axial) + " (tube.mesh.axial)");
   }
   for (size_t i = 0; i < spec.analyses.size(); ++i) {
     const auto* tr = std::get_if<scenario::TransientAnalysisSpec>(&spec.analyses[i]);

@@ -28,6 +28,24 @@ Eigen::Vector3d load_axis(const integrators::BodyLoad& l) {
 
 }  // namespace
 
+int tube_node_at(const mesh::ShellMesh& m, int ring, double angle, const std::string& what) {
+  const double two_pi = 2.0 * std::acos(-1.0);
+  if (ring < 0 || ring > m.axial)
+    throw std::invalid_argument("static: " + what + " on ring " + std::to_string(ring) + "; the rings are 0 ... " +
+                                std::to_string(m.axial));
+  for (int j = 0; j < m.columns(); ++j)
+    if (std::abs(std::remainder(mesh::node_angle(m, m.node(ring, j)) - angle, two_pi)) < 1e-6) return m.node(ring, j);
+  std::ostringstream why;
+  why << "static: no node of ring " << ring << " at angle " << angle << " rad for " << what << "; the nodes lie every "
+      << m.arc / m.circumferential << " rad ";
+  if (m.closed)
+    why << "(2 pi/" << m.circumferential << ") from 0";
+  else
+    why << "from " << 0.5 * m.arc << " down to " << -0.5 * m.arc << " (the open section's edges)";
+  why << ", within 1e-6 rad";
+  throw std::invalid_argument(why.str());
+}
+
 integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpec& st, const model::SystemModel& sys) {
   integrators::LoadPathOptions o;
   o.spin = st.spin;
@@ -37,6 +55,7 @@ integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpe
   o.max_steps = st.max_steps;
   o.tolerance = st.tolerance;
   o.steps_past_limit = st.steps_past_limit;
+  o.linear = st.linear;
   for (const scenario::BodyLoadSpec& ls : st.loads) {
     integrators::BodyLoad l;
     l.body = body_index(sys, ls.body);
@@ -51,24 +70,9 @@ integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpe
   }
   // Node loads: the node of the ring at the given polar angle (measured as tube.imperfection.angle).
   const mesh::ShellMesh& m = sys.tube().mesh();
-  const double two_pi = 2.0 * std::acos(-1.0);
-  for (const scenario::NodeLoadSpec& nl : st.node_loads) {
-    if (nl.ring < 0 || nl.ring > m.axial)
-      throw std::invalid_argument("static: a node load on ring " + std::to_string(nl.ring) + "; the rings are 0 ... " +
-                                  std::to_string(m.axial));
-    int found = -1;
-    for (int j = 0; j < m.circumferential && found < 0; ++j) {
-      if (std::abs(std::remainder(mesh::node_angle(m, m.node(nl.ring, j)) - nl.angle, two_pi)) < 1e-6)
-        found = m.node(nl.ring, j);
-    }
-    if (found < 0) {
-      std::ostringstream why;
-      why << "static: no node of ring " << nl.ring << " at angle " << nl.angle << " rad; the nodes lie every 2 pi/"
-          << m.circumferential << " = " << two_pi / m.circumferential << " rad from 0 (within 1e-6 rad)";
-      throw std::invalid_argument(why.str());
-    }
-    o.node_loads.push_back({9 * found, nl.force});
-  }
+  for (const scenario::NodeLoadSpec& nl : st.node_loads)
+    o.node_loads.push_back({9 * tube_node_at(m, nl.ring, nl.angle, "a node load"), nl.force});
+  if (!st.gravity.isZero(0.0)) o.dead_load = integrators::gravity_load(sys, st.gravity);
   if (st.spin != 0.0 || st.pressure != 0.0) {
     integrators::StaticOptions so;
     so.spin = st.spin;
@@ -136,15 +140,23 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
     return aa.angle() * aa.axis().dot(load_axis(l));
   };
   const Eigen::VectorXd& q_ref = sys.reference_coordinates();
-  auto node_displacement = [&](const integrators::NodeLoad& l, const Eigen::VectorXd& q) -> Eigen::Vector3d {
-    return q.segment<3>(l.coordinate) - q_ref.segment<3>(l.coordinate);
+  auto displacement_at = [&](int coordinate, const Eigen::VectorXd& q) -> Eigen::Vector3d {
+    return q.segment<3>(coordinate) - q_ref.segment<3>(coordinate);
   };
+  auto node_displacement = [&](const integrators::NodeLoad& l, const Eigen::VectorXd& q) {
+    return displacement_at(l.coordinate, q);
+  };
+  std::vector<int> probe_nodes;
+  for (const scenario::NodeProbeSpec& pr : st.probes)
+    probe_nodes.push_back(tube_node_at(sys.tube().mesh(), pr.ring, pr.angle, "a probe"));
   opt.on_point = [&](const integrators::LoadPathPoint& p) {
     log << "static: load factor " << std::setprecision(6) << p.factor;
     if (nb > 0)
       log << ", rotation " << rotation_of(opt.loads[0], p.q) << " rad";
-    else
+    else if (!opt.node_loads.empty())
       log << ", node displacement along the load " << node_displacement(opt.node_loads[0], p.q).dot(opt.node_loads[0].force.normalized()) << " m";
+    else if (!probe_nodes.empty())
+      log << ", probe displacement along gravity " << displacement_at(9 * probe_nodes[0], p.q).dot(st.gravity.normalized()) << " m";
     log << " (" << p.iterations << " iterations)\n";
   };
   const integrators::LoadPathResult path = integrators::trace_load_path(sys, opt);
@@ -164,6 +176,8 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
     }
     d.load_body.push_back(sys.bodies()[static_cast<size_t>(l.body)].name);
   }
+  d.gravity = st.gravity;
+  d.probe_node = probe_nodes;
   d.nodes = static_cast<int>(opt.node_loads.size());
   for (const auto& l : opt.node_loads) {
     for (int c = 0; c < 3; ++c) d.node_load_force.push_back(l.force(c));
@@ -190,6 +204,10 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
     for (const auto& l : opt.node_loads) {
       const Eigen::Vector3d u = node_displacement(l, p.q);
       for (int c = 0; c < 3; ++c) d.node_displacement.push_back(u(c));
+    }
+    for (const int node : probe_nodes) {
+      const Eigen::Vector3d u = displacement_at(9 * node, p.q);
+      for (int c = 0; c < 3; ++c) d.probe_displacement.push_back(u(c));
     }
     d.q.insert(d.q.end(), p.q.data(), p.q.data() + p.q.size());
     const Eigen::VectorXd q_tube = p.q.head(sys.n_tube_coordinates());
@@ -230,15 +248,17 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
   d.wrinkle_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return -d.min_membrane_stress[k]; });
   d.buckling_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return d.buckling_ratio[k] - 1.0; });
   d.span_wrinkle_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return -d.span_min_membrane_stress[k]; });
-  d.status = path.limit_found ? "limit point" : path.reached ? "complete" : path.message;
+  d.status = st.linear ? "linear" : path.limit_found ? "limit point" : path.reached ? "complete" : path.message;
 
-  // The first load names the scale: a body's torque or force, or a node's force.
-  const bool on_body = nb > 0;
-  const double ref_size = !on_body                              ? opt.node_loads[0].force.norm()
+  // The first load names the scale: a body's torque or force, a node's force, else the weight.
+  const bool on_body = nb > 0, on_node = !on_body && !opt.node_loads.empty();
+  const double weight = sys.total_mass() * st.gravity.norm();
+  const double ref_size = on_node                               ? opt.node_loads[0].force.norm()
+                          : !on_body                            ? weight
                           : opt.loads[0].torque.isZero(0.0) ? opt.loads[0].force.norm()
                                                             : opt.loads[0].torque.norm();
   const char* unit = on_body && !opt.loads[0].torque.isZero(0.0) ? " N m" : " N";
-  const std::string where = on_body ? d.load_body[0] : "node " + std::to_string(d.node_load_node[0]);
+  const std::string where = on_body ? d.load_body[0] : on_node ? "node " + std::to_string(d.node_load_node[0]) : "the structure's own weight";
   auto value = [&](double mu) {
     std::ostringstream s;
     if (!std::isfinite(mu)) return std::string("none");
@@ -252,6 +272,14 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
     out << "  node " << d.node_load_node[i] << " (load " << i + 1 << "): displacement [" << std::setprecision(6) << u(0)
         << ", " << u(1) << ", " << u(2) << "] m, along its load " << u.dot(opt.node_loads[i].force.normalized())
         << " m at load factor " << d.load_factor.back() << "\n";
+  }
+  for (size_t i = 0; i < probe_nodes.size(); ++i) {
+    const Eigen::Vector3d u = displacement_at(9 * probe_nodes[i], path.points.back().q);
+    out << "  probe " << i + 1 << " (node " << probe_nodes[i] << ", ring " << st.probes[i].ring << " at "
+        << st.probes[i].angle << " rad): displacement [" << std::setprecision(6) << u(0) << ", " << u(1) << ", " << u(2)
+        << "] m";
+    if (!st.gravity.isZero(0.0)) out << ", along gravity " << u.dot(st.gravity.normalized()) << " m";
+    out << " at load factor " << d.load_factor.back() << "\n";
   }
   out << "  limit point (path):            " << value(d.limit_factor) << "\n";
   out << "  lowest frequency -> 0 (modal): " << value(d.modal_limit_factor);

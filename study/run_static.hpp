@@ -22,6 +22,10 @@ namespace spinflate::study {
 /// The load path's options from the scenario: bodies by name, load points as coefficients, the
 /// equilibrium at zero load under the held spin and pressure as the start. Throws
 /// std::runtime_error when that equilibrium is not found.
+/// The node of tube ring `ring` at polar angle `angle` (rad, within 1e-6; mesh::node_angle);
+/// throws std::invalid_argument naming `what` and where the nodes lie.
+int tube_node_at(const mesh::ShellMesh& mesh, int ring, double angle, const std::string& what);
+
 integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpec& st, const model::SystemModel& system);
 
 /// The load factor where the lowest frequency about the path's points reaches zero. Near a fold the

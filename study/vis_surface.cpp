@@ -72,6 +72,7 @@ output::MeshData mesh_data(const model::ShellModel& tube, int k) {
     for (int c = 0; c < 4; ++c) m.quads(static_cast<Eigen::Index>(e), c) = mesh.elements[e][static_cast<size_t>(c)];
   m.coords_per_node = 9;
   m.circumferential = mesh.circumferential;
+  m.columns = mesh.columns();
   const Eigen::VectorXd p = vis_field(tube, k, tube.reference_coordinates());
   m.vis_points = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(p.data(), p.size() / 3, 3);
   const int per = (k + 1) * (k + 1);

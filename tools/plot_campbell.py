@@ -798,10 +798,13 @@ def stack_legends(fig, ax, groups):
 
 
 def rings_of(mesh, nodes):
-    """Ring index of every node: /mesh attribute circumferential, else /mesh/quads (node index
-    i·circumferential + j), else the geometry (tools/plot_modes.py Tube)."""
+    """Ring index of every node: /mesh attribute columns (nodes per ring), else circumferential
+    (older files, closed tubes), else /mesh/quads (node index i·circumferential + j), else the
+    geometry (tools/plot_modes.py Tube)."""
     n = len(nodes)
-    c = mesh.attrs.get("circumferential") if mesh is not None else None
+    c = None
+    if mesh is not None:
+        c = mesh.attrs.get("columns", mesh.attrs.get("circumferential"))
     try:
         c = int(np.asarray(c).ravel()[0]) if c is not None else None
     except (TypeError, ValueError, IndexError):

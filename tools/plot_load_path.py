@@ -52,12 +52,20 @@ def main(argv):
         body = text(g["load_body"][0])
         rot = g["body_rotation"][:, 0]
         xlabel = f"rotation of {body} about the load's axis (rad)"
-    else:  # loads on tube nodes only: the first node's displacement along its load
+    elif "node_load_force" in g:  # loads on tube nodes only: the first node's displacement along its load
         force = g["node_load_force"][0]
         size, what, unit = np.linalg.norm(force), "force", "N"
         body = f"node {int(g['node_load_node'][0])}"
         rot = g["node_displacement"][:, 0, :] @ (force / size)
         xlabel = f"displacement of {body} along its load (m)"
+    elif "gravity" in g and "probe_displacement" in g:  # own weight only: the first probe along gravity
+        grav = g["gravity"][()]
+        size, what, unit = 1.0, "load factor", "1 = the weight at gravity"
+        body = "the structure"
+        rot = g["probe_displacement"][:, 0, :] @ (grav / np.linalg.norm(grav))
+        xlabel = f"displacement of node {int(g['probe_node'][0])} along gravity (m)"
+    else:
+        fail(TOOL, f"{a.h5}: the path has no loaded body or node, and no probe to draw (add `probes` to the analysis)")
     load = mu * size
     lim, mlim = g["limit_factor"][()], g["modal_limit_factor"][()]
     ref = g["reference"][()] if "reference" in g else None

@@ -33,7 +33,7 @@ void apply_imperfection(ShellMesh& m, const Imperfection& imp) {
   const int n = imp.harmonic;
   const Eigen::Vector3d e0 = std::cos(imp.angle) * m.radial1 + std::sin(imp.angle) * m.radial2;
   for (int i = 0; i <= m.axial; ++i)
-    for (int j = 0; j < m.circumferential; ++j) {
+    for (int j = 0; j < m.columns(); ++j) {
       Eigen::Matrix<double, 9, 1>& q = m.node_coords[static_cast<size_t>(m.node(i, j))];
       const Eigen::Vector3d d = q.segment<3>(0) - m.origin;
       const double x = d.dot(m.axis);

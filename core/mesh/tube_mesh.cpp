@@ -35,7 +35,12 @@ std::vector<double> axial_element_lengths(double length, int axial, const AxialG
 ShellMesh mesh_tube(const TubeGeometry& g) {
   if (!(g.length > 0.0) || !(g.radius > 0.0)) throw std::invalid_argument("mesh_tube: length and radius must be > 0");
   if (g.axial < 1) throw std::invalid_argument("mesh_tube: axial element count must be >= 1");
-  if (g.circumferential < 3) throw std::invalid_argument("mesh_tube: circumferential element count must be >= 3");
+  const double pi = std::acos(-1.0);
+  if (!(g.arc >= 0.0 && g.arc < 2.0 * pi)) throw std::invalid_argument("mesh_tube: the arc must lie in [0, 2 pi) (0: closed)");
+  const bool closed = g.arc == 0.0;
+  if (g.circumferential < (closed ? 3 : 1))
+    throw std::invalid_argument(closed ? "mesh_tube: circumferential element count must be >= 3"
+                                       : "mesh_tube: an open section needs >= 1 element around");
   if (!(g.axis.norm() > 0.0)) throw std::invalid_argument("mesh_tube: axis must be non-zero");
 
   ShellMesh m;
@@ -45,16 +50,20 @@ ShellMesh mesh_tube(const TubeGeometry& g) {
   m.axis = g.axis.normalized();
   m.radius = g.radius;
   m.length = g.length;
+  m.closed = closed;
+  m.arc = closed ? 2.0 * pi : g.arc;
   // Radial reference direction e1 ⟂ axis: global Z unless the axis is close to Z.
   const Eigen::Vector3d ref = std::abs(m.axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   m.radial1 = (ref - ref.dot(m.axis) * m.axis).normalized();
   m.radial2 = m.axis.cross(m.radial1);
 
   const int na = g.axial, nc = g.circumferential;
-  m.n_nodes = (na + 1) * nc;
+  const int columns = m.columns();
+  m.n_nodes = (na + 1) * columns;
   m.node_coords.resize(static_cast<size_t>(m.n_nodes));
-  const double pi = std::acos(-1.0);
-  const double theta_e = 2.0 * pi / nc;
+  const double theta_e = m.arc / nc;
+  // θ of column j: a closed tube starts at 0, an open section at arc/2 (symmetric about radial1).
+  const double theta_0 = closed ? 0.0 : 0.5 * m.arc;
   const double tangent_scale = g.tangent_scaling == TangentScaling::ArcLength ? 1.0 : 4.0 * std::tan(theta_e / 4.0) / theta_e;
   // Uniform rows keep x_i = L i / na exactly (the same numbers as before grading existed).
   const bool uniform = g.grading.ratio == 1.0;
@@ -64,9 +73,9 @@ ShellMesh mesh_tube(const TubeGeometry& g) {
   for (int i = 0; i <= na; ++i) {
     const double x = uniform ? g.length * i / na : (i == na ? g.length : x_graded);
     if (i < na) x_graded += rows[static_cast<size_t>(i)];
-    for (int j = 0; j < nc; ++j) {
+    for (int j = 0; j < columns; ++j) {
       // θ decreases with j so that axis × (direction of increasing j) = outward radial.
-      const double theta = -2.0 * pi * j / nc;
+      const double theta = closed ? -2.0 * pi * j / nc : theta_0 - theta_e * j;
       const Eigen::Vector3d er = std::cos(theta) * m.radial1 + std::sin(theta) * m.radial2;
       const Eigen::Vector3d et = -std::sin(theta) * m.radial1 + std::cos(theta) * m.radial2;  // d er/dθ
       Eigen::Matrix<double, 9, 1> q;
@@ -76,7 +85,7 @@ ShellMesh mesh_tube(const TubeGeometry& g) {
       m.node_coords[static_cast<size_t>(m.node(i, j))] = q;
     }
   }
-  const double b = 2.0 * pi * g.radius / nc;
+  const double b = m.arc * g.radius / nc;
   for (int i = 0; i < na; ++i) {
     const double a = rows[static_cast<size_t>(i)];
     for (int j = 0; j < nc; ++j) {
@@ -99,6 +108,7 @@ double node_angle(const ShellMesh& mesh, int node) {
 
 double end_ring_area(const ShellMesh& mesh, int ring) {
   if (ring != 0 && ring != mesh.axial) throw std::invalid_argument("end_ring_area: ring must be 0 or axial");
+  if (!mesh.closed) throw std::invalid_argument("end_ring_area: an open section's end encloses no area");
   const Eigen::Vector3d centre = mesh.origin + (ring == 0 ? 0.0 : mesh.length) * mesh.axis;
   const double xi = ring == 0 ? 0.0 : 1.0;
   const GaussRule01 rule = gauss_legendre_01(4);  // integrand of degree ≤ 5 in η

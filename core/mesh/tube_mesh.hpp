@@ -1,7 +1,9 @@
 // Structured mesh of a closed circular cylinder in reduced ANCF shell elements (docs/theory/shell_element.md §1, §12.6).
 //
-// Node (i, j), i = 0..axial along the axis, j = 0..circumferential−1 around, has index
-// i·circumferential + j; the seam is closed by sharing the j = 0 column (no duplicate nodes).
+// Node (i, j), i = 0..axial along the axis, j = 0..columns−1 around, has index i·columns + j.
+// A closed tube has columns = circumferential: the seam is closed by sharing the j = 0 column (no
+// duplicate nodes). An open section (`arc` < 2π: a cylindrical panel, the Scordelis–Lo roof's)
+// has columns = circumferential + 1 and two free straight edges, j = 0 and j = circumferential.
 // Element (i, j) joins nodes (i, j), (i+1, j), (i+1, j+1), (i, j+1) — the element's ξ runs along
 // the axis (a = L/axial) and η around (b = 2πR/circumferential, arc length). The circumferential
 // sense is chosen so that the element normal r_x × r_y points *outward* (the sign that the
@@ -42,6 +44,9 @@ struct TubeGeometry {
   int circumferential = 3;                         ///< elements around, >= 3
   TangentScaling tangent_scaling = TangentScaling::Tangent4;
   AxialGrading grading;
+  /// The angle (rad) the wall spans: 0 for the closed tube, else an open section in (0, 2π) from
+  /// θ = arc/2 down to −arc/2 about radial1 (the panel is symmetric about radial1).
+  double arc = 0.0;
 };
 
 struct ShellMesh {
@@ -54,7 +59,15 @@ struct ShellMesh {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitX();
   Eigen::Vector3d radial1 = Eigen::Vector3d::UnitZ(), radial2 = Eigen::Vector3d::UnitY();  ///< θ = 0 and 90°
   double radius = 0.0, length = 0.0;
-  int node(int i, int j) const { return i * circumferential + ((j % circumferential) + circumferential) % circumferential; }
+  bool closed = true;  ///< false: an open section (TubeGeometry::arc)
+  double arc = 0.0;    ///< the angle the wall spans (rad): 2π when closed
+  /// Nodes per ring: circumferential when closed, circumferential + 1 on an open section.
+  int columns() const { return closed ? circumferential : circumferential + 1; }
+  /// Node (i, j); a closed ring wraps j, an open one takes 0 ≤ j ≤ circumferential as is.
+  int node(int i, int j) const {
+    return closed ? i * circumferential + ((j % circumferential) + circumferential) % circumferential
+                  : i * (circumferential + 1) + j;
+  }
   /// Axial length of the elements of row i (0 … axial−1).
   double row_length(int i) const { return element_a[static_cast<size_t>(i) * static_cast<size_t>(circumferential)]; }
   /// The axial length ring i (0 … axial) stands for: half of each adjacent row (the end rings half a row).
@@ -64,7 +77,8 @@ struct ShellMesh {
 };
 
 /// Meshes the tube; throws std::invalid_argument for non-positive sizes, axial < 1,
-/// circumferential < 3, a zero axis or a grading ratio below 1.
+/// circumferential < 3 (< 1 on an open section), a zero axis, a grading ratio below 1 or an arc
+/// outside [0, 2π).
 ShellMesh mesh_tube(const TubeGeometry& geometry);
 
 }  // namespace spinflate::mesh
@@ -74,6 +88,7 @@ namespace spinflate::mesh {
 /// Area (m²) enclosed by end ring `ring` (0 or mesh.axial) of a tube mesh as the elements draw it
 /// (cubic Hermite arcs through the nodes): |½ ∮ (r − c) × r_η dη · axis|, Gauss-exact. This is the
 /// flat cap that closes the wall exactly in the reference state (pressure_load.hpp, P3–P7).
+/// Throws std::invalid_argument on an open section (no ring encloses anything).
 double end_ring_area(const ShellMesh& mesh, int ring);
 
 /// The polar angle θ (rad, in (−π, π]) of a node's reference position about the axis, from

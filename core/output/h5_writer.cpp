@@ -34,6 +34,7 @@ void write_mesh(const h5::File& file, const MeshData& mesh) {
   write_matrix(g, "nodes", mesh.nodes, "m");
   write_index_matrix(g, "quads", mesh.quads);
   if (mesh.circumferential > 0) h5::write_attribute(g, "circumferential", mesh.circumferential);
+  if (mesh.columns > 0) h5::write_attribute(g, "columns", mesh.columns);
   if (mesh.vis_points.rows() > 0) {
     write_matrix(g, "vis_points", mesh.vis_points, "m");
     write_index_matrix(g, "vis_quads", mesh.vis_quads);

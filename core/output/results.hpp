@@ -22,7 +22,8 @@ struct MeshData {
   /// Rigid bodies, for reports: name and the first vis point of each body's surface.
   std::vector<std::string> body_names;
   std::vector<int> body_vis_offsets;
-  int circumferential = 0;  ///< tube elements around (node i·circumferential + j); 0: unknown
+  int circumferential = 0;  ///< tube elements around; 0: unknown
+  int columns = 0;          ///< tube nodes per ring (node i·columns + j): circumferential, + 1 on an open section
 };
 
 /// A modal analysis result. Elastic modes are numbered 1..n in ascending frequency;

@@ -15,7 +15,8 @@ void write_static_h5(const std::string& path, const RunInfo& run, const MeshData
       d.body_displacement.size() != p * b * 3 || d.q.size() != p * n || d.lowest_frequency_hz.size() != p * k ||
       d.min_membrane_stress.size() != p || d.span_min_membrane_stress.size() != p || d.buckling_ratio.size() != p || d.load_torque.size() != b * 3 || d.load_force.size() != b * 3 || d.load_body.size() != b ||
       d.node_displacement.size() != p * static_cast<size_t>(d.nodes) * 3 ||
-      d.node_load_force.size() != static_cast<size_t>(d.nodes) * 3 || d.node_load_node.size() != static_cast<size_t>(d.nodes))
+      d.node_load_force.size() != static_cast<size_t>(d.nodes) * 3 || d.node_load_node.size() != static_cast<size_t>(d.nodes) ||
+      d.probe_displacement.size() != p * d.probe_node.size() * 3)
     throw std::invalid_argument("write_static_h5: arrays of inconsistent sizes");
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
@@ -38,6 +39,12 @@ void write_static_h5(const std::string& path, const RunInfo& run, const MeshData
       h5::write_doubles(g, "node_load_force", {L, 3}, d.node_load_force.data(), "N");
       h5::write_ints(g, "node_load_node", {L}, d.node_load_node.data(), "1");
     }
+    if (!d.probe_node.empty()) {
+      const hsize_t W = d.probe_node.size();
+      h5::write_doubles(g, "probe_displacement", {P, W, 3}, d.probe_displacement.data(), "m");
+      h5::write_ints(g, "probe_node", {W}, d.probe_node.data(), "1");
+    }
+    if (!d.gravity.isZero(0.0)) h5::write_doubles(g, "gravity", {3}, d.gravity.data(), "m/s^2");
     h5::write_doubles(g, "coordinates", {P, N}, d.q.data(), "m, 1 (r: m; r_x, r_y: 1)");
     h5::write_doubles(g, "lowest_frequency_hz", {P, K}, d.lowest_frequency_hz.data(), "Hz");
     h5::write_doubles(g, "min_membrane_stress", {P}, d.min_membrane_stress.data(), "Pa");

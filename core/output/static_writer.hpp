@@ -25,12 +25,16 @@
 // | `/static/load_body`                | [B]    | string | –    | their bodies |
 // | `/static/node_displacement`        | [P, L, 3] | f64 | m    | displacement of each loaded tube node (L node loads; only with node loads) |
 // | `/static/node_load_force`          | [L, 3] | f64  | N      | the node loads' reference forces (only with node loads) |
-// | `/static/node_load_node`           | [L]    | i32  | –      | their nodes (mesh node index: ring × circumferential + j) |
-// | `/static@status`                   | –      | string | –    | `complete`, `limit point` or why the path stopped |
+// | `/static/node_load_node`           | [L]    | i32  | –      | their nodes (mesh node index: ring × columns + j) |
+// | `/static/gravity`                  | [3]    | f64  | m/s²   | the own weight's acceleration at μ = 1 (only with `gravity`) |
+// | `/static/probe_displacement`       | [P, W, 3] | f64 | m    | displacement of each probed tube node (W `probes`; only with probes) |
+// | `/static/probe_node`               | [W]    | i32  | –      | their nodes (ring × columns + j) |
+// | `/static@status`                   | –      | string | –    | `complete`, `limit point`, `linear` (`linear: true`: one linear solve) or why the path stopped |
 // The body datasets (`body_rotation`, `body_displacement`, `load_torque`, `load_force`,
 // `load_body`) are written only when the path has body loads.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +65,9 @@ struct StaticData {
   std::vector<double> node_displacement;   ///< [P × L × 3]
   std::vector<double> node_load_force;     ///< [L × 3]
   std::vector<int> node_load_node;         ///< [L]
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s² at μ = 1 (zero: none)
+  std::vector<int> probe_node;             ///< [W] watched tube nodes
+  std::vector<double> probe_displacement;  ///< [P × W × 3]
   std::string status;
 };
 

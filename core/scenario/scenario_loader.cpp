@@ -57,14 +57,23 @@ constexpr std::int64_t kMaxTubeCoordinates = 1'500'000;
 constexpr int kMaxModes = 2000;
 
 TubeMeshSpec read_tube_mesh(MapReader& map) {
-  map.expect_keys({"axial", "circumferential", "tangent_scaling", "grading"});
+  map.expect_keys({"axial", "circumferential", "tangent_scaling", "grading", "arc"});
   TubeMeshSpec mesh;
   mesh.axial = read_int_at_least(map, "axial", 1, std::nullopt);
-  mesh.circumferential = read_int_at_least(map, "circumferential", 3, std::nullopt);
+  // An open section (a panel over `arc` rad): one element around is a mesh; a closed ring needs 3.
+  const auto arc = map.optional("arc");
+  if (arc) {
+    const double two_pi = 2.0 * std::acos(-1.0);
+    mesh.arc = arc->as_double();
+    if (!(mesh.arc > 0.0 && mesh.arc < two_pi))
+      arc->fail("out of range", "an angle (rad) in (0, 2 pi): the open section's span; leave arc out for the closed tube");
+  }
+  mesh.circumferential = read_int_at_least(map, "circumferential", arc ? 1 : 3, std::nullopt);
   // Bounds before work: the coordinate count 9 (axial + 1) circumferential in 64 bits, against a
   // cap that keeps every count and index of the model within int (the stiffness matrix has
   // ~330 non-zeros per coordinate) and its memory within reason (~4 GB at the cap).
-  const std::int64_t coordinates = 9 * (static_cast<std::int64_t>(mesh.axial) + 1) * mesh.circumferential;
+  const std::int64_t coordinates =
+      9 * (static_cast<std::int64_t>(mesh.axial) + 1) * (mesh.circumferential + (arc ? 1 : 0));
   if (coordinates > kMaxTubeCoordinates)
     map.required("circumferential")
         .fail("the mesh is too large: " + std::to_string(mesh.axial) + " x " + std::to_string(mesh.circumferential) +
@@ -184,10 +193,17 @@ TubeSpec read_tube(MapReader& map, const std::vector<BodySpec>& bodies) {
   MapReader mesh = map.required("mesh").as_map();
   tube.mesh = read_tube_mesh(mesh);
   if (const auto ends = map.optional("ends")) tube.ends = read_tube_ends(*ends, bodies);
-  if (const auto caps = map.optional("caps")) tube.caps = caps->as_bool();
+  if (const auto caps = map.optional("caps")) {
+    tube.caps = caps->as_bool();
+    if (tube.caps && tube.mesh.arc > 0.0)
+      caps->fail("caps on an open section (tube.mesh.arc): its ends enclose nothing", "caps: false, or a closed tube");
+  }
   if (const auto imperfection = map.optional("imperfection")) {
     MapReader imp = imperfection->as_map();
     tube.imperfection = read_imperfection(imp, tube);
+    if (tube.imperfection.mode > 0 && tube.mesh.arc > 0.0)
+      imp.required("mode").fail("a mode imperfection on an open section (tube.mesh.arc)",
+                                "harmonic with axial_half_waves or center/width, or a closed tube");
   }
   if (const auto supports = map.optional("supports")) {
     tube.supports = read_ring_supports(*supports, tube);
@@ -731,14 +747,38 @@ StabilityMapSpec read_stability_map(MapReader& map) {
   return s;
 }
 
+// A tube node named by its ring and polar angle: {ring: i, angle: rad} (node loads, probes).
+NodeProbeSpec read_tube_node(const ValueReader& node) {
+  MapReader nm = node.as_map();
+  nm.expect_keys({"ring", "angle"});
+  NodeProbeSpec n;
+  nm.required("ring");
+  n.ring = read_int_in(nm, "ring", 0, 100000000, 0);
+  if (const auto a = nm.optional("angle")) {
+    n.angle = a->as_double();
+    if (!std::isfinite(n.angle)) a->fail("must be finite", "an angle (rad) from the mesh's first radial direction");
+  }
+  nm.finish();
+  return n;
+}
+
 StaticAnalysisSpec read_static(MapReader& map) {
-  map.expect_keys({"type", "spin", "pressure", "loads", "to", "initial_step", "max_steps", "tolerance",
-                   "steps_past_limit", "modal_every", "modes", "reference"});
+  map.expect_keys({"type", "spin", "pressure", "loads", "gravity", "probes", "to", "initial_step", "max_steps",
+                   "tolerance", "steps_past_limit", "modal_every", "modes", "reference", "linear"});
   StaticAnalysisSpec st;
   if (const auto spin = map.optional("spin")) st.spin = read_non_negative(*spin, kSpin);
   if (const auto p = map.optional("pressure")) st.pressure = read_non_negative(*p, kPressure);
-  const ValueReader list = map.required("loads");
-  for (const ValueReader& item : list.as_sequence()) {
+  const auto gravity = map.optional("gravity");
+  if (gravity) {
+    st.gravity = gravity->as_vector3();
+    if (!st.gravity.allFinite() || st.gravity.isZero(0.0) || st.gravity.norm() > 1e6)
+      gravity->fail("a zero, non-finite or outsized acceleration", "gravity: [x, y, z] (m/s^2), not all zero, |g| <= 1e6");
+  }
+  if (const auto probes = map.optional("probes"))
+    for (const ValueReader& item : probes->as_sequence()) st.probes.push_back(read_tube_node(item));
+  const auto loads = map.optional("loads");
+  if (!loads && !gravity) map.required("loads");  // fails: a path needs something to load it
+  for (const ValueReader& item : loads ? loads->as_sequence() : std::vector<ValueReader>{}) {
     MapReader m = item.as_map();
     m.expect_keys({"body", "torque", "force", "point", "follows", "node"});
     if (const auto node = m.optional("node")) {
@@ -746,16 +786,10 @@ StaticAnalysisSpec read_static(MapReader& map) {
       for (const char* other : {"body", "torque", "point", "follows"})
         if (m.optional(other))
           node->fail(std::string("a node load with ") + other, "{node: {ring: i, angle: rad}, force: [x, y, z] (N)}");
-      MapReader nm = node->as_map();
-      nm.expect_keys({"ring", "angle"});
+      const NodeProbeSpec where = read_tube_node(*node);
       NodeLoadSpec nl;
-      nm.required("ring");
-      nl.ring = read_int_in(nm, "ring", 0, 100000000, 0);
-      if (const auto a = nm.optional("angle")) {
-        nl.angle = a->as_double();
-        if (!std::isfinite(nl.angle)) a->fail("must be finite", "an angle (rad) from the mesh's first radial direction");
-      }
-      nm.finish();
+      nl.ring = where.ring;
+      nl.angle = where.angle;
       const ValueReader force = m.required("force");
       nl.force = force.as_vector3();
       if (!nl.force.allFinite() || nl.force.isZero(0.0)) force.fail("a zero or non-finite force", "force: [x, y, z] (N), not all zero");
@@ -774,8 +808,8 @@ StaticAnalysisSpec read_static(MapReader& map) {
     m.finish();
     st.loads.push_back(l);
   }
-  if (st.loads.empty() && st.node_loads.empty())
-    list.fail("the list of loads is empty", "at least one {body, torque and/or force} or {node, force}");
+  if (loads && st.loads.empty() && st.node_loads.empty())
+    loads->fail("the list of loads is empty", "at least one {body, torque and/or force} or {node, force}");
   if (const auto to = map.optional("to")) {
     st.to = to->as_double();
     if (!(st.to > 0.0 && st.to <= 1e6)) to->fail("out of range", "a load factor in (0, 1e6]");
@@ -790,6 +824,7 @@ StaticAnalysisSpec read_static(MapReader& map) {
     if (!(st.tolerance >= 1e-14 && st.tolerance <= 1e-3)) tol->fail("out of range", "a relative residual in [1e-14, 1e-3]");
   }
   st.steps_past_limit = read_int_in(map, "steps_past_limit", -1, 100000, st.steps_past_limit);
+  if (const auto lin = map.optional("linear")) st.linear = lin->as_bool();
   st.modal_every = read_int_in(map, "modal_every", 0, 100000, st.modal_every);
   st.modes = read_int_in(map, "modes", 1, kMaxModes, st.modes);
   if (const auto r = map.optional("reference")) {
@@ -815,11 +850,20 @@ AnalysisSpec read_analysis(const ValueReader& item) {
   return {};  // not reached: fail throws
 }
 
-std::vector<AnalysisSpec> read_analyses(const ValueReader& list) {
+std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec& tube) {
   const std::vector<ValueReader> items = list.as_sequence();
   if (items.empty()) list.fail("the list of analyses is empty", "a non-empty sequence of maps, e.g. [{type: modal}]");
   std::vector<AnalysisSpec> analyses;
-  for (const ValueReader& item : items) analyses.push_back(read_analysis(item));
+  for (const ValueReader& item : items) {
+    analyses.push_back(read_analysis(item));
+    // An open section has no ring centroids, wrinkle indicator or ring harmonics, which the
+    // transient's observers, sweeps' tracking and onset criteria read: statics and modes only.
+    const bool kept = std::holds_alternative<ModalAnalysisSpec>(analyses.back()) ||
+                      std::holds_alternative<StaticAnalysisSpec>(analyses.back());
+    if (tube.mesh.arc > 0.0 && !kept)
+      item.as_map().required("type").fail("an open section (tube.mesh.arc) in this analysis",
+                                          "modal or static on an open section; the other analyses need a closed tube");
+  }
   return analyses;
 }
 
@@ -857,7 +901,7 @@ ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
     MapReader s = solver->as_map();
     spec.solver = read_solver(s);
   }
-  spec.analyses = read_analyses(map.required("analyses"));
+  spec.analyses = read_analyses(map.required("analyses"), spec.tube);
   spec.output.file = spec.name + ".h5";
   if (const auto output = map.optional("output")) {
     MapReader o = output->as_map();

@@ -34,6 +34,9 @@ struct TubeMeshSpec {
   TangentScaling tangent_scaling = TangentScaling::Tangent4;
   /// Axial grading (core/mesh/tube_mesh.hpp): `grading: {ratio: r, toward: both|root|tip}`.
   mesh::AxialGrading grading;
+  /// `arc` (rad): an open section spanning this angle about the mesh's first radial direction
+  /// (core/mesh/tube_mesh.hpp); 0, or the key left out, is the closed tube.
+  double arc = 0.0;
 };
 
 /// What a tube end is joined to: a body name, or empty for a free end. A joined end has every
@@ -330,6 +333,13 @@ struct NodeLoadSpec {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< N, fixed in space
 };
 
+/// A tube node to watch along a load path (`probes: [{ring, angle}]`): its displacement is printed
+/// and stored (/static/probe_displacement), as a loaded node's is.
+struct NodeProbeSpec {
+  int ring = 0;
+  double angle = 0.0;
+};
+
 /// `type: static` — the load–deflection path of the structure under body loads scaled by a factor
 /// μ from 0 to `to`, at a held spin and pressure, traced by arc-length continuation through limit
 /// points (integrators/load_path.hpp); optionally the lowest frequencies about every k-th point.
@@ -338,11 +348,16 @@ struct StaticAnalysisSpec {
   double pressure = 0.0;    ///< Pa, held
   std::vector<BodyLoadSpec> loads;
   std::vector<NodeLoadSpec> node_loads;  ///< `loads` entries with `node: {ring, angle}`
+  /// `gravity: [x, y, z]` (m/s²): the whole structure's own weight, scaled by μ with the loads
+  /// (the Scordelis–Lo roof's); zero: none. The loads may be empty where it is given.
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  std::vector<NodeProbeSpec> probes;  ///< tube nodes whose displacement is reported
   double to = 1.0;            ///< the largest load factor
   double initial_step = 0.05; ///< Δμ of the first step
   int max_steps = 200;
   double tolerance = 1e-9;
   int steps_past_limit = 3;   ///< < 0: on to `to` past a limit point
+  bool linear = false;        ///< the linear response at `to` about the start (one solve), not the path
   int modal_every = 0;        ///< lowest frequencies about every k-th path point (0: none)
   int modes = 3;
   std::optional<double> reference;  ///< a closed-form limit load factor (e.g. Brazier's moment / the reference torque)

@@ -155,6 +155,9 @@ py::dict static_dict(const output::StaticData& s) {
   d["node_displacement"] = shaped(s.node_displacement, {p, static_cast<size_t>(s.nodes), 3});
   d["node_load_force"] = shaped(s.node_load_force, {static_cast<size_t>(s.nodes), 3});
   d["node_load_node"] = s.node_load_node;
+  d["probe_displacement"] = shaped(s.probe_displacement, {p, s.probe_node.size(), 3});
+  d["probe_node"] = s.probe_node;
+  d["gravity"] = std::vector<double>{s.gravity(0), s.gravity(1), s.gravity(2)};
   d["status"] = s.status;
   return d;
 }

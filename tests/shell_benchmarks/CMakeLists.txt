@@ -1,3 +1,7 @@
 # The field's shell benchmarks on tube meshes (issue #15 item 5; docs/validation.md "Shell benchmarks").
 # The pinched cylinder on rigid diaphragms at three meshes (~3 s).
 spinflate_test(test_pinched_cylinder SOURCES test_pinched_cylinder.cpp LIBS spinflate_study LABELS "validation")
+# The Scordelis-Lo roof at five meshes, the open section's mesh, own weight and refusals (~3 s).
+spinflate_test(test_scordelis_lo SOURCES test_scordelis_lo.cpp LIBS spinflate_study)
+# An open flat strip on diaphragms against the pinned beam (~0.2 s).
+spinflate_test(test_open_panel_modes SOURCES test_open_panel_modes.cpp LIBS spinflate_study)

@@ -31,6 +31,7 @@ RUNS = [  # small: about 10 s together on 2 cores
                                                    "analyses.0.ramp_durations=[10.0]", "analyses.0.stop_at=0"]),
     # loads on tube nodes, rings held to ground: /static/node_*
     ("benchmarks/pinched_cylinder.yaml", "pinched.h5", []),
+    ("benchmarks/scordelis_lo_roof.yaml", "roof.h5", []),
 ]
 files = []
 for scenario, out, overrides in RUNS:
