@@ -17,6 +17,7 @@ add_library(spinflate_core
   model/membrane_stress.cpp
   model/observables.cpp
   model/external_loads.cpp
+  model/shell_line_loads.cpp
   constraints/constraint_kernels.cpp
   constraints/constraint_set.cpp
 )

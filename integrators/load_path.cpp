@@ -69,15 +69,7 @@ double parabola_vertex(const double s[3], const double mu[3], double& at) {
 }  // namespace
 
 Eigen::VectorXd gravity_load(const model::SystemModel& sys, const Eigen::Vector3d& g) {
-  Eigen::VectorXd field = Eigen::VectorXd::Zero(sys.n_coordinates());
-  // Tube nodes [r, r_x, r_y]: the position moves with the field, the gradients do not.
-  for (int k = 0; k + 9 <= sys.n_tube_coordinates(); k += 9) field.segment<3>(k) = g;
-  // NCF bodies [r_i, r_j, u, v]: both points move with it, the unit vectors do not.
-  for (const model::BodyModel& b : sys.bodies()) {
-    field.segment<3>(b.offset) = g;
-    field.segment<3>(b.offset + 3) = g;
-  }
-  return sys.mass_matrix() * field;
+  return sys.mass_matrix() * (model::uniform_field_coordinates(sys) * g);
 }
 
 Eigen::VectorXd body_loads(const model::SystemModel& sys, const std::vector<BodyLoad>& loads, const Eigen::VectorXd& q,

@@ -91,9 +91,8 @@ struct LoadPathResult {
 LoadPathResult trace_load_path(const model::SystemModel& system, const LoadPathOptions& options);
 
 /// The generalized force of a uniform acceleration field g (m/s²) on the whole structure, its own
-/// weight: Q = M ĝ, ĝ the coordinates of the field (g on every position, zero on every gradient
-/// and direction coordinate). Exact for ANCF nodes and NCF bodies alike, because both interpolate
-/// a uniform field exactly with those coordinates (r(x) = S(x) ĝ = g), so ∫ρ Sᵀg dV = (∫ρ SᵀS dV) ĝ.
+/// weight: Q = M T g with T = model::uniform_field_coordinates (g on every position, zero on every
+/// gradient and direction coordinate; core/model/external_loads.hpp), exact for ANCF and NCF alike.
 Eigen::VectorXd gravity_load(const model::SystemModel& system, const Eigen::Vector3d& g);
 
 /// μ Q_b(q) (n).

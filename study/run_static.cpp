@@ -9,6 +9,7 @@
 
 #include "core/model/external_loads.hpp"
 #include "core/model/membrane_stress.hpp"
+#include "core/model/shell_line_loads.hpp"
 #include "integrators/static_equilibrium.hpp"
 #include "modal/sweep/operating_point.hpp"
 #include "study/build_model.hpp"
@@ -72,7 +73,22 @@ integrators::LoadPathOptions load_path_options(const scenario::StaticAnalysisSpe
   const mesh::ShellMesh& m = sys.tube().mesh();
   for (const scenario::NodeLoadSpec& nl : st.node_loads)
     o.node_loads.push_back({9 * tube_node_at(m, nl.ring, nl.angle, "a node load"), nl.force});
-  if (!st.gravity.isZero(0.0)) o.dead_load = integrators::gravity_load(sys, st.gravity);
+  // Dead loads besides the nodes': the own weight and the line loads, in one vector.
+  if (!st.gravity.isZero(0.0) || !st.line_loads.empty()) {
+    o.dead_load = Eigen::VectorXd::Zero(sys.n_coordinates());
+    if (!st.gravity.isZero(0.0)) o.dead_load += integrators::gravity_load(sys, st.gravity);
+    for (const scenario::LineLoadSpec& ll : st.line_loads) {
+      if (ll.along_ring) {
+        if (ll.ring < 0 || ll.ring > m.axial)
+          throw std::invalid_argument("static: a line load on ring " + std::to_string(ll.ring) + "; the rings are 0 ... " +
+                                      std::to_string(m.axial));
+        o.dead_load.head(sys.n_tube_coordinates()) += model::ring_line_load(m, ll.ring, ll.force, ll.radial);
+      } else {
+        const int column = tube_node_at(m, 0, ll.angle, "a line load along the axis") - m.node(0, 0);
+        o.dead_load.head(sys.n_tube_coordinates()) += model::axial_line_load(m, column, ll.force);
+      }
+    }
+  }
   if (st.spin != 0.0 || st.pressure != 0.0) {
     integrators::StaticOptions so;
     so.spin = st.spin;
@@ -155,8 +171,10 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
       log << ", rotation " << rotation_of(opt.loads[0], p.q) << " rad";
     else if (!opt.node_loads.empty())
       log << ", node displacement along the load " << node_displacement(opt.node_loads[0], p.q).dot(opt.node_loads[0].force.normalized()) << " m";
-    else if (!probe_nodes.empty())
+    else if (!probe_nodes.empty() && !st.gravity.isZero(0.0))
       log << ", probe displacement along gravity " << displacement_at(9 * probe_nodes[0], p.q).dot(st.gravity.normalized()) << " m";
+    else if (!probe_nodes.empty())
+      log << ", probe displacement " << displacement_at(9 * probe_nodes[0], p.q).norm() << " m";
     log << " (" << p.iterations << " iterations)\n";
   };
   const integrators::LoadPathResult path = integrators::trace_load_path(sys, opt);
@@ -250,15 +268,22 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
   d.span_wrinkle_factor = first_rising_crossing(d.load_factor, [&](size_t k) { return -d.span_min_membrane_stress[k]; });
   d.status = st.linear ? "linear" : path.limit_found ? "limit point" : path.reached ? "complete" : path.message;
 
-  // The first load names the scale: a body's torque or force, a node's force, else the weight.
+  // The first load names the scale: a body's torque or force, a node's force, a line load's
+  // intensity, else the weight.
   const bool on_body = nb > 0, on_node = !on_body && !opt.node_loads.empty();
+  const bool on_line = !on_body && !on_node && !st.line_loads.empty();
   const double weight = sys.total_mass() * st.gravity.norm();
+  const double line_size = on_line ? std::hypot(st.line_loads[0].force.norm(), st.line_loads[0].radial) : 0.0;
   const double ref_size = on_node                               ? opt.node_loads[0].force.norm()
+                          : on_line                             ? line_size
                           : !on_body                            ? weight
                           : opt.loads[0].torque.isZero(0.0) ? opt.loads[0].force.norm()
                                                             : opt.loads[0].torque.norm();
-  const char* unit = on_body && !opt.loads[0].torque.isZero(0.0) ? " N m" : " N";
-  const std::string where = on_body ? d.load_body[0] : on_node ? "node " + std::to_string(d.node_load_node[0]) : "the structure's own weight";
+  const char* unit = on_body && !opt.loads[0].torque.isZero(0.0) ? " N m" : on_line ? " N/m" : " N";
+  const std::string where = on_body   ? d.load_body[0]
+                            : on_node ? "node " + std::to_string(d.node_load_node[0])
+                            : on_line ? std::string("line load 1")
+                                      : std::string("the structure's own weight");
   auto value = [&](double mu) {
     std::ostringstream s;
     if (!std::isfinite(mu)) return std::string("none");

@@ -780,7 +780,40 @@ StaticAnalysisSpec read_static(MapReader& map) {
   if (!loads && !gravity) map.required("loads");  // fails: a path needs something to load it
   for (const ValueReader& item : loads ? loads->as_sequence() : std::vector<ValueReader>{}) {
     MapReader m = item.as_map();
-    m.expect_keys({"body", "torque", "force", "point", "follows", "node"});
+    m.expect_keys({"body", "torque", "force", "point", "follows", "node", "line", "radial"});
+    if (const auto line = m.optional("line")) {
+      // A dead load along a ring or an axial line of nodes: {line: {ring: i} | {angle: θ}, force, radial}.
+      const std::string allowed =
+          "{line: {ring: i}, force: [x, y, z] and/or radial: p} (N per m of the ring's arc) or {line: {angle: rad}, force} (N per m of the axis)";
+      for (const char* other : {"body", "torque", "point", "follows", "node"})
+        if (m.optional(other)) line->fail(std::string("a line load with ") + other, allowed);
+      MapReader lm = line->as_map();
+      lm.expect_keys({"ring", "angle"});
+      LineLoadSpec ll;
+      const auto ring = lm.optional("ring"), angle = lm.optional("angle");
+      if (ring.has_value() == angle.has_value()) line->fail("a line needs exactly one of ring and angle", allowed);
+      ll.along_ring = ring.has_value();
+      if (ring) ll.ring = read_int_in(lm, "ring", 0, 100000000, 0);
+      if (angle) {
+        ll.angle = angle->as_double();
+        if (!std::isfinite(ll.angle)) angle->fail("must be finite", "an angle (rad) from the mesh's first radial direction");
+      }
+      lm.finish();
+      if (const auto f = m.optional("force")) {
+        ll.force = f->as_vector3();
+        if (!ll.force.allFinite()) f->fail("a non-finite force", allowed);
+      }
+      if (const auto r = m.optional("radial")) {
+        if (!ll.along_ring) r->fail("a radial load along an axial line", allowed);
+        ll.radial = r->as_double();
+        if (!std::isfinite(ll.radial)) r->fail("must be finite", allowed);
+      }
+      if (ll.force.isZero(0.0) && ll.radial == 0.0) line->fail("a line load of zero", allowed);
+      m.finish();
+      st.line_loads.push_back(ll);
+      continue;
+    }
+    if (const auto r = m.optional("radial")) r->fail("radial without a line", "{line: {ring: i}, radial: p (N/m, outward)}");
     if (const auto node = m.optional("node")) {
       // A dead force on a tube node: {node: {ring, angle}, force}.
       for (const char* other : {"body", "torque", "point", "follows"})
@@ -808,8 +841,8 @@ StaticAnalysisSpec read_static(MapReader& map) {
     m.finish();
     st.loads.push_back(l);
   }
-  if (loads && st.loads.empty() && st.node_loads.empty())
-    loads->fail("the list of loads is empty", "at least one {body, torque and/or force} or {node, force}");
+  if (loads && st.loads.empty() && st.node_loads.empty() && st.line_loads.empty())
+    loads->fail("the list of loads is empty", "at least one {body, torque and/or force}, {node, force} or {line, force}");
   if (const auto to = map.optional("to")) {
     st.to = to->as_double();
     if (!(st.to > 0.0 && st.to <= 1e6)) to->fail("out of range", "a load factor in (0, 1e6]");

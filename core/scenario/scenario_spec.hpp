@@ -333,6 +333,18 @@ struct NodeLoadSpec {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< N, fixed in space
 };
 
+/// A dead load distributed along a line of the tube, scaled by the path's load factor
+/// (core/model/shell_line_loads.hpp): along ring `ring` (N per metre of arc; `force` and/or the
+/// outward `radial` intensity) or along the axial line of nodes at polar angle `angle` (N per
+/// metre of the axis; `force` only).
+struct LineLoadSpec {
+  bool along_ring = true;
+  int ring = 0;
+  double angle = 0.0;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< N/m, fixed in space
+  double radial = 0.0;                              ///< N/m, outward (rings only)
+};
+
 /// A tube node to watch along a load path (`probes: [{ring, angle}]`): its displacement is printed
 /// and stored (/static/probe_displacement), as a loaded node's is.
 struct NodeProbeSpec {
@@ -348,6 +360,7 @@ struct StaticAnalysisSpec {
   double pressure = 0.0;    ///< Pa, held
   std::vector<BodyLoadSpec> loads;
   std::vector<NodeLoadSpec> node_loads;  ///< `loads` entries with `node: {ring, angle}`
+  std::vector<LineLoadSpec> line_loads;  ///< `loads` entries with `line: {ring}` or `line: {angle}`
   /// `gravity: [x, y, z]` (m/s²): the whole structure's own weight, scaled by μ with the loads
   /// (the Scordelis–Lo roof's); zero: none. The loads may be empty where it is given.
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();

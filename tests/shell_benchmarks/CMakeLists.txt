@@ -5,3 +5,5 @@ spinflate_test(test_pinched_cylinder SOURCES test_pinched_cylinder.cpp LIBS spin
 spinflate_test(test_scordelis_lo SOURCES test_scordelis_lo.cpp LIBS spinflate_study)
 # An open flat strip on diaphragms against the pinned beam (~0.2 s).
 spinflate_test(test_open_panel_modes SOURCES test_open_panel_modes.cpp LIBS spinflate_study)
+# Line loads: a ring load against the beam on an elastic foundation, resultants and moments (~2 s).
+spinflate_test(test_line_loads SOURCES test_line_loads.cpp LIBS spinflate_study)
