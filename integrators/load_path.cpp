@@ -101,7 +101,10 @@ Sparse body_load_jacobian(const model::SystemModel& sys, const std::vector<BodyL
 
 LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOptions& opt) {
   const int n = sys.n_coordinates(), m = sys.constraints().n_equations();
-  if (opt.loads.empty() && opt.node_loads.empty() && opt.dead_load.size() == 0)
+  // Prescribed support motions: Φ(q) = μ c on their rows (ConstraintSet::rates).
+  const Eigen::VectorXd rates = sys.constraints().rates();
+  const bool moved = rates.squaredNorm() > 0.0;
+  if (opt.loads.empty() && opt.node_loads.empty() && opt.dead_load.size() == 0 && !moved)
     throw std::invalid_argument("load path: no loads");
   if (opt.dead_load.size() != 0 && opt.dead_load.size() != n)
     throw std::invalid_argument("load path: the dead load has " + std::to_string(opt.dead_load.size()) +
@@ -142,8 +145,8 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
   // Force scale: the body loads at max_factor and the held loads, floored at a 1 nm deflection's force.
   const double held_norm = (sys.frame_matrices().Pc * p0.q).norm() * opt.spin * opt.spin +
                            sys.pressure_load(p0.q, opt.pressure).norm();
-  const double force_scale = std::max({applied(p0.q, opt.max_factor).norm(), held_norm,
-                                       1e-9 * s * std::sqrt(static_cast<double>(n))});
+  double force_scale = std::max({applied(p0.q, opt.max_factor).norm(), held_norm,
+                                 1e-9 * s * std::sqrt(static_cast<double>(n))});
 
   StaticKkt kkt(n + m);
   const Eigen::MatrixXd no_gauge;
@@ -163,13 +166,14 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
     Eigen::VectorXd r(n + m), R;
     sys.residual_force(q, held, R);
     r.head(n) = R + sys.constraint_jacobian(q).transpose() * lambda - applied(q, mu);
-    r.tail(m) = s * sys.constraints().residual(q);
+    r.tail(m) = s * (sys.constraints().residual(q) - mu * rates);
     return r;
   };
   // δb = K⁻¹[Q_b; 0] with the factorization in place.
   auto load_direction = [&](const Eigen::VectorXd& q) {
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n + m);
     b.head(n) = applied(q, 1.0);
+    b.tail(m) = s * rates;  // −∂G/∂μ of the constraint rows
     lu.solve_in_place(b);
     return b;
   };
@@ -182,6 +186,10 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
   }
   Eigen::VectorXd dir = load_direction(p0.q);  // [dq; dλ̂] per unit μ
   double dir_mu = 1.0;
+  // A prescribed motion's scale is its reactions at `to`, linearly: Φ_qᵀ λ of the first direction.
+  if (moved)
+    force_scale = std::max(force_scale, opt.max_factor * (sys.constraint_jacobian(p0.q).transpose() *
+                                                          (s * dir.segment(n, m))).norm());
   {
     const double nq = dir.head(n).norm();
     if (!(nq > 0.0) || !std::isfinite(nq)) {

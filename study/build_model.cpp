@@ -189,9 +189,12 @@ model::SystemModel build_system(const scenario::ScenarioSpec& spec) {
       std::vector<Eigen::Vector3d> held;
       if (sup.hold != Hold::Axial) held = {er, et};
       if (sup.hold != Hold::Diaphragm) held.push_back(mesh.axis);
-      for (const Eigen::Vector3d& dir : held)
-        cs.add(constraints::NodeDirectionToGround(9 * node, dir, q0),
-               "tube.supports ring " + std::to_string(sup.ring) + " (" + what + ") node " + std::to_string(node));
+      for (const Eigen::Vector3d& dir : held) {
+        const int row = cs.add(constraints::NodeDirectionToGround(9 * node, dir, q0),
+                               "tube.supports ring " + std::to_string(sup.ring) + " (" + what + ") node " + std::to_string(node));
+        // A prescribed translation moves the position row's target (the ring tangent's stays).
+        if (!sup.displacement.isZero(0.0)) cs.set_rate(row, dir.dot(sup.displacement));
+      }
     }
   }
 

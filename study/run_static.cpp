@@ -1,6 +1,7 @@
 #include "study/run_static.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -162,6 +163,28 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
   auto node_displacement = [&](const integrators::NodeLoad& l, const Eigen::VectorXd& q) {
     return displacement_at(l.coordinate, q);
   };
+  // Rings whose support moves (rows with a rate): the force each exerts on the structure,
+  // −Φ_qᵀλ summed over the ring's node positions.
+  std::vector<int> moved_rings;
+  {
+    const Eigen::VectorXd c = sys.constraints().rates();
+    const auto J = sys.constraint_jacobian(q_ref);
+    const mesh::ShellMesh& tm = sys.tube().mesh();
+    for (int col = 0; col < J.outerSize(); ++col)
+      for (decltype(J)::InnerIterator it(J, col); it; ++it)
+        if (c(it.row()) != 0.0 && col < sys.n_tube_coordinates()) {
+          const int ring = col / 9 / tm.columns();
+          if (std::find(moved_rings.begin(), moved_rings.end(), ring) == moved_rings.end()) moved_rings.push_back(ring);
+        }
+    std::sort(moved_rings.begin(), moved_rings.end());
+  }
+  auto support_reaction = [&](int ring, const Eigen::VectorXd& q, const Eigen::VectorXd& lambda) {
+    const Eigen::VectorXd f = -(sys.constraint_jacobian(q).transpose() * lambda);
+    const mesh::ShellMesh& tm = sys.tube().mesh();
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+    for (int j = 0; j < tm.columns(); ++j) r += f.segment<3>(9 * tm.node(ring, j));
+    return r;
+  };
   std::vector<int> probe_nodes;
   for (const scenario::NodeProbeSpec& pr : st.probes)
     probe_nodes.push_back(tube_node_at(sys.tube().mesh(), pr.ring, pr.angle, "a probe"));
@@ -196,6 +219,7 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
   }
   d.gravity = st.gravity;
   d.probe_node = probe_nodes;
+  d.support_ring = moved_rings;
   d.nodes = static_cast<int>(opt.node_loads.size());
   for (const auto& l : opt.node_loads) {
     for (int c = 0; c < 3; ++c) d.node_load_force.push_back(l.force(c));
@@ -226,6 +250,10 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
     for (const int node : probe_nodes) {
       const Eigen::Vector3d u = displacement_at(9 * node, p.q);
       for (int c = 0; c < 3; ++c) d.probe_displacement.push_back(u(c));
+    }
+    for (const int ring : moved_rings) {
+      const Eigen::Vector3d r = support_reaction(ring, p.q, p.lambda);
+      for (int c = 0; c < 3; ++c) d.support_reaction.push_back(r(c));
     }
     d.q.insert(d.q.end(), p.q.data(), p.q.data() + p.q.size());
     const Eigen::VectorXd q_tube = p.q.head(sys.n_tube_coordinates());
@@ -297,6 +325,11 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
     out << "  node " << d.node_load_node[i] << " (load " << i + 1 << "): displacement [" << std::setprecision(6) << u(0)
         << ", " << u(1) << ", " << u(2) << "] m, along its load " << u.dot(opt.node_loads[i].force.normalized())
         << " m at load factor " << d.load_factor.back() << "\n";
+  }
+  for (size_t i = 0; i < moved_rings.size(); ++i) {
+    const Eigen::Vector3d r = support_reaction(moved_rings[i], path.points.back().q, path.points.back().lambda);
+    out << "  moved support, ring " << moved_rings[i] << ": reaction on the structure [" << std::setprecision(6) << r(0)
+        << ", " << r(1) << ", " << r(2) << "] N at load factor " << d.load_factor.back() << "\n";
   }
   for (size_t i = 0; i < probe_nodes.size(); ++i) {
     const Eigen::Vector3d u = displacement_at(9 * probe_nodes[i], path.points.back().q);

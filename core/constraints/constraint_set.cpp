@@ -1,6 +1,8 @@
 #include "core/constraints/constraint_set.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace spinflate::constraints {
 
@@ -12,6 +14,18 @@ Eigen::Matrix<double, K::kCoords, 1> gather(const K& k, const Eigen::VectorXd& q
   return x;
 }
 }  // namespace
+
+void ConstraintSet::set_rate(int row, double c) {
+  if (row < 0 || row >= m_) throw std::invalid_argument("ConstraintSet::set_rate: no row " + std::to_string(row));
+  if (!std::isfinite(c)) throw std::invalid_argument("ConstraintSet::set_rate: a non-finite rate");
+  rates_.emplace_back(row, c);
+}
+
+Eigen::VectorXd ConstraintSet::rates() const {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(m_);
+  for (const auto& [row, rate] : rates_) c(row) = rate;
+  return c;
+}
 
 const std::string& ConstraintSet::row_owner(int row) const {
   auto it = std::upper_bound(owners_.begin(), owners_.end(), row,

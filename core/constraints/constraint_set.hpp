@@ -29,6 +29,12 @@ class ConstraintSet {
   int add(const BodyToBodySpherical& k, const std::string& what) { return add_kernel(std::get<7>(kernels_), k, what); }
   int add(const NodeDirectionToGround& k, const std::string& what) { return add_kernel(std::get<8>(kernels_), k, what); }
 
+  /// A row whose target moves with a load factor μ: Φ_row(q) = μ c (prescribed support motion,
+  /// traced by integrators/load_path.hpp; every other analysis has μ = 0).
+  void set_rate(int row, double c);
+  /// c (m): the rows' rates, zero where none was set.
+  Eigen::VectorXd rates() const;
+
   int n_equations() const { return m_; }
   int n_coordinates() const { return n_; }
   /// Name of the kernel owning constraint row `row`.
@@ -73,6 +79,7 @@ class ConstraintSet {
   }
 
   int n_ = 0, m_ = 0;
+  std::vector<std::pair<int, double>> rates_;
   std::tuple<std::vector<Entry<NodeToBody>>, std::vector<Entry<NodeToGround>>, std::vector<Entry<BodyFixed>>,
              std::vector<Entry<BodyRevolute>>, std::vector<Entry<BodyRigidity>>, std::vector<Entry<NodeGradientToBody>>,
              std::vector<Entry<BodySpherical>>, std::vector<Entry<BodyToBodySpherical>>,

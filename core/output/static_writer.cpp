@@ -16,7 +16,7 @@ void write_static_h5(const std::string& path, const RunInfo& run, const MeshData
       d.min_membrane_stress.size() != p || d.span_min_membrane_stress.size() != p || d.buckling_ratio.size() != p || d.load_torque.size() != b * 3 || d.load_force.size() != b * 3 || d.load_body.size() != b ||
       d.node_displacement.size() != p * static_cast<size_t>(d.nodes) * 3 ||
       d.node_load_force.size() != static_cast<size_t>(d.nodes) * 3 || d.node_load_node.size() != static_cast<size_t>(d.nodes) ||
-      d.probe_displacement.size() != p * d.probe_node.size() * 3)
+      d.probe_displacement.size() != p * d.probe_node.size() * 3 || d.support_reaction.size() != p * d.support_ring.size() * 3)
     throw std::invalid_argument("write_static_h5: arrays of inconsistent sizes");
   write_atomically(path, [&](const std::string& partial) {
     h5::File file = h5::File::create(partial);
@@ -43,6 +43,11 @@ void write_static_h5(const std::string& path, const RunInfo& run, const MeshData
       const hsize_t W = d.probe_node.size();
       h5::write_doubles(g, "probe_displacement", {P, W, 3}, d.probe_displacement.data(), "m");
       h5::write_ints(g, "probe_node", {W}, d.probe_node.data(), "1");
+    }
+    if (!d.support_ring.empty()) {
+      const hsize_t S = d.support_ring.size();
+      h5::write_doubles(g, "support_reaction", {P, S, 3}, d.support_reaction.data(), "N");
+      h5::write_ints(g, "support_ring", {S}, d.support_ring.data(), "1");
     }
     if (!d.gravity.isZero(0.0)) h5::write_doubles(g, "gravity", {3}, d.gravity.data(), "m/s^2");
     h5::write_doubles(g, "coordinates", {P, N}, d.q.data(), "m, 1 (r: m; r_x, r_y: 1)");

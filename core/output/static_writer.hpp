@@ -29,6 +29,8 @@
 // | `/static/gravity`                  | [3]    | f64  | m/s²   | the own weight's acceleration at μ = 1 (only with `gravity`) |
 // | `/static/probe_displacement`       | [P, W, 3] | f64 | m    | displacement of each probed tube node (W `probes`; only with probes) |
 // | `/static/probe_node`               | [W]    | i32  | –      | their nodes (ring × columns + j) |
+// | `/static/support_reaction`         | [P, S, 3] | f64 | N    | the force each moved support exerts on the structure (S rings with a prescribed displacement; only with them) |
+// | `/static/support_ring`             | [S]    | i32  | –      | their rings |
 // | `/static@status`                   | –      | string | –    | `complete`, `limit point`, `linear` (`linear: true`: one linear solve) or why the path stopped |
 // The body datasets (`body_rotation`, `body_displacement`, `load_torque`, `load_force`,
 // `load_body`) are written only when the path has body loads.
@@ -68,6 +70,8 @@ struct StaticData {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< m/s² at μ = 1 (zero: none)
   std::vector<int> probe_node;             ///< [W] watched tube nodes
   std::vector<double> probe_displacement;  ///< [P × W × 3]
+  std::vector<int> support_ring;           ///< [S] rings whose support moves (tube.supports displacement)
+  std::vector<double> support_reaction;    ///< [P × S × 3] the force each exerts on the structure (N)
   std::string status;
 };
 

@@ -151,7 +151,7 @@ std::vector<RingSupportSpec> read_ring_supports(const ValueReader& list, const T
   std::vector<RingSupportSpec> out;
   for (const ValueReader& item : list.as_sequence()) {
     MapReader m = item.as_map();
-    m.expect_keys({"ring", "hold"});
+    m.expect_keys({"ring", "hold", "displacement"});
     RingSupportSpec r;
     m.required("ring");
     r.ring = read_int_in(m, "ring", 0, tube.mesh.axial, 0);
@@ -161,6 +161,21 @@ std::vector<RingSupportSpec> read_ring_supports(const ValueReader& list, const T
     else if (h == "axial") r.hold = RingSupportSpec::Hold::Axial;
     else if (h == "position") r.hold = RingSupportSpec::Hold::Position;
     else hold.fail("unknown hold", "diaphragm (radial and circumferential held, axial free), axial, position");
+    if (const auto d = m.optional("displacement")) {
+      // Only along what the hold holds: a diaphragm moves in its plane, an axial hold along the axis.
+      r.displacement = d->as_vector3();
+      const double along = r.displacement.dot(tube.axis);
+      const Eigen::Vector3d across = r.displacement - along * tube.axis;
+      const double size = r.displacement.norm();
+      if (!r.displacement.allFinite() || size > 1e3 * tube.length)
+        d->fail("a non-finite or outsized displacement", "[x, y, z] (m at load factor 1)");
+      if (r.hold == RingSupportSpec::Hold::Diaphragm && std::abs(along) > 1e-12 * size)
+        d->fail("an axial displacement of a diaphragm, which leaves the axial motion free",
+                "a displacement across the axis (the diaphragm's plane), or hold: position");
+      if (r.hold == RingSupportSpec::Hold::Axial && across.norm() > 1e-12 * size)
+        d->fail("a displacement across the axis of an axial hold, which leaves it free",
+                "a displacement along the axis, or hold: position");
+    }
     for (const RingSupportSpec& o : out)
       if (o.ring == r.ring) item.fail("a second support on ring " + std::to_string(r.ring), "one support per ring");
     m.finish();
@@ -762,7 +777,7 @@ NodeProbeSpec read_tube_node(const ValueReader& node) {
   return n;
 }
 
-StaticAnalysisSpec read_static(MapReader& map) {
+StaticAnalysisSpec read_static(MapReader& map, const TubeSpec& tube) {
   map.expect_keys({"type", "spin", "pressure", "loads", "gravity", "probes", "to", "initial_step", "max_steps",
                    "tolerance", "steps_past_limit", "modal_every", "modes", "reference", "linear"});
   StaticAnalysisSpec st;
@@ -777,7 +792,10 @@ StaticAnalysisSpec read_static(MapReader& map) {
   if (const auto probes = map.optional("probes"))
     for (const ValueReader& item : probes->as_sequence()) st.probes.push_back(read_tube_node(item));
   const auto loads = map.optional("loads");
-  if (!loads && !gravity) map.required("loads");  // fails: a path needs something to load it
+  // A path needs something to drive it: loads, the own weight or a support that moves.
+  const bool moved = std::any_of(tube.supports.begin(), tube.supports.end(),
+                                 [](const RingSupportSpec& r) { return !r.displacement.isZero(0.0); });
+  if (!loads && !gravity && !moved) map.required("loads");  // fails with the key's message
   for (const ValueReader& item : loads ? loads->as_sequence() : std::vector<ValueReader>{}) {
     MapReader m = item.as_map();
     m.expect_keys({"body", "torque", "force", "point", "follows", "node", "line", "radial"});
@@ -869,7 +887,7 @@ StaticAnalysisSpec read_static(MapReader& map) {
 }
 
 // Analyses are tagged maps: `type` picks the alternative and the set of allowed keys.
-AnalysisSpec read_analysis(const ValueReader& item) {
+AnalysisSpec read_analysis(const ValueReader& item, const TubeSpec& tube) {
   MapReader map = item.as_map();
   const ValueReader type = map.required("type");
   const std::string name = type.as_string();
@@ -878,7 +896,7 @@ AnalysisSpec read_analysis(const ValueReader& item) {
   if (name == "transient") return read_transient(map);
   if (name == "onset") return read_onset(map);
   if (name == "stability_map") return read_stability_map(map);
-  if (name == "static") return read_static(map);
+  if (name == "static") return read_static(map, tube);
   type.fail("unknown analysis type", "modal, sweep, transient, onset, stability_map, static");
   return {};  // not reached: fail throws
 }
@@ -888,7 +906,7 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
   if (items.empty()) list.fail("the list of analyses is empty", "a non-empty sequence of maps, e.g. [{type: modal}]");
   std::vector<AnalysisSpec> analyses;
   for (const ValueReader& item : items) {
-    analyses.push_back(read_analysis(item));
+    analyses.push_back(read_analysis(item, tube));
     // An open section has no ring centroids, wrinkle indicator or ring harmonics, which the
     // transient's observers, sweeps' tracking and onset criteria read: statics and modes only.
     const bool kept = std::holds_alternative<ModalAnalysisSpec>(analyses.back()) ||
@@ -896,6 +914,12 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
     if (tube.mesh.arc > 0.0 && !kept)
       item.as_map().required("type").fail("an open section (tube.mesh.arc) in this analysis",
                                           "modal or static on an open section; the other analyses need a closed tube");
+    // A prescribed support motion is scaled by a load path's factor: no other analysis has one.
+    const bool moved = std::any_of(tube.supports.begin(), tube.supports.end(),
+                                   [](const RingSupportSpec& r) { return !r.displacement.isZero(0.0); });
+    if (moved && !std::holds_alternative<StaticAnalysisSpec>(analyses.back()))
+      item.as_map().required("type").fail("a prescribed support displacement (tube.supports) in this analysis",
+                                          "type: static, whose load factor scales it; elsewhere supports hold in place");
   }
   return analyses;
 }

@@ -61,6 +61,9 @@ struct RingSupportSpec {
   /// Position: all three (a ring pinned to ground, its rotation free).
   enum class Hold { Diaphragm, Axial, Position };
   Hold hold = Hold::Diaphragm;
+  /// A prescribed translation of the held components (m at load factor 1, `type: static` only):
+  /// the support moves by μ × it along the path (displacement control). Zero: held in place.
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
 };
 
 /// A straight thin-walled circular tube.

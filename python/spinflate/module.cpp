@@ -157,6 +157,8 @@ py::dict static_dict(const output::StaticData& s) {
   d["node_load_node"] = s.node_load_node;
   d["probe_displacement"] = shaped(s.probe_displacement, {p, s.probe_node.size(), 3});
   d["probe_node"] = s.probe_node;
+  d["support_reaction"] = shaped(s.support_reaction, {p, s.support_ring.size(), 3});
+  d["support_ring"] = s.support_ring;
   d["gravity"] = std::vector<double>{s.gravity(0), s.gravity(1), s.gravity(2)};
   d["status"] = s.status;
   return d;

@@ -24,3 +24,4 @@ spinflate_test(test_mode_imperfection SOURCES test_mode_imperfection.cpp LIBS sp
 spinflate_test(test_thrust_onset SOURCES test_thrust_onset.cpp LIBS spinflate_study LABELS "validation")
 # An onset over a load fixed in space, on a coarse tube (~4 s).
 spinflate_test(test_load_onset SOURCES test_load_onset.cpp LIBS spinflate_study)
+spinflate_test(test_prescribed_support SOURCES test_prescribed_support.cpp LIBS spinflate_study)
