@@ -222,3 +222,10 @@ if(NOT SPINFLATE_SANITIZE)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_format_check)
   set_tests_properties(output_format_matches_files PROPERTIES LABELS unit TIMEOUT 300)
 endif()
+
+# tools/shell_benchmarks.py on three coarse meshes of each benchmark: the table and the figure.
+add_test(NAME shell_benchmarks_tool
+         COMMAND ${SPINFLATE_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/tools/shell_benchmarks.py $<TARGET_FILE:spinflate> --quick
+                 --dpi 60 -o ${CMAKE_CURRENT_BINARY_DIR}/shell_benchmarks.png)
+set_tests_properties(shell_benchmarks_tool PROPERTIES LABELS unit TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "wrote .*shell_benchmarks.png")
