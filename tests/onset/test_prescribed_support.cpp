@@ -17,17 +17,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 
-#include "core/scenario/scenario_loader.hpp"
-#include "study/run_scenario.hpp"
+#include "support/run_static_scenario.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
 constexpr double kPi = 3.141592653589793;
 constexpr double E = 7.0e10, nu = 0.3, R = 0.05, t = 0.001, L = 2.0, delta = 1.0e-3;
 
@@ -43,17 +38,7 @@ std::string guided_yaml(const std::string& supports, const std::string& analysis
 
 const std::string kGuided = "[{ring: 0, hold: position}, {ring: 40, hold: position, displacement: [0.0, 0.0, 1.0e-3]}]";
 
-spinflate::output::StaticData run(const std::string& yaml) {
-  const auto spec = spinflate::scenario::load_scenario_string(yaml, "guided.yaml");
-  spinflate::study::RunOptions ro;
-  const fs::path file = fs::temp_directory_path() / ("spinflate_guided_" + std::to_string(::getpid()) + ".h5");
-  ro.output_path = file.string();
-  std::ostringstream out, log;
-  const auto summary = spinflate::study::run_scenario(spec, ro, out, log);
-  fs::remove(file);
-  if (!summary.statics) throw std::runtime_error("no static result");
-  return *summary.statics;
-}
+spinflate::output::StaticData run(const std::string& yaml) { return spinflate::testing::run_static_yaml(yaml, "guided.yaml"); }
 
 Eigen::Vector3d last_reaction(const spinflate::output::StaticData& d) {
   EXPECT_EQ(d.support_ring, std::vector<int>{40});
@@ -91,14 +76,7 @@ TEST(PrescribedSupport, TheNonlinearPathStretchesATubeWhoseEndsCannotApproach) {
   EXPECT_NEAR(last_reaction(d).x(), stretch, 0.02 * stretch);
 }
 
-std::string refusal(const std::string& yaml) {
-  try {
-    spinflate::scenario::load_scenario_string(yaml, "guided.yaml");
-  } catch (const spinflate::scenario::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string refusal(const std::string& yaml) { return spinflate::testing::refusal_of(yaml, "guided.yaml"); }
 
 TEST(PrescribedSupport, AMotionAlongAFreeDirectionOrWithoutALoadFactorIsRefused) {
   const std::string st = "  - {type: static}";

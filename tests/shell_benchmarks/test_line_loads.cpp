@@ -13,19 +13,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "core/mesh/tube_mesh.hpp"
 #include "core/model/shell_line_loads.hpp"
-#include "core/scenario/scenario_loader.hpp"
-#include "study/run_scenario.hpp"
+#include "support/run_static_scenario.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
 constexpr double kPi = 3.141592653589793;
 
 std::string ring_load_yaml(int around) {
@@ -44,15 +39,7 @@ std::string ring_load_yaml(int around) {
 
 // The inward radial displacement under the ring load.
 double ring_sag(int around) {
-  const auto spec = spinflate::scenario::load_scenario_string(ring_load_yaml(around), "ring.yaml");
-  spinflate::study::RunOptions ro;
-  const fs::path file = fs::temp_directory_path() / ("spinflate_ring_load_" + std::to_string(::getpid()) + ".h5");
-  ro.output_path = file.string();
-  std::ostringstream out, log;
-  const auto summary = spinflate::study::run_scenario(spec, ro, out, log);
-  fs::remove(file);
-  if (!summary.statics) throw std::runtime_error("no static result");
-  const auto& d = *summary.statics;
+  const auto d = spinflate::testing::run_static_yaml(ring_load_yaml(around), "ring.yaml");
   // The probe at θ = 0 lies on +Z (radial1): inward is −Z.
   return -d.probe_displacement[d.probe_displacement.size() - 1];
 }
@@ -130,12 +117,7 @@ TEST(LineLoads, ConsistentLoadsKeepTheResultantAndTheMoment) {
 std::string refusal(const std::string& load) {
   std::string yaml = ring_load_yaml(8);
   yaml.replace(yaml.find("[{line: {ring: 50}, radial: -1000.0}]"), 37, load);
-  try {
-    spinflate::scenario::load_scenario_string(yaml, "ring.yaml");
-  } catch (const spinflate::scenario::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
+  return spinflate::testing::refusal_of(yaml, "ring.yaml");
 }
 
 TEST(LineLoads, ALineNeedsOneRingOrAngleAndALoad) {

@@ -20,20 +20,16 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <filesystem>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "core/mesh/tube_mesh.hpp"
 #include "core/scenario/scenario_loader.hpp"
 #include "integrators/load_path.hpp"
 #include "study/build_model.hpp"
-#include "study/run_scenario.hpp"
+#include "support/run_static_scenario.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
 constexpr double kReference = 0.3024;
 constexpr double kPi = 3.141592653589793;
 constexpr double kArc = 80.0 * kPi / 180.0;
@@ -48,15 +44,7 @@ std::vector<std::string> mesh_overrides(int n) {
 }
 
 spinflate::output::StaticData run(const std::vector<std::string>& overrides) {
-  const auto spec = spinflate::scenario::load_scenario_file(kScenario, overrides);
-  spinflate::study::RunOptions ro;
-  const fs::path file = fs::temp_directory_path() / ("spinflate_roof_" + std::to_string(::getpid()) + ".h5");
-  ro.output_path = file.string();
-  std::ostringstream out, log;
-  const auto summary = spinflate::study::run_scenario(spec, ro, out, log);
-  fs::remove(file);
-  if (!summary.statics) throw std::runtime_error("no static result");
-  return *summary.statics;
+  return spinflate::testing::run_static_spec(spinflate::scenario::load_scenario_file(kScenario, overrides));
 }
 
 // The free edge's mid-point, downward, at the path's last point.
@@ -161,14 +149,7 @@ std::string open_yaml(const std::string& tube_extra, const std::string& analysis
          tube_extra + "analyses:\n" + analysis + "\n";
 }
 
-std::string refusal(const std::string& yaml) {
-  try {
-    spinflate::scenario::load_scenario_string(yaml, "open.yaml");
-  } catch (const spinflate::scenario::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string refusal(const std::string& yaml) { return spinflate::testing::refusal_of(yaml, "open.yaml"); }
 
 TEST(OpenSection, WhatNeedsAClosedTubeIsRefused) {
   const std::string modal = "  - {type: modal}";
