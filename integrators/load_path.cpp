@@ -169,7 +169,7 @@ LoadPathResult trace_load_path(const model::SystemModel& sys, const LoadPathOpti
     r.tail(m) = s * (sys.constraints().residual(q) - mu * rates);
     return r;
   };
-  // δb = K⁻¹[Q_b; 0] with the factorization in place.
+  // δb = K⁻¹[Q_b; s c] with the factorization in place (c: the prescribed motions' rates).
   auto load_direction = [&](const Eigen::VectorXd& q) {
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n + m);
     b.head(n) = applied(q, 1.0);

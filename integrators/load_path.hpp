@@ -1,13 +1,15 @@
 // Load–deflection paths of the static structure under body loads scaled by a factor μ, traced by
 // arc-length continuation through limit points (docs/theory/load_path_continuation.md):
-//   G(q, λ, μ) = [F(q) − Q(q; P) − Ω² Pc q + Φ_qᵀ λ − μ Q_b(q);  sΦ(q)] = 0,
-// Q_b the generalized forces of the reference body loads (torques fixed in space, Eq. N8, and
-// forces at body points, Eq. N7, fixed in space or following the body as a thruster's,
-// core/model/external_loads.hpp), at a held spin Ω and pressure P. Each step
+//   G(q, λ, μ) = [F(q) − Q(q; P) − Ω² Pc q + Φ_qᵀ λ − μ Q_b(q);  s(Φ(q) − μ c)] = 0,
+// c the rates of prescribed support motions (ConstraintSet::rates; zero without them),
+// Q_b the generalized forces of the reference loads — dead loads on nodes, lines and the own
+// weight, and body loads (torques fixed in space, Eq. N8, and forces at body points, Eq. N7, fixed
+// in space or following the body as a thruster's, core/model/external_loads.hpp) — at a held spin
+// Ω and pressure P. Each step
 // predicts along the secant of the last two points (the tangent dq/dμ = K⁻¹Q_b at the start) and
 // corrects on the plane normal to it in q (Riks' normal plane, in the coordinates only, so the
 // step passes a maximum of μ where the load-controlled statics of static_equilibrium.hpp stops):
-//   K δa = −G,  K δb = [Q_b; 0],  δμ = −tᵀδa_q / tᵀδb_q,  δx = δa + δμ δb,
+//   K δa = −G,  K δb = [Q_b; s c],  δμ = −tᵀδa_q / tᵀδb_q,  δx = δa + δμ δb,
 // K the KKT matrix with the load stiffness −μ ∂Q_b/∂q (Eq. N9). A limit point is where μ stops
 // growing along the path; its value is the vertex of the parabola μ(s) through the three points
 // about the first decrease (s the arc length).
