@@ -5,7 +5,9 @@
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
+#include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <cmath>
 #include <stdexcept>
@@ -129,22 +131,68 @@ Eigen::VectorXd to_hz(const Eigen::VectorXd& w2) {
   return w2.unaryExpr([two_pi](double v) { return std::copysign(std::sqrt(std::abs(v)), v) / two_pi; });
 }
 
-// Shift-invert Lanczos on (K − σM)⁻¹M with `Op` as the inverse; B products with `Mb`.
+// Negative pivots of LDLᵀ(K − τM) on `Ordering`'s fill-reducing order.
+template <typename Ordering>
+int negative_pivots(const SparseMatrix& K, const SparseMatrix& M, double tau) {
+  const SparseMatrix A = K - tau * M;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Ordering> ldlt(A);
+  if (ldlt.info() != Eigen::Success)
+    throw std::runtime_error("free_vibration: LDLT factorization of K - tau*M failed for the eigenvalue count");
+  return static_cast<int>((ldlt.vectorD().array() < 0.0).count());
+}
+
+// Shift-invert Lanczos on (K − σM)⁻¹M with `Op` as the inverse; B products with `Mb`; `ncv`
+// Lanczos vectors, and on `attempt` > 0 a pseudo-random start vector of its own. Returns every
+// eigenvalue it found (r gets the split).
 template <typename Op>
-void krylov_solve(Op& op, const SparseMatrix& Mb, const FreeVibrationOptions& opt, int wanted, FreeVibrationResult& r) {
-  const int n = static_cast<int>(op.rows());
+Eigen::VectorXd krylov_solve(Op& op, const SparseMatrix& Mb, const FreeVibrationOptions& opt, int wanted, int ncv,
+                             int attempt, FreeVibrationResult& r) {
   Spectra::SparseSymMatProd<double> bop(Mb);
-  const int ncv = std::min(n, std::max(2 * wanted + 1, 20));
   Spectra::SymGEigsShiftSolver<Op, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert> solver(
       op, bop, wanted, ncv, r.shift);
-  solver.init();
+  if (attempt == 0) {
+    solver.init();
+  } else {
+    std::mt19937_64 gen(static_cast<std::uint64_t>(attempt) * 0x9E3779B97F4A7C15ULL);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    Eigen::VectorXd start(op.rows());
+    for (Eigen::Index i = 0; i < start.size(); ++i) start(i) = u(gen);
+    solver.init(start.data());
+  }
   solver.compute(Spectra::SortRule::LargestMagn, opt.max_iterations, opt.tolerance);
   if (solver.info() != Spectra::CompInfo::Successful)
     throw std::runtime_error("free_vibration: shift-invert Lanczos did not converge (" +
                              std::to_string(solver.num_iterations()) + " restarts)");
-  r.iterations = static_cast<int>(solver.num_iterations());
+  r.iterations += static_cast<int>(solver.num_iterations());
   r.operator_applications = op.applications();
   split(solver.eigenvalues(), solver.eigenvectors(), opt, r);
+  return solver.eigenvalues();
+}
+
+// Runs the Lanczos iteration, and where the count check is on, again with more vectors while
+// Sylvester's count finds eigenvalues below the highest returned that it did not return.
+template <typename Ordering, typename Op>
+void krylov_checked(Op& op, const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix& Mb,
+                    const FreeVibrationOptions& opt, int wanted, FreeVibrationResult& r) {
+  using C = FreeVibrationOptions::CountCheck;
+  const int n = static_cast<int>(op.rows());
+  const bool check = opt.count_check == C::On || (opt.count_check == C::Auto && n < kSupernodalMinCoordinates);
+  int ncv = std::min(n, std::max(2 * wanted + 1, 20));
+  for (int attempt = 0;; ++attempt) {
+    const Eigen::VectorXd found = krylov_solve(op, Mb, opt, wanted, ncv, attempt, r);
+    if (!check || found.size() == 0 || wanted >= n) return;
+    // τ just below the highest eigenvalue found: a missed partner of that one lies on the
+    // boundary; any other missed eigenvalue lies below τ and is counted.
+    const double top = found.maxCoeff();
+    const double tau = top - 1e-7 * std::max(std::abs(top), opt.rigid_tolerance * r.scale);
+    r.count_bound = tau;
+    r.returned_below = static_cast<int>((found.array() < tau).count());
+    r.counted_below = negative_pivots<Ordering>(K, M, tau);
+    r.missed = std::max(0, r.counted_below - r.returned_below);
+    if (r.missed == 0 || attempt == 2 || ncv >= n) return;
+    ++r.retries;
+    ncv = std::min(n, 2 * ncv);
+  }
 }
 
 // Supernodal LLᵀ where asked for (or, on Auto, where an optimized BLAS is loaded) and K − σM is
@@ -160,16 +208,22 @@ void krylov_with_ordering(const SparseMatrix& K, const SparseMatrix& M, const Sp
     std::string why;
     if (op.try_shift(r.shift, why)) {
       r.factorization = "supernodal LLT (" + (blas.empty() ? std::string("reference BLAS") : blas) + ")";
-      krylov_solve(op, Mb, opt, wanted, r);
+      krylov_checked<Ordering>(op, K, M, Mb, opt, wanted, r);
       return;
     }
   }
   ShiftInvertLdlt<Ordering> op(K, M);
   r.factorization = "simplicial LDLT";
-  krylov_solve(op, Mb, opt, wanted, r);
+  krylov_checked<Ordering>(op, K, M, Mb, opt, wanted, r);
 }
 
 }  // namespace
+
+int eigenvalues_below(const SparseMatrix& K, const SparseMatrix& M, double tau) {
+  if (K.rows() != K.cols() || M.rows() != K.rows() || M.cols() != K.cols())
+    throw std::invalid_argument("eigenvalues_below: size mismatch");
+  return negative_pivots<Eigen::AMDOrdering<int>>(K, M, tau);
+}
 
 Eigen::VectorXd FreeVibrationResult::frequency_hz() const { return to_hz(omega2); }
 Eigen::VectorXd FreeVibrationResult::rigid_frequency_hz() const { return to_hz(rigid_omega2); }

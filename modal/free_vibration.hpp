@@ -6,6 +6,14 @@
 // harder to factor. Dense: Eigen's generalized self-adjoint solver, a cross-check for small models.
 // Rigid-body modes (|λ| below a tolerance relative to the model's stiffness/mass scale) are
 // reported apart and are not counted among the numbered elastic modes.
+//
+// Nothing missed: a restarted Lanczos iteration can converge on one member of a close pair and
+// never see the other (seen on an axisymmetric tube's degenerate ring modes). Sylvester's law of
+// inertia counts the eigenvalues below τ without solving for them — the negative pivots of the
+// LDLᵀ factorization of K − τM — so with τ just below the highest eigenvalue returned, the count
+// must equal the number returned below τ. Where it is larger, the iteration is run again with twice
+// the Lanczos vectors and another start vector (at most twice more); what is still missing is
+// reported (FreeVibrationResult::missed).
 #pragma once
 
 #include "core/linalg/lu_backend.hpp"
@@ -40,7 +48,16 @@ struct FreeVibrationOptions {
   /// optimized BLAS (OpenBLAS) is loaded, simplicial otherwise. A supernodal factorization that
   /// finds K − σM not positive definite (a shift above the lowest eigenvalue) falls back to LDLᵀ.
   linalg::CholeskyBackend factorization = linalg::CholeskyBackend::Auto;
+  /// The eigenvalue count check (Krylov only; one more LDLᵀ factorization, of K − τM). Auto: below
+  /// kSupernodalMinCoordinates, where it costs little next to the solve (60×6: 0.043 → 0.06 s; at
+  /// 60×24 it would double the eigen stage, 0.35 → 0.68 s); On / Off: always, never.
+  enum class CountCheck { Auto, On, Off } count_check = CountCheck::Auto;
 };
+
+/// The number of eigenvalues of K φ = λ M φ (K, M symmetric, M positive definite) below τ: the
+/// negative pivots of the LDLᵀ factorization of K − τM (Sylvester's law of inertia). Throws
+/// std::runtime_error if the factorization fails (τ an eigenvalue, to round-off).
+int eigenvalues_below(const SparseMatrix& K, const SparseMatrix& M, double tau);
 
 struct FreeVibrationResult {
   Eigen::VectorXd omega2;          ///< [modes] elastic eigenvalues ω² (rad²/s²), ascending
@@ -54,6 +71,10 @@ struct FreeVibrationResult {
   std::string solver;              ///< "krylov" or "dense"
   /// Krylov: "simplicial LDLT" or "supernodal LLT (<BLAS>)", what factored K − σM.
   std::string factorization;
+  /// The count check (Krylov): eigenvalues below τ by Sylvester's count and among those returned
+  /// (−1: not checked), the iterations run again, and how many the last one still missed.
+  int counted_below = -1, returned_below = -1, retries = 0, missed = 0;
+  double count_bound = 0.0;  ///< τ (rad²/s²)
 
   Eigen::VectorXd frequency_hz() const;        ///< √ω² / 2π (negative ω² gives −√|ω²|/2π)
   Eigen::VectorXd rigid_frequency_hz() const;

@@ -100,6 +100,8 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
   opt.modes = ms.modes;
   opt.coordinates_per_node = 9;  // a lone tube: r, r_x, r_y per node (node-graph ordering)
   opt.factorization = sys.solver_choices().cholesky;
+  using Check = modal::FreeVibrationOptions::CountCheck;
+  if (ms.check_count) opt.count_check = *ms.check_count ? Check::On : Check::Off;
   if (ms.shift) opt.shift = -(*ms.shift) * (*ms.shift);  // K + α²M = K − σM with σ = −α²
   opt.solver = ms.solver == scenario::ModalAnalysisSpec::Solver::Dense ? modal::FreeVibrationOptions::Solver::Dense
                                                                         : modal::FreeVibrationOptions::Solver::Krylov;
@@ -108,6 +110,17 @@ void run_free_modal(const scenario::ModalAnalysisSpec& ms, const model::SystemMo
   log_solve(log, r.solver + " eigensolve", seconds_since(t1), r.solver == "krylov", std::sqrt(-r.shift),
             r.operator_applications);
   if (!r.factorization.empty()) log << "spinflate: K - sigma M factored by " << r.factorization << "\n";
+  if (r.counted_below >= 0) {
+    // Sylvester's count of the eigenvalues below τ against those the iteration returned.
+    const double tau_hz = std::sqrt(std::max(r.count_bound, 0.0)) / (2.0 * std::acos(-1.0));
+    log << "spinflate: eigenvalue count (Sylvester, LDLT of K - tau M): " << r.counted_below << " below "
+        << std::setprecision(6) << tau_hz << " Hz, " << r.returned_below << " of them found";
+    if (r.retries > 0) log << " after " << r.retries << " more Lanczos run(s) with more vectors";
+    log << "\n";
+    if (r.missed > 0)
+      log << "spinflate: warning: " << r.missed << " eigenvalue(s) below " << tau_hz
+          << " Hz were not found by the Lanczos iteration; ask for more modes, or solver: dense on a small model\n";
+  }
 
   output::ModalData& d = begin_modal_data(
       s, r.solver, describe(opt) + (r.factorization.empty() ? "" : ", factorization " + r.factorization),

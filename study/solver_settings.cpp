@@ -23,6 +23,11 @@ std::string describe(const modal::FreeVibrationOptions& o) {
   if (o.shift) s << *o.shift << " rad^2/s^2";
   else s << "auto (-1e-6 mean diag K / mean diag M)";
   s << ", rigid tolerance " << o.rigid_tolerance << ", at most " << o.max_rigid_modes << " rigid modes";
+  if (o.solver == modal::FreeVibrationOptions::Solver::Krylov) {
+    using C = modal::FreeVibrationOptions::CountCheck;
+    s << ", eigenvalue count check "
+      << (o.count_check == C::On ? "on" : o.count_check == C::Off ? "off" : "auto (below 5000 coordinates)");
+  }
   return s.str();
 }
 

@@ -301,7 +301,7 @@ LinearizationSpec read_linearization(const ValueReader& v) {
 }
 
 ModalAnalysisSpec read_modal(MapReader& map) {
-  map.expect_keys({"type", "modes", "solver", "shift", "spin", "pressure", "linearization"});
+  map.expect_keys({"type", "modes", "solver", "shift", "spin", "pressure", "linearization", "check_count"});
   ModalAnalysisSpec m;
   if (const auto spin = map.optional("spin")) m.spin = read_non_negative(*spin, kSpin);
   if (const auto p = map.optional("pressure")) m.pressure = read_non_negative(*p, kPressure);
@@ -310,6 +310,7 @@ ModalAnalysisSpec read_modal(MapReader& map) {
   if (m.modes > kMaxModes) map.required("modes").fail("out of range", "an integer in [1, " + std::to_string(kMaxModes) + "]");
   if (const auto solver = map.optional("solver")) m.solver = read_solver(*solver);
   if (const auto shift = map.optional("shift")) m.shift = read_shift(*shift);
+  if (const auto c = map.optional("check_count")) m.check_count = c->as_bool();
   map.finish();
   return m;
 }

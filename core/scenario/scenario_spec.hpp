@@ -144,6 +144,9 @@ struct ModalAnalysisSpec {
   /// Real frequency shift α (1/s) of seed Eq. (30): the solver factors P(α) = α²M̄ + αC̄ + K̄ and
   /// returns the eigenvalues nearest α first (for free vibration, K + α²M). nullopt = auto.
   std::optional<double> shift;
+  /// `check_count`: the lone tube's Sylvester count of the eigenvalues found (modal/free_vibration.hpp);
+  /// nullopt: auto (below 5000 coordinates), true / false: always / never.
+  std::optional<bool> check_count;
 };
 
 /// `type: sweep` — a Campbell diagram: operating points over spin or pressure, modes tracked,
