@@ -178,12 +178,18 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
         }
     std::sort(moved_rings.begin(), moved_rings.end());
   }
-  auto support_reaction = [&](int ring, const Eigen::VectorXd& q, const Eigen::VectorXd& lambda) {
+  // The constraint forces −Φ_qᵀλ once per point, summed over each moved ring's node positions.
+  auto support_reactions = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& lambda) {
+    std::vector<Eigen::Vector3d> reactions;
+    if (moved_rings.empty()) return reactions;
     const Eigen::VectorXd f = -(sys.constraint_jacobian(q).transpose() * lambda);
     const mesh::ShellMesh& tm = sys.tube().mesh();
-    Eigen::Vector3d r = Eigen::Vector3d::Zero();
-    for (int j = 0; j < tm.columns(); ++j) r += f.segment<3>(9 * tm.node(ring, j));
-    return r;
+    for (const int ring : moved_rings) {
+      Eigen::Vector3d r = Eigen::Vector3d::Zero();
+      for (int j = 0; j < tm.columns(); ++j) r += f.segment<3>(9 * tm.node(ring, j));
+      reactions.push_back(r);
+    }
+    return reactions;
   };
   std::vector<int> probe_nodes;
   for (const scenario::NodeProbeSpec& pr : st.probes)
@@ -251,10 +257,8 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
       const Eigen::Vector3d u = displacement_at(9 * node, p.q);
       for (int c = 0; c < 3; ++c) d.probe_displacement.push_back(u(c));
     }
-    for (const int ring : moved_rings) {
-      const Eigen::Vector3d r = support_reaction(ring, p.q, p.lambda);
+    for (const Eigen::Vector3d& r : support_reactions(p.q, p.lambda))
       for (int c = 0; c < 3; ++c) d.support_reaction.push_back(r(c));
-    }
     d.q.insert(d.q.end(), p.q.data(), p.q.data() + p.q.size());
     const Eigen::VectorXd q_tube = p.q.head(sys.n_tube_coordinates());
     const model::MembraneStressExtreme wall = model::most_compressive_membrane_stress(sys.tube(), q_tube, st.pressure, 1.0);
@@ -326,10 +330,12 @@ output::StaticData run_static_analysis(const scenario::StaticAnalysisSpec& st, c
         << ", " << u(1) << ", " << u(2) << "] m, along its load " << u.dot(opt.node_loads[i].force.normalized())
         << " m at load factor " << d.load_factor.back() << "\n";
   }
+  // The last point's reactions, as stored.
+  const size_t last_reactions = d.support_reaction.size() - 3 * moved_rings.size();
   for (size_t i = 0; i < moved_rings.size(); ++i) {
-    const Eigen::Vector3d r = support_reaction(moved_rings[i], path.points.back().q, path.points.back().lambda);
-    out << "  moved support, ring " << moved_rings[i] << ": reaction on the structure [" << std::setprecision(6) << r(0)
-        << ", " << r(1) << ", " << r(2) << "] N at load factor " << d.load_factor.back() << "\n";
+    const double* r = d.support_reaction.data() + last_reactions + 3 * i;
+    out << "  moved support, ring " << moved_rings[i] << ": reaction on the structure [" << std::setprecision(6) << r[0]
+        << ", " << r[1] << ", " << r[2] << "] N at load factor " << d.load_factor.back() << "\n";
   }
   for (size_t i = 0; i < probe_nodes.size(); ++i) {
     const Eigen::Vector3d u = displacement_at(9 * probe_nodes[i], path.points.back().q);

@@ -763,6 +763,13 @@ StabilityMapSpec read_stability_map(MapReader& map) {
   return s;
 }
 
+// Whether a support of the tube moves (a prescribed `displacement`): a load path is then driven
+// by it, and only a load path may have one.
+bool has_moved_support(const TubeSpec& tube) {
+  return std::any_of(tube.supports.begin(), tube.supports.end(),
+                     [](const RingSupportSpec& r) { return !r.displacement.isZero(0.0); });
+}
+
 // A tube node named by its ring and polar angle: {ring: i, angle: rad} (node loads, probes).
 NodeProbeSpec read_tube_node(const ValueReader& node) {
   MapReader nm = node.as_map();
@@ -794,9 +801,7 @@ StaticAnalysisSpec read_static(MapReader& map, const TubeSpec& tube) {
     for (const ValueReader& item : probes->as_sequence()) st.probes.push_back(read_tube_node(item));
   const auto loads = map.optional("loads");
   // A path needs something to drive it: loads, the own weight or a support that moves.
-  const bool moved = std::any_of(tube.supports.begin(), tube.supports.end(),
-                                 [](const RingSupportSpec& r) { return !r.displacement.isZero(0.0); });
-  if (!loads && !gravity && !moved) map.required("loads");  // fails with the key's message
+  if (!loads && !gravity && !has_moved_support(tube)) map.required("loads");  // fails with the key's message
   for (const ValueReader& item : loads ? loads->as_sequence() : std::vector<ValueReader>{}) {
     MapReader m = item.as_map();
     m.expect_keys({"body", "torque", "force", "point", "follows", "node", "line", "radial"});
@@ -906,6 +911,7 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
   const std::vector<ValueReader> items = list.as_sequence();
   if (items.empty()) list.fail("the list of analyses is empty", "a non-empty sequence of maps, e.g. [{type: modal}]");
   std::vector<AnalysisSpec> analyses;
+  const bool moved = has_moved_support(tube);
   for (const ValueReader& item : items) {
     analyses.push_back(read_analysis(item, tube));
     // An open section has no ring centroids, wrinkle indicator or ring harmonics, which the
@@ -916,8 +922,6 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
       item.as_map().required("type").fail("an open section (tube.mesh.arc) in this analysis",
                                           "modal or static on an open section; the other analyses need a closed tube");
     // A prescribed support motion is scaled by a load path's factor: no other analysis has one.
-    const bool moved = std::any_of(tube.supports.begin(), tube.supports.end(),
-                                   [](const RingSupportSpec& r) { return !r.displacement.isZero(0.0); });
     if (moved && !std::holds_alternative<StaticAnalysisSpec>(analyses.back()))
       item.as_map().required("type").fail("a prescribed support displacement (tube.supports) in this analysis",
                                           "type: static, whose load factor scales it; elsewhere supports hold in place");
