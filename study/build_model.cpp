@@ -60,6 +60,8 @@ void surface_of(const scenario::BodySpec& b, model::BodyModel& m) {
 }
 
 model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
+  // No tube (rigid bodies alone): a shell model over an empty mesh, no coordinates.
+  if (!spec.tube.present) return model::ShellModel(mesh::ShellMesh{}, shell::ShellMaterial{}, spec.element.quadrature);
   mesh::TubeGeometry g;
   g.length = spec.tube.length;
   g.radius = spec.tube.radius;
@@ -92,7 +94,7 @@ model::ShellModel build_tube(const scenario::ScenarioSpec& spec) {
 }  // namespace
 
 bool needs_system(const scenario::ScenarioSpec& spec) {
-  return !spec.bodies.empty() || !spec.tube.ends.root.empty() || !spec.tube.ends.tip.empty() ||
+  return !spec.tube.present || !spec.bodies.empty() || !spec.tube.ends.root.empty() || !spec.tube.ends.tip.empty() ||
          !spec.tube.supports.empty();
 }
 

@@ -394,8 +394,10 @@ RunSummary run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& op
   check_counts_against_model(spec, sys, system);
   note_elongated_elements(sys, log);
   if (system) {
-    out << "spinflate: " << spec.name << ": tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential
-        << " elements + " << sys.bodies().size() << " rigid bodies, " << sys.n_coordinates() << " coordinates, "
+    out << "spinflate: " << spec.name << ": ";
+    if (spec.tube.present) out << "tube " << spec.tube.mesh.axial << "x" << spec.tube.mesh.circumferential << " elements + ";
+    else out << "no tube, ";
+    out << sys.bodies().size() << " rigid bodies, " << sys.n_coordinates() << " coordinates, "
         << sys.constraints().n_equations() << " constraints, " << sys.caps().size() << " pressure caps, quadrature "
         << spec.element.quadrature << "x" << spec.element.quadrature << ", mass " << std::setprecision(6)
         << sys.total_mass() << " kg\n";

@@ -132,6 +132,7 @@ integrators::MultibodyDaeOptions dae_options(const scenario::TransientAnalysisSp
   }
   o.rayleigh_mass = t.rayleigh_mass;
   o.rayleigh_stiffness = t.rayleigh_stiffness;
+  if (sys.tube().n_elements() == 0) return o;  // rigid bodies alone: no wall to wrinkle or buckle
   const double threshold = t.wrinkle_threshold;
   o.events.push_back([&sys, threshold](double, const Eigen::VectorXd& q) { return wrinkle_indicator(sys, q, threshold) - 1.0; });
   // The shell's own criterion (docs/theory/wrinkling_criteria.md §2): the most compressive membrane stress reaching the
@@ -285,7 +286,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   {
     using L = scenario::TransientAnalysisSpec::LinearSolver;
     const bool index3 = t.formulation == model::DaeFormulation::Index3;
-    const bool reduced = t.linear_solver == L::Reduced || (t.linear_solver == L::Auto && index3);
+    // Rigid bodies alone (no tube): the reduced matrix [c_j^2 M, s Phi_q^T; s Phi_q, 0] has no
+    // stiffness to balance c_j^2 M against the constraint rows, and KLU finds it numerically
+    // singular at the first steps (rcond ~ 1e-28); the whole Newton matrix factors well.
+    const bool shell = sys.n_tube_coordinates() > 0;
+    const bool reduced = t.linear_solver == L::Reduced || (t.linear_solver == L::Auto && index3 && shell);
     io.linear_solver = reduced ? integrators::IdaOptions::LinearSolver::Reduced : integrators::IdaOptions::LinearSolver::Klu;
     io.klu_btf = t.linear_solver != L::KluNoBtf;
     io.sparse_lu = sys.solver_choices().sparse_lu;
@@ -472,10 +477,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     f.spin_rate = f.frame_rate + body_spin_rate(hub_body, f.q, f.v);
     f.wrinkle_indicator = wrinkle_indicator(sys, f.q, t.wrinkle_threshold);
     f.axis_deflection = model::axis_deflection(sys, f.q);
-    const auto ms = model::most_compressive_membrane_stress(sys.tube(), f.q.head(sys.n_tube_coordinates()), f.pressure,
-                                                            t.buckling_knockdown);
-    f.min_membrane_stress = ms.sigma_min;
-    f.buckling_ratio = ms.ratio;
+    if (sys.tube().n_elements() > 0) {  // rigid bodies alone: no membrane stress (0 in the file)
+      const auto ms = model::most_compressive_membrane_stress(sys.tube(), f.q.head(sys.n_tube_coordinates()),
+                                                              f.pressure, t.buckling_knockdown);
+      f.min_membrane_stress = ms.sigma_min;
+      f.buckling_ratio = ms.ratio;
+    }
     const auto st = driver.integrator().stats();
     f.step_size = st.last_step;
     f.order = st.last_order;
@@ -577,8 +584,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     line << "spinflate: t = " << std::fixed << std::setprecision(3) << f.time << " s (" << std::setprecision(1)
          << 100.0 * f.time / t.duration << " %), h = " << std::scientific << std::setprecision(2) << st.last_step
          << " s, order " << st.last_order << ", spin " << std::fixed << std::setprecision(3) << f.spin_rate << " rad/s, P "
-         << std::setprecision(0) << f.pressure << " Pa, wrinkle " << std::setprecision(3) << f.wrinkle_indicator
-         << ", ETA " << clock_text(done > 0 ? wall * (1.0 - done) / done : 0.0);
+         << std::setprecision(0) << f.pressure << " Pa";
+    if (sys.n_tube_coordinates() > 0) line << ", wrinkle " << std::setprecision(3) << f.wrinkle_indicator;
+    line << ", ETA " << clock_text(done > 0 ? wall * (1.0 - done) / done : 0.0);
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
     return true;
   };
@@ -635,12 +643,15 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   out << "  time: " << sum.timing << "\n";
   out << "  final: spin " << last.spin_rate << " rad/s, P " << last.pressure << " Pa, |Phi| " << last.constraint_norm
       << " m, energy balance error " << last.balance_error << " J (kinetic " << last.kinetic << " J)\n";
-  if (sum.wrinkle_time >= 0.0)
+  if (sys.n_tube_coordinates() == 0) {
+    // rigid bodies alone: no wall to wrinkle or buckle
+  } else if (sum.wrinkle_time >= 0.0)
     out << "  wrinkle onset at t = " << sum.wrinkle_time << " s, spin " << sum.wrinkle_spin << " rad/s, P "
         << sum.wrinkle_pressure << " Pa\n";
   else
     out << "  no wrinkling (indicator below 1 throughout; threshold " << t.wrinkle_threshold << " of the radius)\n";
-  if (sum.buckling_time >= 0.0)
+  if (sys.n_tube_coordinates() == 0) {
+  } else if (sum.buckling_time >= 0.0)
     out << "  local buckling stress reached at t = " << sum.buckling_time << " s, spin " << sum.buckling_spin << " rad/s\n";
   else
     out << "  membrane stress below the local buckling stress throughout (last: min principal " << last.min_membrane_stress

@@ -18,7 +18,7 @@ double body_spin_acceleration(const model::BodyModel& body, const Eigen::VectorX
 
 /// Wrinkle indicator of a state (docs/theory/wrinkling_criteria.md §1.3): the largest n ≥ 2 Fourier amplitude of a
 /// ring's radius about its centroid, over the rings, divided by the ring radius and by `threshold`
-/// (≥ 1: wrinkled / ovalized beyond the threshold).
+/// (≥ 1: wrinkled / ovalized beyond the threshold). 0 without a tube (rigid bodies alone).
 double wrinkle_indicator(const model::SystemModel& system, const Eigen::VectorXd& q, double threshold);
 
 /// Centroids (m) of the tube's rings i = 0 … axial: the mean of each ring's node positions in q.
@@ -26,7 +26,7 @@ std::vector<Eigen::Vector3d> ring_centroids(const mesh::ShellMesh& mesh, const E
 
 /// How far the tube's axis has moved sideways: the largest distance (m) of a ring centroid from
 /// the reference axis line (origin + s·axis), in the frame q is written in. A bowed imperfection
-/// starts at its amplitude; a column buckling or a shaft whirling grows it.
+/// starts at its amplitude; a column buckling or a shaft whirling grows it. 0 without a tube.
 double axis_deflection(const model::SystemModel& system, const Eigen::VectorXd& q);
 
 /// The tip ring's centroid (the ring at the tube's far end) less its projection on the reference

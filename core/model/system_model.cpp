@@ -42,6 +42,9 @@ SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constra
   frame_ = rotating_frame_matrices(M_);
   K0_ = tangent_stiffness(q0_, Eigen::VectorXd());
   stiffness_scale_ = K0_.diagonal().cwiseAbs().mean();
+  // Rigid bodies alone have no stiffness: scale the constraint rows to the mass instead (the
+  // mass per 1 s^2, the size of c_j^2 M in the DAE's Newton matrix at steps of order a second).
+  if (!(stiffness_scale_ > 0.0) && n_ > 0) stiffness_scale_ = M_.diagonal().cwiseAbs().mean();
 }
 
 Eigen::VectorXd SystemModel::elastic_force(const Eigen::VectorXd& q) const {

@@ -137,12 +137,14 @@ class Series {
     hsize_t row_values = 1;
     for (hsize_t d : row) {
       dims.push_back(d);
-      max_dims.push_back(d);
+      // An empty row (no tube nodes: rigid bodies alone) still needs a positive chunk, which a
+      // fixed dimension of 0 cannot hold: that dimension is declared extendible instead.
+      max_dims.push_back(d > 0 ? d : H5S_UNLIMITED);
       row_values *= d;
     }
     const hsize_t value_bytes = bytes_per_value(kind);
     chunk.push_back(chunk_rows(row_values * value_bytes));
-    chunk.insert(chunk.end(), row.begin(), row.end());
+    for (hsize_t d : row) chunk.push_back(std::max<hsize_t>(d, 1));
     const Handle space(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
                                 "H5Screate_simple", where),
                        H5Sclose, "H5Sclose", where);
@@ -560,7 +562,7 @@ TransientWriter::TransientWriter(const std::string& path, const RunInfo& run, co
   const long long node_coords = static_cast<long long>(mesh.coords_per_node) * mesh.nodes.rows();
   if (mesh.coords_per_node < 3)
     throw std::invalid_argument("TransientWriter: coords_per_node is " + std::to_string(mesh.coords_per_node) + ", need >= 3");
-  if (mesh.nodes.rows() < 1) throw std::invalid_argument("TransientWriter: the mesh has no nodes");
+  // No nodes: a scene of rigid bodies alone (/transient/node_position is then N x 0 x 3).
   if (n_coordinates < node_coords)
     throw std::invalid_argument("TransientWriter: n_coordinates = " + std::to_string(n_coordinates) + " < " +
                                 std::to_string(node_coords) + " (coords_per_node · nodes)");

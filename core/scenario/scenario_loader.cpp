@@ -535,7 +535,7 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.linear_solver = ls->as_choice<L>(
         {{"auto", L::Auto}, {"klu", L::Klu}, {"klu_no_btf", L::KluNoBtf}, {"reduced", L::Reduced}},
         "unknown linear solver",
-        "auto (reduced at index 3, klu at index 2), klu, klu_no_btf, reduced (index 3 only)");
+        "auto (reduced at index 3 with a tube, klu otherwise), klu, klu_no_btf, reduced (index 3 only)");
     if (t.linear_solver == L::Reduced && t.formulation != model::DaeFormulation::Index3)
       ls->fail("reduced needs formulation: index3",
                "auto, klu or klu_no_btf with index2 (its first rows hold the Φ_qᵀμ of the velocity constraint)");
@@ -907,6 +907,28 @@ AnalysisSpec read_analysis(const ValueReader& item, const TubeSpec& tube) {
   return {};  // not reached: fail throws
 }
 
+// A scene of rigid bodies alone has no wall to inflate, no ring to watch and (here) no modes:
+// the transient is what it runs, without the keys that read the tube.
+void check_without_tube(const ValueReader& item, const AnalysisSpec& analysis) {
+  MapReader map = item.as_map();
+  const auto* t = std::get_if<TransientAnalysisSpec>(&analysis);
+  if (!t)
+    map.required("type").fail("this analysis in a scene without a tube",
+                              "type: transient (rigid bodies alone); the other analyses need a tube");
+  if (t->pressure.from != 0.0 || t->pressure.to != 0.0)
+    map.required("pressure").fail("an inflation pressure in a scene without a tube", "no pressure: nothing encloses gas");
+  if (t->modal_every > 0)
+    map.required("modal_snapshots").fail("modal snapshots in a scene without a tube", "modal_snapshots: {every: 0}, or a tube");
+  if (t->cross_check_points > 0)
+    map.required("cross_check").fail("a wrinkle cross-check in a scene without a tube", "cross_check: {points: 0}, or a tube");
+  if (t->linear_solver == TransientAnalysisSpec::LinearSolver::Reduced)
+    map.required("linear_solver").fail("the reduced Newton solver in a scene without a tube",
+                                       "auto, klu or klu_no_btf: without stiffness the reduced matrix is singular to "
+                                       "working precision at small steps");
+  if (t->growth_fit)
+    map.required("growth_fit").fail("a growth fit of the tube tip in a scene without a tube", "no growth_fit, or a tube");
+}
+
 std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec& tube) {
   const std::vector<ValueReader> items = list.as_sequence();
   if (items.empty()) list.fail("the list of analyses is empty", "a non-empty sequence of maps, e.g. [{type: modal}]");
@@ -914,6 +936,7 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
   const bool moved = has_moved_support(tube);
   for (const ValueReader& item : items) {
     analyses.push_back(read_analysis(item, tube));
+    if (!tube.present) check_without_tube(item, analyses.back());
     // An open section has no ring centroids, wrinkle indicator or ring harmonics, which the
     // transient's observers, sweeps' tracking and onset criteria read: statics and modes only.
     const bool kept = std::holds_alternative<ModalAnalysisSpec>(analyses.back()) ||
@@ -953,8 +976,16 @@ ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
   if (const auto description = map.optional("description")) spec.description = description->as_string();
   if (const auto bodies = map.optional("bodies")) spec.bodies = read_bodies(*bodies);
   if (const auto joints = map.optional("joints")) spec.joints = read_joints(*joints, spec.bodies);
-  MapReader tube = map.required("tube").as_map();
-  spec.tube = read_tube(tube, spec.bodies);
+  if (const auto tube_value = map.optional("tube")) {
+    MapReader tube = tube_value->as_map();
+    spec.tube = read_tube(tube, spec.bodies);
+  } else {
+    // Rigid bodies alone (issue #15 item 4): a pendulum, a top, a chain of bodies on joints.
+    spec.tube.present = false;
+    if (spec.bodies.empty())
+      ctx.fail("tube", root.Mark(), "neither a tube nor a body: nothing to simulate", std::nullopt,
+               "a `tube:` section, or `bodies:` (a scene of rigid bodies alone)");
+  }
   if (const auto element = map.optional("element")) {
     MapReader e = element->as_map();
     spec.element = read_element(e);

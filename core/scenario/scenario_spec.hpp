@@ -68,6 +68,9 @@ struct RingSupportSpec {
 
 /// A straight thin-walled circular tube.
 struct TubeSpec {
+  /// false: the scenario has no `tube:` (a scene of rigid bodies alone, issue #15 item 4); the
+  /// model then has no shell coordinates and the other fields are unused.
+  bool present = true;
   double length = 0.0;     ///< m, > 0
   double radius = 0.0;     ///< m (mid-surface), > 0
   double thickness = 0.0;  ///< wall thickness (m), 0 < thickness < radius
@@ -237,7 +240,7 @@ struct TransientAnalysisSpec {
   double max_step = 0.0;          ///< s; 0: none
   long max_steps = 500000;        ///< integrator steps allowed per output interval (bounds the work)
   /// The Newton matrix's sparse LU (docs/performance.md "Fine meshes"): auto (reduced at index
-  /// 3, klu at index 2), klu (KLU on the whole matrix, its defaults), klu_no_btf (the same without
+  /// 3 with a tube, klu at index 2 or for rigid bodies alone), klu (KLU on the whole matrix, its defaults), klu_no_btf (the same without
   /// the block-triangular pre-ordering), reduced (index 3: v eliminated, KLU on n + m unknowns).
   enum class LinearSolver { Auto, Klu, KluNoBtf, Reduced };
   LinearSolver linear_solver = LinearSolver::Auto;

@@ -360,9 +360,11 @@ TEST(CliTransient, AStructureAlreadySpinningStaysInRelativeEquilibrium) {
 // A spherical joint to ground (issue #15 item 4): a cube (m = 1 kg, edge a = 0.1 m) hung from a
 // point d = 0.5 m above its centroid, let go at rest θ0 = 0.05 rad from the vertical under
 // g = 9.81 m/s², swings as a physical pendulum: T = 2π √(I_P / (m g d)) (1 + θ0²/16), with
-// I_P = m a²/6 + m d² about the pivot (1.42344 s). The tube between a fixed hub and a fixed tip body is only the
-// scene's required tube. The period is read from the zero crossings of the centroid's sideways
-// position (sampled every 0.01 s, interpolated linearly where the curve is straight): 2e-4.
+// I_P = m a²/6 + m d² about the pivot (1.42344 s). The scene has no tube (rigid bodies alone,
+// issue #15 item 4): the bob's 12 coordinates are the whole model. The period is read from the
+// zero crossings of the centroid's sideways position (sampled every 0.01 s, interpolated linearly
+// where the curve is straight): 2e-4. The steps are the pendulum's own: atol_position 1e-9 on a
+// 2.5 cm swing (1e-7 leaves a phase error of 2.3e-4 over two periods; 1e-9, 1.5e-5).
 TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
   const fs::path dir = temp_dir("pendulum");
   const double theta0 = 0.05, d = 0.5, a = 0.1, g = 9.81, pi = std::acos(-1.0);
@@ -370,21 +372,14 @@ TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
   yaml.precision(17);
   yaml << "scenario: pendulum\n"
           "bodies:\n"
-          "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0], support: fixed}\n"
-          "  - {name: tip, shape: box, mass: 1.0, edges: [0.2, 0.2, 0.2], centroid: [1.203109, 0, 0], support: fixed}\n"
           "  - name: bob\n"
           "    shape: box\n"
           "    mass: 1.0\n"
           "    edges: [" << a << ", " << a << ", " << a << "]\n"
           "    centroid: [3.0, " << d * std::sin(theta0) << ", " << -d * std::cos(theta0) << "]\n"
           "    support: {type: spherical, point: [3.0, 0.0, 0.0]}\n"
-          "tube:\n"
-          "  length: 0.8\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0.0, 0.0]\n  axis: [1.0, 0.0, 0.0]\n"
-          "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
-          "  mesh: {axial: 4, circumferential: 6}\n"
-          "  ends: {root: hub, tip: tip, ring: rigid}\n"
           "analyses:\n"
-          "  - {type: transient, duration: 3.0, output_interval: 0.01, gravity: [0, 0, " << -g << "], rtol: 1.0e-6, formulation: index3}\n"
+          "  - {type: transient, duration: 3.0, output_interval: 0.01, gravity: [0, 0, " << -g << "], rtol: 1.0e-8, atol_position: 1.0e-9, formulation: index3}\n"
           "output: {file: pendulum.h5, xdmf: false}\n";
   std::ofstream(dir / "pendulum.yaml") << yaml.str();
   const auto r = run("run pendulum.yaml", dir);
@@ -417,7 +412,10 @@ TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
 }
 
 // A body-to-body spherical joint (`joints:`, issue #15 item 4): a double physical pendulum of two
-// cubes, the first on a spherical support, the second hung from a point of the first. Started
+// cubes, the first on a spherical support, the second hung from a point of the first; rigid
+// bodies alone, no tube. Index 2: at index 3 these 24 coordinates stop at t = 5e-7 s
+// (IDA_CONV_FAIL) — alone, the multipliers' round-off, amplified by c_j², fails the Newton test
+// that a tube's hundreds of converged components used to dilute (docs/validation.md §6). Started
 // along one of its small-oscillation modes it swings at that mode's frequency alone. The modes
 // come from the 2×2 pencil of the linearized Lagrangian, written here (angles θ1 of the first
 // cube about the pivot, θ2 of the second about the joint; cubes have isotropic inertia m a²/6):
@@ -447,22 +445,15 @@ TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
     };
     yaml << "scenario: double_pendulum\n"
             "bodies:\n"
-            "  - {name: hub, shape: hexagonal_prism, mass: 20.0, side: 0.35, height: 1.8, centroid: [0, 0, 0], support: fixed}\n"
-            "  - {name: tip, shape: box, mass: 1.0, edges: [0.2, 0.2, 0.2], centroid: [1.203109, 0, 0], support: fixed}\n"
             "  - {name: upper, shape: box, mass: " << m1 << ", edges: [" << a << ", " << a << ", " << a << "], centroid: "
          << v3(c1) << ", support: {type: spherical, point: " << v3(P) << "}}\n"
             "  - {name: lower, shape: box, mass: " << m2 << ", edges: [" << a << ", " << a << ", " << a << "], centroid: "
          << v3(c2) << "}\n"
             "joints:\n"
             "  - {type: spherical, bodies: [upper, lower], point: " << v3(J) << "}\n"
-            "tube:\n"
-            "  length: 0.8\n  radius: 0.05\n  thickness: 1.0e-3\n  origin: [0.303109, 0.0, 0.0]\n  axis: [1.0, 0.0, 0.0]\n"
-            "  material: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 1600.0}\n"
-            "  mesh: {axial: 4, circumferential: 6}\n"
-            "  ends: {root: hub, tip: tip, ring: rigid}\n"
             "analyses:\n"
             "  - {type: transient, duration: " << 3.2 * period_expected << ", output_interval: " << period_expected / 100.0
-         << ", gravity: [0, 0, " << -g << "], rtol: 1.0e-7, formulation: index3}\n"
+         << ", gravity: [0, 0, " << -g << "], rtol: 1.0e-8, atol_position: 1.0e-9, formulation: index2}\n"
             "output: {file: dp.h5, xdmf: false}\n";
     std::ofstream(dir / "dp.yaml") << yaml.str();
     const auto r = run("run dp.yaml", dir);
