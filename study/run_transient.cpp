@@ -105,6 +105,12 @@ integrators::MultibodyDaeOptions dae_options(const scenario::TransientAnalysisSp
   o.gravity = t.gravity;
   const scenario::ProfileSpec p = t.pressure;
   o.pressure = [p](double time) { return p.at(time); };
+  if (t.has_support_motion) {  // the supported rings follow μ(t) × their displacement
+    const scenario::ProfileSpec mu = t.support_motion;
+    o.support_motion = [mu](double time) { return mu.at(time); };
+    o.support_motion_rate = [mu](double time) { return mu.rate(time); };
+    o.support_motion_acceleration = [mu](double time) { return mu.acceleration(time); };
+  }
   for (const auto& th : t.thrusters) {
     const int k = body_index(sys, th.body);
     if (k < 0) throw std::invalid_argument("thruster on unknown body '" + th.body + "'");
@@ -207,7 +213,12 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   const FrameCallback& on_frame = hooks.on_frame;
   const auto t_start = Clock::now();
   const int hub = main_body(spec);
-  const auto& hub_body = sys.bodies()[static_cast<size_t>(hub)];
+  // A tube held by ring supports alone has no body: its "spin" is the frame's and its surface
+  // moves relative to the ground.
+  const model::BodyModel* hub_body = sys.bodies().empty() ? nullptr : &sys.bodies()[static_cast<size_t>(hub)];
+  auto hub_spin = [hub_body](const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    return hub_body ? body_spin_rate(*hub_body, q, v) : 0.0;
+  };
   const int stop_index = t.stop_rotation > 0.0 ? body_index(sys, t.stop_body) : -1;
   const model::BodyModel* stop_body = stop_index >= 0 ? &sys.bodies()[static_cast<size_t>(stop_index)] : nullptr;
   const bool inertial_energy = t.frame != Frame::Rotating;  // rotating: the Jacobi integral of the frame
@@ -295,7 +306,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     io.klu_btf = t.linear_solver != L::KluNoBtf;
     io.sparse_lu = sys.solver_choices().sparse_lu;
   }
-  if (resume) io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
+  // The first step as at every restart (TransientDriver::restart_at) and resume: IDAS's own,
+  // scaled by |y'0| in the error weights, is ~5e-9 s where a run starts with large accelerations
+  // and a tight atol (a tilted top spinning at 2 rad/s, atol_position 1e-9), and at such steps
+  // the Newton iteration fails at t0 (ida_integrator.hpp, "Initial step").
+  io.initial_step = std::min(1e-3 * t.output_interval, 1e-4);
   // The loads' kinks (ramp starts and ends, steps): the driver restarts the integrator there.
   integrators::TransientSchedule schedule;
   schedule.t0 = t0;
@@ -308,6 +323,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     schedule.kinks.push_back(p.start + p.duration);
   };
   add_kinks(t.pressure);
+  if (t.has_support_motion) add_kinks(t.support_motion);
   if (t.frame == Frame::Rotating) add_kinks(t.spin);
   for (const auto& th : t.thrusters) add_kinks(th.force);
   integrators::TransientDriver driver(dae, io, schedule, rotation);
@@ -381,10 +397,15 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   auto add_surface = [&](output::TransientFrame& f) {
     if (xmf_path.empty() || mesh.vis_points.rows() == 0) return;
     const Eigen::VectorXd x = study::vis_field(sys, vis_k, f.q);
-    const body::NcfVector e = f.q.segment<body::kNcfCoords>(hub_body.offset);
-    const Eigen::Matrix3d Rh = body::rotation_from_ncf(hub_body.frame, e);
+    Eigen::Matrix3d Rh = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d rh = Eigen::Vector3d::Zero(), rh0 = Eigen::Vector3d::Zero();
+    if (hub_body) {
+      const body::NcfVector e = f.q.segment<body::kNcfCoords>(hub_body->offset);
+      Rh = body::rotation_from_ncf(hub_body->frame, e);
+      rh = e.head<3>();
+      rh0 = hub_body->frame.ri;
+    }
     const Eigen::Matrix3d Rf = Eigen::AngleAxisd(f.frame_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Vector3d rh = e.head<3>(), rh0 = hub_body.frame.ri;
     f.surface_position.resize(x.size());
     f.surface_displacement.resize(x.size());
     for (Eigen::Index p = 0; p < mesh.vis_points.rows(); ++p) {
@@ -416,6 +437,9 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const Eigen::VectorXd Qt = dae.thrust_load(time, q);
     double power = Qt.dot(w) + dae.gravity_load(time).dot(w);
     if (!inertial_energy) power += dae.frame_power(time, q, v);
+    // The moving supports' work: their reaction −Φ_qᵀλ on Φ_q v = μ̇ c, i.e. −μ̇ λᵀc.
+    if (t.has_support_motion)
+      power -= dae.support_rate_at(time) * dae.constraint_scale() * yy.segment(2 * n, m).dot(sys.constraints().rates());
     const double diss = dae.damping_power(v, w);  // D acts on the relative velocities
     // The thrusters' torque about Z is (Eq)ᵀ Q_t (a virtual rotation about Z); elastic,
     // pressure and joint forces exert none on the free-spinning structure.
@@ -472,9 +496,10 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     f.dissipated = Wd;
     f.balance_error = E - E0 - Wp - Wt + Wd;
     f.angular_momentum_error = f.angular_momentum - H0 - Ht;
-    f.constraint_norm = sys.constraints().residual(f.q).norm();
-    f.velocity_constraint_norm = (sys.constraint_jacobian(f.q) * f.v).norm();
-    f.spin_rate = f.frame_rate + body_spin_rate(hub_body, f.q, f.v);
+    f.constraint_norm = dae.position_residual(time, f.q).norm();  // the prescribed support motion taken off
+    f.velocity_constraint_norm =
+        (sys.constraint_jacobian(f.q) * f.v - dae.support_rate_at(time) * sys.constraints().rates()).norm();
+    f.spin_rate = f.frame_rate + hub_spin(f.q, f.v);
     f.wrinkle_indicator = wrinkle_indicator(sys, f.q, t.wrinkle_threshold);
     f.axis_deflection = model::axis_deflection(sys, f.q);
     if (sys.tube().n_elements() > 0) {  // rigid bodies alone: no membrane stress (0 in the file)
@@ -536,14 +561,14 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   observer.on_roots = [&](double time, const Eigen::VectorXd& yr, const std::vector<int>& found) {
     if (sum.buckling_time < 0.0 && found.size() > 1 && found[1] > 0) {
       sum.buckling_time = time;
-      sum.buckling_spin = dae.spin_at(time) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
+      sum.buckling_spin = dae.spin_at(time) + hub_spin(yr.head(n), yr.segment(n, n));
       writer->add_event("local_buckling", time, sum.buckling_spin);
       log << (tty ? "\r" : "") << "spinflate: membrane stress reaches the local buckling stress at t = " << time
           << " s, spin " << sum.buckling_spin << " rad/s" << (tty ? "\033[K\n" : "\n");
     }
     if (sum.wrinkle_time < 0.0 && !found.empty() && found[0] > 0) {
       sum.wrinkle_time = time;
-      sum.wrinkle_spin = dae.spin_at(time) + body_spin_rate(hub_body, yr.head(n), yr.segment(n, n));
+      sum.wrinkle_spin = dae.spin_at(time) + hub_spin(yr.head(n), yr.segment(n, n));
       sum.wrinkle_pressure = t.pressure.at(time);
       writer->add_event("wrinkle_onset", sum.wrinkle_time, sum.wrinkle_spin);
       log << (tty ? "\r" : "") << "spinflate: wrinkle onset (IDAS root) at t = " << std::setprecision(6) << time

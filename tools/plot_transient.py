@@ -148,6 +148,8 @@ class Transient:
             mesh = f["mesh"] if "mesh" in f else None
             self.ref = (np.asarray(mesh["nodes"][()], dtype=float)
                         if mesh is not None and "nodes" in mesh else None)
+            if self.ref is not None and len(self.ref) == 0:
+                self.ref = None   # rigid bodies alone: no tube to draw or to take rings of
             self.ring = None
             if self.ref is not None:
                 from plot_campbell import rings_of   # tools/plot_campbell.py

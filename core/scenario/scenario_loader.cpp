@@ -424,7 +424,10 @@ std::vector<std::string> transient_keys(const std::vector<std::string>& onset_ke
                                 "thrusters", "loads", "damping", "rtol", "atol_position", "max_order", "max_step", "max_steps",
                                 "linear_solver", "jacobian_refresh", "max_newton_iterations", "initial", "wrinkle_threshold", "buckling_knockdown", "modal_snapshots", "cross_check",
                                 "stop_spin", "stop_rotation", "gravity", "growth_fit"};
-  if (onset_keys.empty()) keys.push_back("duration");
+  if (onset_keys.empty()) {
+    keys.push_back("duration");
+    keys.push_back("support_motion");
+  }
   keys.insert(keys.end(), onset_keys.begin(), onset_keys.end());
   return keys;
 }
@@ -592,6 +595,12 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.modal_every = read_int_at_least(mm, "every", 0, 1);  // 0: none
     t.modal_modes = read_int_in(mm, "modes", 1, 50, t.modal_modes);
     mm.finish();
+  }
+  if (!onset) {
+    if (const auto sm = map.optional("support_motion")) {
+      t.has_support_motion = true;
+      t.support_motion = read_profile(*sm, "1, a factor on the supports' displacements", false, 1e6);
+    }
   }
   if (const auto c = map.optional("cross_check")) {
     MapReader cm = c->as_map();
@@ -929,7 +938,7 @@ void check_without_tube(const ValueReader& item, const AnalysisSpec& analysis) {
     map.required("growth_fit").fail("a growth fit of the tube tip in a scene without a tube", "no growth_fit, or a tube");
 }
 
-std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec& tube) {
+std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec& tube, bool has_bodies) {
   const std::vector<ValueReader> items = list.as_sequence();
   if (items.empty()) list.fail("the list of analyses is empty", "a non-empty sequence of maps, e.g. [{type: modal}]");
   std::vector<AnalysisSpec> analyses;
@@ -937,6 +946,11 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
   for (const ValueReader& item : items) {
     analyses.push_back(read_analysis(item, tube));
     if (!tube.present) check_without_tube(item, analyses.back());
+    // The co-rotating frame follows the main satellite: a tube held by ring supports has none.
+    if (const auto* tr = std::get_if<TransientAnalysisSpec>(&analyses.back()))
+      if (!has_bodies && tr->frame == TransientAnalysisSpec::Frame::CoRotating)
+        item.as_map().required("frame").fail("a co-rotating frame without a body to follow",
+                                             "inertial, or rotating (at the prescribed `spin`)");
     // An open section has no ring centroids, wrinkle indicator or ring harmonics, which the
     // transient's observers, sweeps' tracking and onset criteria read: statics and modes only.
     const bool kept = std::holds_alternative<ModalAnalysisSpec>(analyses.back()) ||
@@ -944,10 +958,21 @@ std::vector<AnalysisSpec> read_analyses(const ValueReader& list, const TubeSpec&
     if (tube.mesh.arc > 0.0 && !kept)
       item.as_map().required("type").fail("an open section (tube.mesh.arc) in this analysis",
                                           "modal or static on an open section; the other analyses need a closed tube");
-    // A prescribed support motion is scaled by a load path's factor: no other analysis has one.
-    if (moved && !std::holds_alternative<StaticAnalysisSpec>(analyses.back()))
+    // A prescribed support motion is scaled by a load path's factor, or in a transient by its
+    // `support_motion` profile: no other analysis has one.
+    const auto* transient = std::get_if<TransientAnalysisSpec>(&analyses.back());
+    if (transient && transient->has_support_motion && !moved)
+      item.as_map().required("support_motion").fail("a support motion without a support displacement",
+                                                    "tube.supports[].displacement on the rings it moves");
+    if (moved && transient && !transient->has_support_motion)
+      item.as_map().required("type").fail("a prescribed support displacement (tube.supports) in a transient without "
+                                          "support_motion",
+                                          "support_motion: {to: 1, duration: T} (the factor on the displacements, "
+                                          "smooth from 0), or type: static");
+    if (moved && !transient && !std::holds_alternative<StaticAnalysisSpec>(analyses.back()))
       item.as_map().required("type").fail("a prescribed support displacement (tube.supports) in this analysis",
-                                          "type: static, whose load factor scales it; elsewhere supports hold in place");
+                                          "type: static (its load factor scales it) or type: transient with "
+                                          "support_motion; elsewhere supports hold in place");
   }
   return analyses;
 }
@@ -994,7 +1019,7 @@ ScenarioSpec read_scenario(ReadContext& ctx, const YAML::Node& root) {
     MapReader s = solver->as_map();
     spec.solver = read_solver(s);
   }
-  spec.analyses = read_analyses(map.required("analyses"), spec.tube);
+  spec.analyses = read_analyses(map.required("analyses"), spec.tube, !spec.bodies.empty());
   spec.output.file = spec.name + ".h5";
   if (const auto output = map.optional("output")) {
     MapReader o = output->as_map();

@@ -194,6 +194,12 @@ struct ProfileSpec {
     const double s = (t - start) / duration;
     return (to - from) / duration * (smooth ? 6.0 * s * (1.0 - s) : 1.0);
   }
+  /// d²/dt² at(t) (the right derivative at the kinks; 0 on a linear ramp and a step).
+  double acceleration(double t) const {
+    if (!smooth || duration <= 0.0 || t < start || t >= start + duration) return 0.0;
+    const double s = (t - start) / duration;
+    return (to - from) / (duration * duration) * 6.0 * (1.0 - 2.0 * s);
+  }
   static ProfileSpec constant(double v) { ProfileSpec p; p.from = p.to = v; return p; }
 };
 
@@ -272,6 +278,10 @@ struct TransientAnalysisSpec {
   /// (thruster spin-up) or pressure (pressure ramp), both linearizations; points 0: none.
   int cross_check_points = 0;
   double cross_check_to = 0.0;    ///< end of the swept range (rad/s or Pa); 0: the run's final value
+  /// `support_motion`: the factor μ(t) on every `tube.supports[].displacement` (1: the whole
+  /// displacement); the supported rings follow μ(t) × their displacement. Only with one given.
+  bool has_support_motion = false;
+  ProfileSpec support_motion;
 };
 
 /// `type: onset` — where does the structure go unstable in time? One transient per ramp duration,

@@ -29,6 +29,11 @@ MultibodyDae::MultibodyDae(const model::SystemModel& sys, MultibodyDaeOptions op
   s_ = sys.stiffness_scale();
   D_ = model::rayleigh_damping(sys, opt_.rayleigh_mass, opt_.rayleigh_stiffness);
   J0_ = sys.constraint_jacobian(Eigen::VectorXd::Zero(n_));
+  if (opt_.support_motion) {
+    rates_ = sys.constraints().rates();
+    if (!opt_.support_motion_rate || !opt_.support_motion_acceleration)
+      throw std::invalid_argument("MultibodyDae: a support motion needs its rate and acceleration");
+  }
   if (opt_.gravity.squaredNorm() > 0.0) Mg_ = M_ * model::uniform_field_coordinates(sys);
 
   // The pattern: the Jacobian with every structurally possible entry non-zero.
@@ -111,6 +116,8 @@ void MultibodyDae::residual(double t, const Eigen::VectorXd& y, const Eigen::Vec
   sys_.constraint_jacobian(q_, Jq_);
   forces(t, q_, v_, f_);
   sys_.constraints().residual(q_, phi_);
+  const bool moving = rates_.size() > 0;
+  if (moving) phi_.noalias() -= support_motion_at(t) * rates_;
   r.resize(size_);
   r.head(n_) = yp.head(n_) - v_;
   r.segment(n_, n_).noalias() = M_ * yp.segment(n_, n_);
@@ -122,6 +129,7 @@ void MultibodyDae::residual(double t, const Eigen::VectorXd& y, const Eigen::Vec
     const auto mu = y.segment(2 * n_ + m_, m_);
     r.head(n_).noalias() += Jq_.transpose() * mu;
     r.segment(2 * n_, m_).noalias() = s_ * (Jq_ * v_);
+    if (moving) r.segment(2 * n_, m_).noalias() -= (s_ * support_rate_at(t)) * rates_;
     r.segment(2 * n_ + m_, m_) = s_ * phi_;
   }
 }
@@ -212,8 +220,9 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   // 1. Positions onto Φ = 0 by M-orthogonal Newton corrections (none where the drift is within
   //    the caller's tolerance: see the header).
   Eigen::VectorXd q = q_in;
+  const bool moving = rates_.size() > 0;
   for (int it = 0; it < 20; ++it) {
-    const Eigen::VectorXd phi = sys_.constraints().residual(q);
+    const Eigen::VectorXd phi = position_residual(t0, q);
     if (it == 0 && phi.lpNorm<Eigen::Infinity>() <= position_tolerance) break;
     if (phi.norm() <= 1e-14 * (1.0 + q.norm())) break;
     kkt(q, ms);
@@ -226,6 +235,7 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   kkt(q, ms);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(n_ + m_);
   b.head(n_) = M_ * v_in;
+  if (moving) b.tail(m_) = (ms * support_rate_at(t0)) * rates_;  // Φ_q v = μ̇ c
   lu.solve_in_place(b);
   const Eigen::VectorXd v = b.head(n_);
   // 3. Accelerations and multipliers: M v̇ + sΦ_qᵀλ̂ = f, sΦ_q v̇ = −s(Φ_q(v) − Φ_q(0)) v.
@@ -236,6 +246,7 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   velocity_constraint_derivative(v, Jv);
   b.head(n_) = f;
   b.tail(m_) = -s_ * (Jv * v);
+  if (moving) b.tail(m_) += (s_ * support_acceleration_at(t0)) * rates_;  // Φ_q v̇ + (Φ_q v)_q v = μ̈ c
   lu.solve_in_place(b);
   y0 = Eigen::VectorXd::Zero(size_);
   yp0 = Eigen::VectorXd::Zero(size_);
@@ -244,6 +255,12 @@ void MultibodyDae::consistent_initial(double t0, const Eigen::VectorXd& q_in, co
   y0.segment(2 * n_, m_) = b.tail(m_);
   yp0.head(n_) = v;
   yp0.segment(n_, n_) = b.head(n_);
+}
+
+Eigen::VectorXd MultibodyDae::position_residual(double t, const Eigen::VectorXd& q) const {
+  Eigen::VectorXd phi = sys_.constraints().residual(q);
+  if (rates_.size() > 0) phi -= support_motion_at(t) * rates_;
+  return phi;
 }
 
 Eigen::VectorXd MultibodyDae::absolute_tolerances(double position, double time_scale) const {

@@ -53,6 +53,10 @@ struct MultibodyDaeOptions {
   std::function<double(double t)> frame_angle;
   /// Event functions g(t, q) for IDAS root finding (e.g. wrinkle indicator − 1).
   std::vector<std::function<double(double t, const Eigen::VectorXd& q)>> events;
+  /// Prescribed support motion (tube.supports[].displacement): the constraint rows with a rate c
+  /// (ConstraintSet::set_rate) follow Φ(q) = μ(t) c, so that Φ_q v = μ̇ c and the acceleration
+  /// constraint gains μ̈ c. μ, μ̇, μ̈ (empty: μ = 0, every support holds in place).
+  std::function<double(double t)> support_motion, support_motion_rate, support_motion_acceleration;
 };
 
 class MultibodyDae : public DaeSystem {
@@ -81,7 +85,7 @@ class MultibodyDae : public DaeSystem {
 
   /// Consistent y0, ẏ0 from positions and velocities (docs/theory/dae_formulations.md §3): q projected onto Φ = 0, v
   /// M-orthogonally onto Φ_q v = 0, μ = 0, and [v̇; λ] from the KKT system with the acceleration
-  /// constraint.
+  /// constraint (with a support motion: Φ = μ(t0) c, Φ_q v = μ̇ c, and μ̈ c in the acceleration rows).
   ///
   /// `position_tolerance`: q is left as it is where max |Φ_i(q0)| is at most this (Φ in metres
   /// for joints, dimensionless for the unit-vector rigidity conditions; the bodies are ~1 m).
@@ -97,6 +101,14 @@ class MultibodyDae : public DaeSystem {
   Eigen::VectorXd absolute_tolerances(double position, double time_scale) const;
 
   double pressure_at(double t) const { return opt_.pressure ? opt_.pressure(t) : 0.0; }
+  /// μ(t), μ̇(t), μ̈(t) of the prescribed support motion (0 without one).
+  double support_motion_at(double t) const { return opt_.support_motion ? opt_.support_motion(t) : 0.0; }
+  double support_rate_at(double t) const { return opt_.support_motion_rate ? opt_.support_motion_rate(t) : 0.0; }
+  double support_acceleration_at(double t) const {
+    return opt_.support_motion_acceleration ? opt_.support_motion_acceleration(t) : 0.0;
+  }
+  /// Φ(q) − μ(t) c: what the constraints leave of the positions, the prescribed motion taken off.
+  Eigen::VectorXd position_residual(double t, const Eigen::VectorXd& q) const;
   double spin_at(double t) const { return opt_.spin_rate ? opt_.spin_rate(t) : opt_.spin; }
   double spin_acceleration_at(double t) const { return opt_.spin_acceleration ? opt_.spin_acceleration(t) : 0.0; }
   /// A new frame rate Ω(t), Ω̇(t) (the pattern holds the frame terms whatever the rate). The
@@ -145,6 +157,7 @@ class MultibodyDae : public DaeSystem {
   assembly::Triplets triplets_;                   // reused buffer (small blocks)
   // Buffers of residual() and jacobian(): sized on the first call, reused after.
   Eigen::VectorXd q_, v_, f_, phi_, lambda_, mu_;
+  Eigen::VectorXd rates_;  ///< c of the prescribed support motion (m per unit μ); empty: none
   SparseMatrix Jq_, Jv_;
   model::TangentWorkspace tangent_;
   BlockSlots slots_;

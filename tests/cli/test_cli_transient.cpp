@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -413,9 +414,9 @@ TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
 
 // A body-to-body spherical joint (`joints:`, issue #15 item 4): a double physical pendulum of two
 // cubes, the first on a spherical support, the second hung from a point of the first; rigid
-// bodies alone, no tube. Index 2: at index 3 these 24 coordinates stop at t = 5e-7 s
-// (IDA_CONV_FAIL) — alone, the multipliers' round-off, amplified by c_j², fails the Newton test
-// that a tube's hundreds of converged components used to dilute (docs/validation.md §6). Started
+// bodies alone, no tube. Index 2 at atol_position 1e-9: at index 3 that atol is below the
+// multipliers' Newton round-off floor (ida_integrator.hpp) and the run stops at t = 5e-6 s; the
+// dormant tube this test once carried hid the floor in its hundreds of converged components. Started
 // along one of its small-oscillation modes it swings at that mode's frequency alone. The modes
 // come from the 2×2 pencil of the linearized Lagrangian, written here (angles θ1 of the first
 // cube about the pivot, θ2 of the second about the joint; cubes have isotropic inertia m a²/6):
@@ -482,6 +483,70 @@ TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
     // errs by less than 1e-5 over the averaged half-periods; rtol 1e-9 moves neither period.
     EXPECT_NEAR(period, period_expected, 1e-4 * period_expected) << "mode " << mode + 1;
   }
+}
+
+// A body already spinning, alone (issue #15 item 4): a box of edges 0.2 × 0.2 × 0.6 m (m = 2 kg,
+// symmetric about its long axis a), its axis tilted β = 0.3 rad from Z, at rest in a frame that
+// turns about Z at Ω = 2 rad/s (`frame: rotating`): in space it starts with ω0 = Ω Z about an
+// axis that is not principal, and nothing acts on it. The torque-free symmetric top (closed form
+// in tests/dae/test_rigid_body_dae.cpp, (E1)): H = I1 ω0 + (I3 − I1)(ω0·a) a is constant, the axis
+// keeps the angle θ to H (cos θ = I3 ω0·a / |H|) and precesses about it at Ω_p = |H| / I1, with
+// I1 = m (0.2² + 0.6²)/12, I3 = m (2 · 0.2²)/12. The axis in space is the frame's v turned by
+// the frame angle; its precession angle is fitted over 10 s (1.1 turns).
+TEST(CliTransient, AFreeTopAlreadySpinningPrecessesAboutItsAngularMomentum) {
+  const fs::path dir = temp_dir("top");
+  const double m = 2.0, beta = 0.3, spin = 2.0;
+  const double I1 = m * (0.04 + 0.36) / 12.0, I3 = m * 0.08 / 12.0;
+  const Eigen::Vector3d a0(0.0, -std::sin(beta), std::cos(beta)), w0(0.0, 0.0, spin);
+  const Eigen::Vector3d H = I1 * w0 + (I3 - I1) * w0.dot(a0) * a0;
+  const Eigen::Vector3d h = H.normalized();
+  const double cos_theta = I3 * w0.dot(a0) / H.norm(), precession = H.norm() / I1;
+  std::ostringstream yaml;
+  yaml.precision(17);
+  yaml << "scenario: top\n"
+          "bodies:\n"
+          "  - {name: top, shape: box, mass: " << m << ", edges: [0.2, 0.2, 0.6], centroid: [0, 0, 0],\n"
+          "     axes: {x: [1, 0, 0], z: [0, " << a0.y() << ", " << a0.z() << "]}}\n"
+          "analyses:\n"
+          "  - {type: transient, duration: 10.0, output_interval: 0.02, frame: rotating, spin: " << spin
+       << ", rtol: 1.0e-8, atol_position: 1.0e-9}\n"
+          "output: {file: top.h5, xdmf: false}\n";
+  std::ofstream(dir / "top.yaml") << yaml.str();
+  const auto r = run("run top.yaml", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const hid_t f = H5Fopen((dir / "top.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::vector<double> t = read_vector(f, "/transient/time");
+  const std::vector<double> angle = read_vector(f, "/transient/frame_angle_rad");
+  hsize_t dims[2];
+  const std::vector<double> q = read_matrix(f, "/transient/q", dims);
+  H5Fclose(f);
+  ASSERT_EQ(dims[1], 12u);  // the body's natural coordinates are the whole model
+  ASSERT_EQ(t.size(), 501u);
+  // A basis of the plane normal to H, for the precession angle.
+  const Eigen::Vector3d e1 = (a0 - a0.dot(h) * h).normalized(), e2 = h.cross(e1);
+  double worst_cone = 0.0, worst_centroid = 0.0, phi = 0.0, previous = 0.0;
+  double st = 0.0, sp = 0.0, stt = 0.0, stp = 0.0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    const double* e = &q[k * 12];
+    const Eigen::Vector3d v_frame(e[9], e[10], e[11]), centroid(e[0], e[1], e[2]);
+    const Eigen::Vector3d a = Eigen::AngleAxisd(angle[k], Eigen::Vector3d::UnitZ()) * v_frame;
+    worst_cone = std::max(worst_cone, std::abs(a.dot(h) - cos_theta));
+    worst_centroid = std::max(worst_centroid, centroid.norm());
+    const double wrapped = std::atan2(a.dot(e2), a.dot(e1));
+    if (k > 0) phi += std::remainder(wrapped - previous, 2.0 * std::acos(-1.0));
+    previous = wrapped;
+    st += t[k], sp += phi, stt += t[k] * t[k], stp += t[k] * phi;
+  }
+  const double N = static_cast<double>(t.size());
+  const double rate = (N * stp - st * sp) / (N * stt - st * st);
+  std::printf("[top] precession %.7f rad/s, |H|/I1 %.7f rad/s (%.2e); max |a.h - cos theta| %.2e; centroid %.2e m\n",
+              rate, precession, rate / precession - 1.0, worst_cone, worst_centroid);
+  EXPECT_NEAR(rate, precession, 1e-5 * precession);
+  // The global error of 14 800 steps, each within atol 1e-9 m: ~1.5e-5 (measured 1.1e-5, 9e-7 m).
+  EXPECT_LT(worst_cone, 1e-4);
+  EXPECT_LT(worst_centroid, 1e-5);
+  EXPECT_NEAR(t.back(), 10.0, 1e-12);
 }
 
 // (b) Bad transient input: exit 2, one line on stderr naming the key, no file.

@@ -25,3 +25,5 @@ spinflate_test(test_thrust_onset SOURCES test_thrust_onset.cpp LIBS spinflate_st
 # An onset over a load fixed in space, on a coarse tube (~4 s).
 spinflate_test(test_load_onset SOURCES test_load_onset.cpp LIBS spinflate_study)
 spinflate_test(test_prescribed_support SOURCES test_prescribed_support.cpp LIBS spinflate_study)
+# Supports moved in time (support_motion): a tube pulled slowly stretches as the bar does (~2 s).
+spinflate_test(test_support_motion SOURCES test_support_motion.cpp LIBS spinflate_study)
