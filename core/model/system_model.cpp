@@ -42,9 +42,12 @@ SystemModel::SystemModel(ShellModel tube, std::vector<BodyModel> bodies, constra
   frame_ = rotating_frame_matrices(M_);
   K0_ = tangent_stiffness(q0_, Eigen::VectorXd());
   stiffness_scale_ = K0_.diagonal().cwiseAbs().mean();
-  // Rigid bodies alone have no stiffness: scale the constraint rows to the mass instead (the
-  // mass per 1 s^2, the size of c_j^2 M in the DAE's Newton matrix at steps of order a second).
-  if (!(stiffness_scale_ > 0.0) && n_ > 0) stiffness_scale_ = M_.diagonal().cwiseAbs().mean();
+  // Rigid bodies alone have no stiffness: scale the constraint rows as a stiffness of their
+  // mass with a time scale of 0.1 s, s = mean|diag M| / (0.1 s)^2. Measured on the double
+  // pendulum (tests/cli/test_cli_transient.cpp) at index 3, atol_position 1e-9: with mean|diag M|
+  // alone the multipliers' Newton round-off stops the run at t = 5e-6 s; x1e2 ... x1e6 all run,
+  // their periods equal to 1e-5.
+  if (!(stiffness_scale_ > 0.0) && n_ > 0) stiffness_scale_ = M_.diagonal().cwiseAbs().mean() / (0.1 * 0.1);
 }
 
 Eigen::VectorXd SystemModel::elastic_force(const Eigen::VectorXd& q) const {

@@ -414,9 +414,9 @@ TEST(CliTransient, BodyOnASphericalJointSwingsAsAPhysicalPendulum) {
 
 // A body-to-body spherical joint (`joints:`, issue #15 item 4): a double physical pendulum of two
 // cubes, the first on a spherical support, the second hung from a point of the first; rigid
-// bodies alone, no tube. Index 2 at atol_position 1e-9: at index 3 that atol is below the
-// multipliers' Newton round-off floor (ida_integrator.hpp) and the run stops at t = 5e-6 s; the
-// dormant tube this test once carried hid the floor in its hundreds of converged components. Started
+// bodies alone, no tube, in both formulations at atol_position 1e-9 (at index 3 the constraint
+// rows' scale once left the multipliers' Newton round-off above that atol, ida_integrator.hpp, and
+// the run stopped at t = 5e-6 s; the dormant tube this test once carried hid it). Started
 // along one of its small-oscillation modes it swings at that mode's frequency alone. The modes
 // come from the 2×2 pencil of the linearized Lagrangian, written here (angles θ1 of the first
 // cube about the pivot, θ2 of the second about the joint; cubes have isotropic inertia m a²/6):
@@ -429,6 +429,7 @@ TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
   M << I1 + m1 * d1 * d1 + m2 * l1 * l1, m2 * l1 * d2, m2 * l1 * d2, I2 + m2 * d2 * d2;
   K << g * (m1 * d1 + m2 * l1), 0.0, 0.0, g * m2 * d2;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> modes(K, M);
+  for (const char* formulation : {"index2", "index3"}) {
   for (int mode = 0; mode < 2; ++mode) {
     const Eigen::Vector2d phi = modes.eigenvectors().col(mode) / modes.eigenvectors().col(mode).cwiseAbs().maxCoeff();
     const double eps = 0.005, th1 = eps * phi(0), th2 = eps * phi(1);
@@ -454,7 +455,7 @@ TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
             "  - {type: spherical, bodies: [upper, lower], point: " << v3(J) << "}\n"
             "analyses:\n"
             "  - {type: transient, duration: " << 3.2 * period_expected << ", output_interval: " << period_expected / 100.0
-         << ", gravity: [0, 0, " << -g << "], rtol: 1.0e-8, atol_position: 1.0e-9, formulation: index2}\n"
+         << ", gravity: [0, 0, " << -g << "], rtol: 1.0e-8, atol_position: 1.0e-9, formulation: " << formulation << "}\n"
             "output: {file: dp.h5, xdmf: false}\n";
     std::ofstream(dir / "dp.yaml") << yaml.str();
     const auto r = run("run dp.yaml", dir);
@@ -475,13 +476,17 @@ TEST(CliTransient, TwoBodiesOnASphericalJointSwingAsADoublePendulumMode) {
       if ((y[k - 1] > 0) != (y[k] > 0)) crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]));
     ASSERT_GE(crossings.size(), 5u) << "mode " << mode;
     const double period = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
-    std::printf("[double pendulum] mode %d: period %.6f s, linearized %.6f s (%zu crossings)\n", mode + 1, period,
-                period_expected, crossings.size());
+    std::printf("[double pendulum] %s mode %d: period %.6f s, linearized %.6f s (%zu crossings)\n", formulation,
+                mode + 1, period, period_expected, crossings.size());
     // Amplitude ε = 0.005 rad: the period's nonlinear correction is c ε² with c of order 1 (a
     // simple pendulum's 1/16; measured here: at ε = 0.02 mode 2 ran 5.6e-4 long, at 0.005 4e-5,
     // the ε² ratio). The crossings' linear interpolation between frames 1/100 of a period apart
     // errs by less than 1e-5 over the averaged half-periods; rtol 1e-9 moves neither period.
-    EXPECT_NEAR(period, period_expected, 1e-4 * period_expected) << "mode " << mode + 1;
+    // Index 3 keeps v out of the error test: its phase error is about twice index 2's (measured
+    // 6e-5 and 1.05e-4 against 2e-5 and 5e-5).
+    const double tolerance = std::string(formulation) == "index3" ? 2e-4 : 1e-4;
+    EXPECT_NEAR(period, period_expected, tolerance * period_expected) << formulation << " mode " << mode + 1;
+  }
   }
 }
 
