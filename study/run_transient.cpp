@@ -138,7 +138,7 @@ integrators::MultibodyDaeOptions dae_options(const scenario::TransientAnalysisSp
   }
   o.rayleigh_mass = t.rayleigh_mass;
   o.rayleigh_stiffness = t.rayleigh_stiffness;
-  if (sys.tube().n_elements() == 0) return o;  // rigid bodies alone: no wall to wrinkle or buckle
+  if (!sys.has_tube()) return o;  // rigid bodies alone: no wall to wrinkle or buckle
   const double threshold = t.wrinkle_threshold;
   o.events.push_back([&sys, threshold](double, const Eigen::VectorXd& q) { return wrinkle_indicator(sys, q, threshold) - 1.0; });
   // The shell's own criterion (docs/theory/wrinkling_criteria.md §2): the most compressive membrane stress reaching the
@@ -300,8 +300,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     // Rigid bodies alone (no tube): the reduced matrix [c_j^2 M, s Phi_q^T; s Phi_q, 0] has no
     // stiffness to balance c_j^2 M against the constraint rows, and KLU finds it numerically
     // singular at the first steps (rcond ~ 1e-28); the whole Newton matrix factors well.
-    const bool shell = sys.n_tube_coordinates() > 0;
-    const bool reduced = t.linear_solver == L::Reduced || (t.linear_solver == L::Auto && index3 && shell);
+    const bool reduced = t.linear_solver == L::Reduced || (t.linear_solver == L::Auto && index3 && sys.has_tube());
     io.linear_solver = reduced ? integrators::IdaOptions::LinearSolver::Reduced : integrators::IdaOptions::LinearSolver::Klu;
     io.klu_btf = t.linear_solver != L::KluNoBtf;
     io.sparse_lu = sys.solver_choices().sparse_lu;
@@ -437,9 +436,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     const Eigen::VectorXd Qt = dae.thrust_load(time, q);
     double power = Qt.dot(w) + dae.gravity_load(time).dot(w);
     if (!inertial_energy) power += dae.frame_power(time, q, v);
-    // The moving supports' work: their reaction −Φ_qᵀλ on Φ_q v = μ̇ c, i.e. −μ̇ λᵀc.
-    if (t.has_support_motion)
-      power -= dae.support_rate_at(time) * dae.constraint_scale() * yy.segment(2 * n, m).dot(sys.constraints().rates());
+    power += dae.support_power(time, yy);  // the moving supports' work
     const double diss = dae.damping_power(v, w);  // D acts on the relative velocities
     // The thrusters' torque about Z is (Eq)ᵀ Q_t (a virtual rotation about Z); elastic,
     // pressure and joint forces exert none on the free-spinning structure.
@@ -497,12 +494,11 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
     f.balance_error = E - E0 - Wp - Wt + Wd;
     f.angular_momentum_error = f.angular_momentum - H0 - Ht;
     f.constraint_norm = dae.position_residual(time, f.q).norm();  // the prescribed support motion taken off
-    f.velocity_constraint_norm =
-        (sys.constraint_jacobian(f.q) * f.v - dae.support_rate_at(time) * sys.constraints().rates()).norm();
+    f.velocity_constraint_norm = dae.velocity_residual(time, f.q, f.v).norm();
     f.spin_rate = f.frame_rate + hub_spin(f.q, f.v);
     f.wrinkle_indicator = wrinkle_indicator(sys, f.q, t.wrinkle_threshold);
     f.axis_deflection = model::axis_deflection(sys, f.q);
-    if (sys.tube().n_elements() > 0) {  // rigid bodies alone: no membrane stress (0 in the file)
+    if (sys.has_tube()) {  // rigid bodies alone: no membrane stress (0 in the file)
       const auto ms = model::most_compressive_membrane_stress(sys.tube(), f.q.head(sys.n_tube_coordinates()),
                                                               f.pressure, t.buckling_knockdown);
       f.min_membrane_stress = ms.sigma_min;
@@ -610,7 +606,7 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
          << 100.0 * f.time / t.duration << " %), h = " << std::scientific << std::setprecision(2) << st.last_step
          << " s, order " << st.last_order << ", spin " << std::fixed << std::setprecision(3) << f.spin_rate << " rad/s, P "
          << std::setprecision(0) << f.pressure << " Pa";
-    if (sys.n_tube_coordinates() > 0) line << ", wrinkle " << std::setprecision(3) << f.wrinkle_indicator;
+    if (sys.has_tube()) line << ", wrinkle " << std::setprecision(3) << f.wrinkle_indicator;
     line << ", ETA " << clock_text(done > 0 ? wall * (1.0 - done) / done : 0.0);
     log << (tty ? "\r" : "") << line.str() << (tty ? "\033[K" : "\n") << std::flush;
     return true;
@@ -668,19 +664,18 @@ TransientSummary run_transient_analysis(const scenario::ScenarioSpec& spec, cons
   out << "  time: " << sum.timing << "\n";
   out << "  final: spin " << last.spin_rate << " rad/s, P " << last.pressure << " Pa, |Phi| " << last.constraint_norm
       << " m, energy balance error " << last.balance_error << " J (kinetic " << last.kinetic << " J)\n";
-  if (sys.n_tube_coordinates() == 0) {
-    // rigid bodies alone: no wall to wrinkle or buckle
-  } else if (sum.wrinkle_time >= 0.0)
-    out << "  wrinkle onset at t = " << sum.wrinkle_time << " s, spin " << sum.wrinkle_spin << " rad/s, P "
-        << sum.wrinkle_pressure << " Pa\n";
-  else
-    out << "  no wrinkling (indicator below 1 throughout; threshold " << t.wrinkle_threshold << " of the radius)\n";
-  if (sys.n_tube_coordinates() == 0) {
-  } else if (sum.buckling_time >= 0.0)
-    out << "  local buckling stress reached at t = " << sum.buckling_time << " s, spin " << sum.buckling_spin << " rad/s\n";
-  else
-    out << "  membrane stress below the local buckling stress throughout (last: min principal " << last.min_membrane_stress
-        << " Pa, ratio " << last.buckling_ratio << ")\n";
+  if (sys.has_tube()) {  // rigid bodies alone have no wall to wrinkle or buckle
+    if (sum.wrinkle_time >= 0.0)
+      out << "  wrinkle onset at t = " << sum.wrinkle_time << " s, spin " << sum.wrinkle_spin << " rad/s, P "
+          << sum.wrinkle_pressure << " Pa\n";
+    else
+      out << "  no wrinkling (indicator below 1 throughout; threshold " << t.wrinkle_threshold << " of the radius)\n";
+    if (sum.buckling_time >= 0.0)
+      out << "  local buckling stress reached at t = " << sum.buckling_time << " s, spin " << sum.buckling_spin << " rad/s\n";
+    else
+      out << "  membrane stress below the local buckling stress throughout (last: min principal "
+          << last.min_membrane_stress << " Pa, ratio " << last.buckling_ratio << ")\n";
+  }
   if (t.growth_fit) {
     const std::string text = growth_fit_text(tip_track, t.growth_from, t.growth_until, resume, sum.growth);
     out << "  " << text << "\n";

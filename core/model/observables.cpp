@@ -58,7 +58,7 @@ std::vector<Eigen::Vector3d> ring_centroids(const mesh::ShellMesh& mesh, const E
 }
 
 double axis_deflection(const model::SystemModel& sys, const Eigen::VectorXd& q) {
-  if (sys.tube().n_elements() == 0) return 0.0;  // rigid bodies alone: no axis to leave
+  if (!sys.has_tube()) return 0.0;  // rigid bodies alone: no axis to leave
   const auto& mesh = sys.tube().mesh();
   double worst = 0.0;
   for (const Eigen::Vector3d& c : ring_centroids(mesh, q)) worst = std::max(worst, off_axis(mesh, c).norm());
@@ -71,7 +71,7 @@ Eigen::Vector3d tip_lateral_displacement(const model::SystemModel& sys, const Ei
 }
 
 double wrinkle_indicator(const model::SystemModel& sys, const Eigen::VectorXd& q, double threshold) {
-  if (sys.tube().n_elements() == 0) return 0.0;  // rigid bodies alone: no wall to wrinkle
+  if (!sys.has_tube()) return 0.0;  // rigid bodies alone: no wall to wrinkle
   const auto& mesh = sys.tube().mesh();
   const int na = mesh.axial, nc = mesh.circumferential;
   const std::vector<Eigen::Vector3d> centre = ring_centroids(mesh, q);

@@ -70,6 +70,8 @@ class SystemModel {
   const std::vector<CapModel>& caps() const { return caps_; }
   int n_coordinates() const { return n_; }
   int n_tube_coordinates() const { return tube_.n_coordinates(); }
+  /// false for rigid bodies alone (a scenario without `tube:`): the shell has no elements.
+  bool has_tube() const { return tube_.n_elements() > 0; }
   const Eigen::VectorXd& reference_coordinates() const { return q0_; }
   double total_mass() const;
 

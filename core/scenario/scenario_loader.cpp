@@ -596,11 +596,9 @@ TransientAnalysisSpec read_transient(MapReader& map, const std::vector<std::stri
     t.modal_modes = read_int_in(mm, "modes", 1, 50, t.modal_modes);
     mm.finish();
   }
-  if (!onset) {
-    if (const auto sm = map.optional("support_motion")) {
-      t.has_support_motion = true;
-      t.support_motion = read_profile(*sm, "1, a factor on the supports' displacements", false, 1e6);
-    }
+  if (const auto sm = map.optional("support_motion")) {  // not a key of an onset's runs (transient_keys)
+    t.has_support_motion = true;
+    t.support_motion = read_profile(*sm, "1, a factor on the supports' displacements", false, 1e6);
   }
   if (const auto c = map.optional("cross_check")) {
     MapReader cm = c->as_map();

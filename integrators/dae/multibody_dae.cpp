@@ -263,6 +263,12 @@ Eigen::VectorXd MultibodyDae::position_residual(double t, const Eigen::VectorXd&
   return phi;
 }
 
+Eigen::VectorXd MultibodyDae::velocity_residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  Eigen::VectorXd r = sys_.constraint_jacobian(q) * v;
+  if (rates_.size() > 0) r -= support_rate_at(t) * rates_;
+  return r;
+}
+
 Eigen::VectorXd MultibodyDae::absolute_tolerances(double position, double time_scale) const {
   Eigen::VectorXd a(size_);
   const bool ggl = opt_.formulation == MultibodyDaeOptions::Formulation::Index2;

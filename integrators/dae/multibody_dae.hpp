@@ -109,6 +109,13 @@ class MultibodyDae : public DaeSystem {
   }
   /// Φ(q) − μ(t) c: what the constraints leave of the positions, the prescribed motion taken off.
   Eigen::VectorXd position_residual(double t, const Eigen::VectorXd& q) const;
+  /// Φ_q(q) v − μ̇(t) c: the same of the velocities.
+  Eigen::VectorXd velocity_residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// The power of the moving supports' reaction −Φ_qᵀλ on Φ_q v = μ̇ c: −μ̇ λᵀc, λ = s λ̂ from y
+  /// (0 without a support motion).
+  double support_power(double t, const Eigen::VectorXd& y) const {
+    return rates_.size() > 0 ? -support_rate_at(t) * s_ * y.segment(2 * n_, m_).dot(rates_) : 0.0;
+  }
   double spin_at(double t) const { return opt_.spin_rate ? opt_.spin_rate(t) : opt_.spin; }
   double spin_acceleration_at(double t) const { return opt_.spin_acceleration ? opt_.spin_acceleration(t) : 0.0; }
   /// A new frame rate Ω(t), Ω̇(t) (the pattern holds the frame terms whatever the rate). The
